@@ -1,0 +1,25 @@
+# Every examples/*.cpp is one program of the same name (small: typedefs, read input, one call,
+# write output). Optional libraries are linked where found.
+file(GLOB _pcp_examples CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+foreach(_src IN LISTS _pcp_examples)
+  get_filename_component(_name ${_src} NAME_WE)
+  pcp_add_program(${_name} ${_src})
+  if(TARGET TinyGLTF::TinyGLTF)
+    target_link_libraries(${_name} PRIVATE TinyGLTF::TinyGLTF)
+  endif()
+  if(TARGET nlohmann_json::nlohmann_json)
+    target_link_libraries(${_name} PRIVATE nlohmann_json::nlohmann_json)
+  endif()
+endforeach()
+
+# The project's own meshes (implicit surfaces meshed with CGAL Mesh_3), written at build time.
+if(TARGET generate_meshes)
+  set(_pcp_generated_stamp "${PCP_GENERATED_DIR}/.stamp")
+  add_custom_command(OUTPUT ${_pcp_generated_stamp}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${PCP_GENERATED_DIR}
+    COMMAND generate_meshes --out ${PCP_GENERATED_DIR}
+    COMMAND ${CMAKE_COMMAND} -E touch ${_pcp_generated_stamp}
+    DEPENDS generate_meshes
+    COMMENT "Generating the embedded meshes in ${PCP_GENERATED_DIR}")
+  add_custom_target(generated_meshes ALL DEPENDS ${_pcp_generated_stamp})
+endif()

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs the Debian packages the project needs (only those missing), then configures and builds
+# it in ./build (or $PCP_BUILD_DIR). Used by scripts/example.sh and scripts/test.sh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(build-essential cmake libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev
+          libgtest-dev libbenchmark-dev doxygen libtinygltf-dev libstb-dev nlohmann-json3-dev
+          libcli11-dev)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  echo "[setup] installing: ${missing[*]}" >&2
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi
+
+BUILD_DIR="${PCP_BUILD_DIR:-build}"
+JOBS="${PCP_JOBS:-$(nproc)}"
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release ${PCP_CMAKE_ARGS:-} >&2
+cmake --build "$BUILD_DIR" -j "$JOBS" >&2

@@ -1,0 +1,29 @@
+# GoogleTest suites. CGAL translation units cost 10-30 s each, so tests are grouped into a few
+# binaries (one per stage), each made of a handful of .cpp files.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# pcp_add_gtest(name source...): one GoogleTest binary, every TEST registered with ctest.
+# A test that calls GTEST_SKIP (e.g. PCP_MESH_DIR absent outside CI) is reported as skipped.
+function(pcp_add_gtest name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE Polycube_cross_param pcp_build_flags GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    PCP_MESH_DIR_DEFAULT="${PCP_MESH_DIR}"
+    PCP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    PCP_GENERATED_DIR="${PCP_GENERATED_DIR}"
+    PCP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(TARGET generated_meshes)
+    add_dependencies(${name} generated_meshes)
+  endif()
+  gtest_discover_tests(${name}
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" TIMEOUT 900)
+endfunction()
+
+# Each suite's sources are listed in its own file so that stages can grow independently.
+file(GLOB _pcp_suite_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/suites/*.cmake")
+foreach(_f IN LISTS _pcp_suite_files)
+  include(${_f})
+endforeach()
