@@ -99,12 +99,14 @@ public:
   Polycube_error(Polycube_error_code code, const std::string& detail = std::string(), int line = 0,
                  int axis = -1, const std::array<int, 3>& element = {{-1, -1, -1}},
                  int grid_line_index = -1)
-    : Error(Failure_kind::bad_input, compose(code, detail, line)), code_(code), line_(line), axis_(axis),
-      element_(element), grid_line_index_(grid_line_index)
+    : Error(Failure_kind::bad_input, compose(code, detail, line)), code_(code), detail_(detail), line_(line),
+      axis_(axis), element_(element), grid_line_index_(grid_line_index)
   {}
 
   /// \return the error code.
   Polycube_error_code code() const noexcept { return code_; }
+  /// \return the detail given at construction (the message without the code's sentence).
+  const std::string& detail() const noexcept { return detail_; }
   /// \return the 1-based line number in the file, 0 when the error does not come from a file.
   int line() const noexcept { return line_; }
   /// \return the axis concerned (0, 1, 2), or -1.
@@ -127,6 +129,7 @@ private:
   }
 
   Polycube_error_code code_;
+  std::string detail_;
   int line_;
   int axis_;
   std::array<int, 3> element_;
