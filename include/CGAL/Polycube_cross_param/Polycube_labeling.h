@@ -1,0 +1,426 @@
+// Copyright (c) 2026 The Polycube_cross_param authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Six-direction polycube labelings of a triangle mesh (ALGORITHM.md section 3, step 1): reading a
+// labeling file, checking that it can be the labeling of a polycube, and computing one
+// automatically (normal directions, a Potts graph cut, a validity repair loop).
+#ifndef CGAL_POLYCUBE_CROSS_PARAM_POLYCUBE_LABELING_H
+#define CGAL_POLYCUBE_CROSS_PARAM_POLYCUBE_LABELING_H
+
+#include <CGAL/Polycube_cross_param/Error.h>
+#include <CGAL/Polycube_cross_param/internal/Polycube_labeling/charts.h>
+#include <CGAL/Polycube_cross_param/internal/Polycube_labeling/face_graph.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <array>
+#include <cstddef>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Polycube_cross_param {
+
+/*!
+\brief The six directions a face of a polycube labeling can have, with the integer values of the
+labeling files (0..5 = +X, -X, +Y, -Y, +Z, -Z).
+
+A labeling is a `std::vector<int>` of these values, indexed by face index (the order of
+`faces(tm)`, i.e. the face index map of the mesh, which for a mesh read from a file is the order of
+the faces in the file).
+*/
+enum class Direction_label : int {
+  positive_x = 0, ///< +X
+  negative_x = 1, ///< -X
+  positive_y = 2, ///< +Y
+  negative_y = 3, ///< -Y
+  positive_z = 4, ///< +Z
+  negative_z = 5  ///< -Z
+};
+
+/*!
+\brief returns the axis of a label.
+\param label a label in 0..5
+\return 0, 1 or 2 for X, Y or Z
+*/
+inline int label_axis(int label) { return label / 2; }
+
+/*!
+\brief returns the opposite direction of a label (+X and -X, ...).
+\param label a label in 0..5
+\return the label of the opposite direction
+*/
+inline int opposite_label(int label) { return label ^ 1; }
+
+/*!
+\brief returns the unit vector of a label's direction.
+\param label a label in 0..5
+\return the direction as {x, y, z}
+*/
+inline std::array<double, 3> label_direction(int label)
+{
+  std::array<double, 3> d{{0, 0, 0}};
+  d[label / 2] = (label % 2 == 0) ? 1.0 : -1.0;
+  return d;
+}
+
+/*!
+\brief returns the name of a label ("+X", "-X", ...).
+\param label a label in 0..5
+\return its name, or "?" outside 0..5
+*/
+inline std::string label_name(int label)
+{
+  static const char* names[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
+  return (label >= 0 && label < 6) ? names[label] : "?";
+}
+
+/*!
+\brief The error codes of the labeling stage.
+*/
+enum class Labeling_error_code : int {
+  cannot_open = 1,        ///< the labeling file cannot be opened
+  not_an_integer = 2,     ///< a line of the file is not one integer
+  label_out_of_range = 3, ///< a label is not in 0..5
+  wrong_face_count = 4,   ///< the number of labels differs from the number of faces
+  not_a_triangle_mesh = 5 ///< the mesh has a face that is not a triangle, or a border
+};
+
+/*!
+\brief returns the message of a labeling error code.
+\param code the error code
+\return a one-line description of `code`
+*/
+inline std::string labeling_error_message(Labeling_error_code code)
+{
+  switch(code) {
+  case Labeling_error_code::cannot_open:
+    return "cannot open the labeling file";
+  case Labeling_error_code::not_an_integer:
+    return "a line of the labeling file is not one integer";
+  case Labeling_error_code::label_out_of_range:
+    return "a label is not in 0..5 (+X,-X,+Y,-Y,+Z,-Z)";
+  case Labeling_error_code::wrong_face_count:
+    return "the number of labels differs from the number of faces";
+  case Labeling_error_code::not_a_triangle_mesh:
+    return "the mesh is not a closed triangle mesh";
+  }
+  return "unknown labeling error";
+}
+
+/*!
+\brief Exception thrown by the labeling stage on invalid input (always `Failure_kind::bad_input`).
+*/
+class Labeling_error : public Error
+{
+public:
+  /*!
+  \brief constructs the exception.
+  \param code what is wrong
+  \param detail where it is wrong (file, line, value)
+  \param line the 1-based line of the file, or 0
+  */
+  Labeling_error(Labeling_error_code code, const std::string& detail, std::size_t line = 0)
+      : Error(Failure_kind::bad_input, labeling_error_message(code) + ": " + detail), code_(code), line_(line)
+  {}
+
+  /// \return the error code.
+  Labeling_error_code code() const noexcept { return code_; }
+
+  /// \return the 1-based line of the labeling file where the error is, or 0.
+  std::size_t line() const noexcept { return line_; }
+
+private:
+  Labeling_error_code code_;
+  std::size_t line_;
+};
+
+/*!
+\brief reads a labeling from a stream: one integer in 0..5 per line; blank lines and lines
+starting with `#` are skipped.
+\param in the stream
+\param name the name used in error messages (e.g. the file name)
+\return the labels in line order
+\throws Labeling_error with the 1-based line number when a line is not one integer or not in 0..5
+*/
+inline std::vector<int> read_labeling(std::istream& in, const std::string& name = "<stream>")
+{
+  std::vector<int> labels;
+  std::string line;
+  std::size_t line_number = 0;
+  while(std::getline(in, line)) {
+    ++line_number;
+    if(!line.empty() && line.back() == '\r')
+      line.pop_back();
+    const std::size_t first = line.find_first_not_of(" \t");
+    if(first == std::string::npos || line[first] == '#')
+      continue;
+    std::istringstream ls(line);
+    long value = 0;
+    std::string rest;
+    if(!(ls >> value) || (ls >> rest))
+      throw Labeling_error(Labeling_error_code::not_an_integer,
+                           name + ":" + std::to_string(line_number) + ": '" + line + "'", line_number);
+    if(value < 0 || value > 5)
+      throw Labeling_error(Labeling_error_code::label_out_of_range,
+                           name + ":" + std::to_string(line_number) + ": " + std::to_string(value), line_number);
+    labels.push_back(int(value));
+  }
+  return labels;
+}
+
+/*!
+\brief reads a labeling file (`*_labeling.txt`, `*.flag`): one integer in 0..5 per line, in the
+face order of the mesh.
+\param file the path of the file
+\param expected_faces the number of faces of the mesh, or 0 to accept any count
+\return the labels in line order
+\throws Labeling_error (cannot open, a bad line with its number, or a count other than `expected_faces`)
+*/
+inline std::vector<int> read_labeling(const std::string& file, std::size_t expected_faces = 0)
+{
+  std::ifstream in(file);
+  if(!in)
+    throw Labeling_error(Labeling_error_code::cannot_open, file);
+  std::vector<int> labels = read_labeling(in, file);
+  if(expected_faces != 0 && labels.size() != expected_faces)
+    throw Labeling_error(Labeling_error_code::wrong_face_count,
+                         file + ": " + std::to_string(labels.size()) + " labels for " +
+                             std::to_string(expected_faces) + " faces");
+  return labels;
+}
+
+/*!
+\brief writes a labeling in the format `read_labeling()` reads.
+\param file the path of the file (created or replaced)
+\param labels the labels in face order
+\return whether the file was written
+*/
+inline bool write_labeling(const std::string& file, const std::vector<int>& labels)
+{
+  std::ofstream out(file);
+  for(int l : labels)
+    out << l << '\n';
+  return bool(out);
+}
+
+/*!
+\brief The kinds of violations of polycube-labeling validity.
+*/
+enum class Labeling_violation_code : int {
+  chart_not_a_disk = 1,       ///< a chart is not a topological disk (Euler characteristic or boundary loops other than 1)
+  opposite_charts_adjacent = 2, ///< two charts of opposite directions share an edge
+  impossible_corner = 3,      ///< at a vertex where three or more charts meet, the directions cannot form a polycube vertex
+  wrong_turning_number = 4,   ///< the boundary of a disk chart does not turn by one full turn (too few corners, or turning back)
+  mesh_border = 5             ///< a face has no neighbour across an edge (the mesh is not closed)
+};
+
+/*!
+\brief returns the name of a violation code.
+\param code the code
+\return a short name
+*/
+inline std::string labeling_violation_name(Labeling_violation_code code)
+{
+  switch(code) {
+  case Labeling_violation_code::chart_not_a_disk:
+    return "chart_not_a_disk";
+  case Labeling_violation_code::opposite_charts_adjacent:
+    return "opposite_charts_adjacent";
+  case Labeling_violation_code::impossible_corner:
+    return "impossible_corner";
+  case Labeling_violation_code::wrong_turning_number:
+    return "wrong_turning_number";
+  case Labeling_violation_code::mesh_border:
+    return "mesh_border";
+  }
+  return "unknown";
+}
+
+/*!
+\brief One violation of validity, with an example element.
+*/
+struct Labeling_violation
+{
+  Labeling_violation_code code; ///< what is wrong
+  std::size_t chart;            ///< the chart concerned (index into the charts of the check), or `npos`
+  std::size_t face;             ///< an example face (face index), or `npos`
+  std::size_t vertex;           ///< an example vertex (vertex index), or `npos`
+  std::string message;          ///< a complete sentence naming the elements and counts
+  /// "no element".
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+};
+
+/*!
+\brief The result of checking a labeling: every violation, and a summary of its charts.
+*/
+struct Labeling_check
+{
+  /// Every violation found (an opposite adjacency is listed once per pair of charts).
+  std::vector<Labeling_violation> violations;
+  /// The chart of every face (face index order).
+  std::vector<std::size_t> chart_of_face;
+  /// The label of every chart.
+  std::vector<int> chart_labels;
+  std::size_t charts = 0;  ///< number of charts
+  std::size_t corners = 0; ///< number of vertices where three or more charts meet
+  /// Number of violations per code (index: the code's integer value; 0 unused).
+  std::array<std::size_t, 6> count{{0, 0, 0, 0, 0, 0}};
+
+  /// \return whether the labeling has no violation.
+  bool valid() const { return violations.empty(); }
+
+  /// \return a one-line summary ("valid, 24 charts, 40 corners" or the counts per violation code).
+  std::string summary() const
+  {
+    std::string s = (valid() ? "valid, " : "INVALID, ") + std::to_string(charts) + " charts, " +
+                     std::to_string(corners) + " corners";
+    for(int c = 1; c <= 5; ++c)
+      if(count[std::size_t(c)] > 0)
+        s += ", " + std::to_string(count[std::size_t(c)]) + " " +
+             labeling_violation_name(static_cast<Labeling_violation_code>(c));
+    return s;
+  }
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+namespace labeling {
+
+inline Labeling_check check(const Face_graph& g, const std::vector<int>& labels)
+{
+  Labeling_check r;
+  const Chart_structure s = analyse_charts(g, labels);
+  r.chart_of_face = s.chart_of_face;
+  r.charts = s.charts.size();
+  r.corners = s.corners.size();
+  for(const Chart& c : s.charts)
+    r.chart_labels.push_back(c.label);
+  auto add = [&](Labeling_violation_code code, std::size_t chart, std::size_t face, std::size_t vertex,
+                 const std::string& msg) {
+    r.violations.push_back(Labeling_violation{code, chart, face, vertex, msg});
+    ++r.count[std::size_t(code)];
+  };
+  const std::size_t npos = Labeling_violation::npos;
+  auto chart_text = [&](std::size_t c) {
+    return "chart " + std::to_string(c) + " (" + label_name(s.charts[c].label) + ", " +
+           std::to_string(s.charts[c].faces.size()) + " faces)";
+  };
+  for(std::size_t f = 0; f < g.num_faces(); ++f)
+    for(int i = 0; i < 3; ++i)
+      if(g.neighbor[f][i] == no_index) {
+        add(Labeling_violation_code::mesh_border, s.chart_of_face[f], f, g.vertices[f][i],
+            "face " + std::to_string(f) + " has a border edge: a polycube labeling needs a closed mesh");
+        f = g.num_faces() - 1;
+        break;
+      }
+  for(std::size_t c = 0; c < s.charts.size(); ++c) {
+    const Chart& chart = s.charts[c];
+    if(!chart.disk())
+      add(Labeling_violation_code::chart_not_a_disk, c, chart.faces.front(), npos,
+          chart_text(c) + " is not a disk: Euler characteristic " + std::to_string(chart.euler) + ", " +
+              std::to_string(chart.loops.size()) + " boundary loop(s), e.g. face " + std::to_string(chart.faces.front()));
+  }
+  std::set<std::pair<std::size_t, std::size_t>> reported;
+  for(const auto& e : s.opposite_edges) {
+    const std::size_t f = e.first, n = g.neighbor[e.first][e.second];
+    std::size_t a = s.chart_of_face[f], b = s.chart_of_face[n];
+    if(a > b)
+      std::swap(a, b);
+    if(!reported.insert({a, b}).second)
+      continue;
+    add(Labeling_violation_code::opposite_charts_adjacent, a, f, g.vertices[f][e.second],
+        chart_text(a) + " and " + chart_text(b) + " have opposite directions and share an edge, e.g. between faces " +
+            std::to_string(f) + " and " + std::to_string(n));
+  }
+  for(const Corner_vertex& cv : s.corners) {
+    if(corner_is_possible(cv))
+      continue;
+    std::string seq;
+    for(int l : cv.sector_labels)
+      seq += (seq.empty() ? "" : " ") + label_name(l);
+    add(Labeling_violation_code::impossible_corner, cv.sector_charts.front(), npos, cv.vertex,
+        "vertex " + std::to_string(cv.vertex) + " where " + std::to_string(cv.sector_labels.size()) +
+            " charts meet (" + seq + ", boundary edges per axis X/Y/Z " + std::to_string(cv.edges_per_axis[0]) + "/" +
+            std::to_string(cv.edges_per_axis[1]) + "/" + std::to_string(cv.edges_per_axis[2]) +
+            ") cannot be a polycube vertex");
+  }
+  for(std::size_t c = 0; c < s.charts.size(); ++c) {
+    const Chart& chart = s.charts[c];
+    if(!chart.disk())
+      continue;
+    int turns = 0, left = 0, right = 0, reversals = 0;
+    const bool directed = chart_turning(chart, s.charts, turns, left, right, reversals);
+    if(directed && turns == 4)
+      continue;
+    std::string why;
+    if(!directed && reversals > 0)
+      why = std::to_string(reversals) + " boundary reversal(s)";
+    else if(!directed)
+      why = "an arc without a direction (opposite neighbour or no extent along its axis)";
+    else
+      why = "turning number " + std::to_string(turns) + " quarter turns (" + std::to_string(left) + " convex, " +
+            std::to_string(right) + " concave corners over " + std::to_string(chart.arcs.size()) +
+            " arcs), a polycube face needs 4";
+    add(Labeling_violation_code::wrong_turning_number, c, chart.faces.front(), npos, chart_text(c) + ": " + why);
+  }
+  return r;
+}
+
+} // namespace labeling
+} // namespace internal
+/// \endcond
+
+/*!
+\brief checks that a six-direction labeling of a closed triangle mesh can be the labeling of a
+polycube, and reports every violation with an example.
+
+A chart is a connected set of faces with one label (connected across edges). The labeling is valid
+when
+- every chart is a topological disk (Euler characteristic 1 and one boundary loop);
+- no two charts of opposite directions share an edge (each chart boundary arc is a polycube edge,
+  whose two charts have orthogonal directions, and it runs along the third axis);
+- at every vertex where three or more charts meet, the boundary edges around it, each along the
+  axis orthogonal to its two charts, pair up by axis leaving nothing or exactly one edge per axis,
+  and use at least two axes (the vertex configurations of a polycube; Mestrallet et al. 2025);
+- the boundary of every chart, walked with the chart on its left and each arc directed along its
+  axis by the net displacement of its end points, turns by exactly four quarter turns (convex minus
+  concave corners), as the boundary of a polycube face does; this also rejects charts with fewer
+  than four corners.
+
+The first three conditions are combinatorial; the last one uses the positions of the arc end
+points.
+\tparam TriangleMesh a model of `FaceListGraph`
+\tparam NamedParameters a sequence of named parameters
+\param tm a closed triangle mesh
+\param labels one label in 0..5 per face, in face index order
+\param np an optional sequence of named parameters among: `vertex_point_map`, `vertex_index_map`,
+`face_index_map`
+\return the violations and the charts
+\throws Labeling_error if a face is not a triangle, the number of labels differs from the number
+of faces, or a label is out of range
+*/
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Labeling_check check_polycube_labeling(const TriangleMesh& tm, const std::vector<int>& labels,
+                                       const NamedParameters& np = parameters::default_values())
+{
+  const internal::labeling::Face_graph g = internal::labeling::make_face_graph(tm, np);
+  if(!g.triangles)
+    throw Labeling_error(Labeling_error_code::not_a_triangle_mesh, "a face is not a triangle");
+  if(labels.size() != g.num_faces())
+    throw Labeling_error(Labeling_error_code::wrong_face_count,
+                         std::to_string(labels.size()) + " labels for " + std::to_string(g.num_faces()) + " faces");
+  for(std::size_t f = 0; f < labels.size(); ++f)
+    if(labels[f] < 0 || labels[f] > 5)
+      throw Labeling_error(Labeling_error_code::label_out_of_range,
+                           "face " + std::to_string(f) + ": " + std::to_string(labels[f]));
+  return internal::labeling::check(g, labels);
+}
+
+} // namespace Polycube_cross_param
+} // namespace CGAL
+
+#endif // CGAL_POLYCUBE_CROSS_PARAM_POLYCUBE_LABELING_H
