@@ -69,8 +69,9 @@ struct Soup_check_outcome
   bool all_triangles = false;
 };
 
-inline std::string plural(std::size_t n, const char* word)
+inline std::string plural(std::size_t n, const std::string& word)
 {
+  if(word == "vertex") return std::to_string(n) + (n == 1 ? " vertex" : " vertices");
   return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
 
@@ -305,33 +306,14 @@ inline Mesh_check_report check_polygon_soup(Polygon_soup& soup, const Mesh_input
   return internal::check_soup(soup, options, file, true).report;
 }
 
-/*!
-\brief reads a mesh file, checks it, applies the requested repairs in memory, and fills a face graph.
+namespace internal {
 
-This is the entry point of the pipeline's input stage. The file is read as a polygon soup in its
-own vertex order (`read_polygon_soup_file()`), the soup is repaired and checked
-(`check_polygon_soup()`), and when it is a valid, consistently oriented polygon mesh it is
-converted into `out` with `CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh()`:
-vertex `i` of `out` is point `i` of the soup and face `j` is polygon `j`. The built mesh is
-then checked again: its self-intersections with
-`CGAL::Polygon_mesh_processing::self_intersections()` (for a triangle mesh), and its border
-cycles and components with CGAL's functions, which must agree with the soup's.
-
-\tparam PolygonMesh a model of `MutableFaceGraph` with an internal vertex point map, e.g.
-`CGAL::Surface_mesh<CGAL::Epick::Point_3>`
-\param path the file (OFF, OBJ, PLY, STL); it is only read
-\param out the mesh; cleared, then filled when `report.mesh_built` is `true` (it holds polygons
-when the file has polygons and `options.triangulate` is `false`)
-\param options the repairs and checks
-\return the report; `report.is_usable_closed_manifold()` tells whether `out` can enter the pipeline
-*/
 template <class PolygonMesh>
-Mesh_check_report read_and_check_mesh(const std::string& path, PolygonMesh& out, const Mesh_input_options& options = {})
+Mesh_check_report check_and_build(Polygon_soup& soup, const Soup_reading& rd, const std::string& path, PolygonMesh& out,
+                                  const Mesh_input_options& options)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
   CGAL::clear(out);
-  Polygon_soup soup;
-  const Soup_reading rd = read_polygon_soup_file(path, soup);
   if(!rd.ok) {
     Mesh_check_report rep;
     rep.file = path;
@@ -401,6 +383,55 @@ Mesh_check_report read_and_check_mesh(const std::string& path, PolygonMesh& out,
                                     "faces " + std::to_string(pairs[0].first) + " and " + std::to_string(pairs[0].second)});
   }
   return rep;
+}
+
+} // namespace internal
+
+/*!
+\brief reads a mesh file, checks it, applies the requested repairs in memory, and fills a face graph.
+
+This is the entry point of the pipeline's input stage. The file is read as a polygon soup in its
+own vertex order (`read_polygon_soup_file()`), the soup is repaired and checked
+(`check_polygon_soup()`), and when it is a valid, consistently oriented polygon mesh it is
+converted into `out` with `CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh()`:
+vertex `i` of `out` is point `i` of the soup and face `j` is polygon `j`. The built mesh is
+then checked again: its self-intersections with
+`CGAL::Polygon_mesh_processing::self_intersections()` (for a triangle mesh), and its border
+cycles and components with CGAL's functions, which must agree with the soup's.
+
+\tparam PolygonMesh a model of `MutableFaceGraph` with an internal vertex point map, e.g.
+`CGAL::Surface_mesh<CGAL::Epick::Point_3>`
+\param path the file (OFF, OBJ, PLY, STL); it is only read
+\param out the mesh; cleared, then filled when `report.mesh_built` is `true` (it holds polygons
+when the file has polygons and `options.triangulate` is `false`)
+\param options the repairs and checks
+\return the report; `report.is_usable_closed_manifold()` tells whether `out` can enter the pipeline
+*/
+template <class PolygonMesh>
+Mesh_check_report read_and_check_mesh(const std::string& path, PolygonMesh& out, const Mesh_input_options& options = {})
+{
+  Polygon_soup soup;
+  const Soup_reading rd = read_polygon_soup_file(path, soup);
+  return internal::check_and_build(soup, rd, path, out, options);
+}
+
+/*!
+\brief checks a mesh held in memory as the bytes of a file, as `read_and_check_mesh()` does for a file.
+\tparam PolygonMesh as for `read_and_check_mesh()`
+\param bytes the content of the file
+\param format the format: `"off"`, `"obj"`, `"ply"` or `"stl"`
+\param out the mesh
+\param options the repairs and checks
+\param name the name the report uses for the content
+\return the report
+*/
+template <class PolygonMesh>
+Mesh_check_report read_and_check_mesh_from_bytes(const std::string& bytes, const std::string& format, PolygonMesh& out,
+                                                 const Mesh_input_options& options = {}, const std::string& name = "")
+{
+  Polygon_soup soup;
+  const Soup_reading rd = read_polygon_soup_from_bytes(bytes, format, soup, name);
+  return internal::check_and_build(soup, rd, name, out, options);
 }
 
 /*!

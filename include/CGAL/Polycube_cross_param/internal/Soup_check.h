@@ -390,11 +390,63 @@ inline Mesh_defect_entry find_degenerate_faces(const std::vector<Soup_point>& po
   return e;
 }
 
+// Ear clipping of one polygon in the plane of its Newell normal; fan when no ear is found.
+inline std::vector<std::array<std::size_t, 3>> triangulate_polygon(const std::vector<Soup_point>& points, const Soup_polygon& poly)
+{
+  std::vector<std::array<std::size_t, 3>> out;
+  const std::size_t n = poly.size();
+  double nx = 0, ny = 0, nz = 0;
+  for(std::size_t k = 0; k < n; ++k) {
+    const Soup_point& a = points[poly[k]];
+    const Soup_point& b = points[poly[(k + 1) % n]];
+    nx += (a[1] - b[1]) * (a[2] + b[2]);
+    ny += (a[2] - b[2]) * (a[0] + b[0]);
+    nz += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  int drop = 2;
+  if(std::fabs(nx) >= std::fabs(ny) && std::fabs(nx) >= std::fabs(nz)) drop = 0;
+  else if(std::fabs(ny) >= std::fabs(nz)) drop = 1;
+  const double sign = (drop == 0 ? nx : drop == 1 ? ny : nz) >= 0 ? 1.0 : -1.0;
+  const int ax = (drop + 1) % 3, ay = (drop + 2) % 3;
+  auto cross = [&](std::size_t a, std::size_t b, std::size_t c) {
+    const Soup_point& A = points[a];
+    const Soup_point& B = points[b];
+    const Soup_point& C = points[c];
+    return sign * ((B[ax] - A[ax]) * (C[ay] - A[ay]) - (B[ay] - A[ay]) * (C[ax] - A[ax]));
+  };
+  std::vector<std::size_t> ring(poly.begin(), poly.end());
+  while(ring.size() > 3) {
+    const std::size_t m = ring.size();
+    bool clipped = false;
+    for(std::size_t i = 0; i < m && !clipped; ++i) {
+      const std::size_t a = ring[(i + m - 1) % m], b = ring[i], c = ring[(i + 1) % m];
+      if(cross(a, b, c) <= 0) continue;
+      bool inside = false;
+      for(std::size_t j = 0; j < m && !inside; ++j) {
+        const std::size_t q = ring[j];
+        if(q == a || q == b || q == c) continue;
+        inside = cross(a, b, q) >= 0 && cross(b, c, q) >= 0 && cross(c, a, q) >= 0;
+      }
+      if(inside) continue;
+      out.push_back({a, b, c});
+      ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+      clipped = true;
+    }
+    if(!clipped) break;
+  }
+  if(ring.size() == 3) {
+    out.push_back({ring[0], ring[1], ring[2]});
+  } else {
+    for(std::size_t k = 1; k + 1 < ring.size(); ++k) out.push_back({ring[0], ring[k], ring[k + 1]});
+  }
+  return out;
+}
+
 // ------------------------------------------------------------------- self-intersections (soup)
 
 // Pairs of valid, non-degenerate polygons that intersect other than in a shared vertex or edge
 // (the same rule as CGAL::Polygon_mesh_processing::self_intersections, decided by indices so that
-// it applies to non-manifold soups too). Polygons are fan-triangulated.
+// it applies to non-manifold soups too). Polygons are triangulated by ear clipping.
 inline std::vector<std::pair<std::size_t, std::size_t>>
 soup_self_intersections(const std::vector<Soup_point>& points, const std::vector<Soup_polygon>& polygons,
                         const std::vector<char>& valid)
@@ -405,8 +457,11 @@ soup_self_intersections(const std::vector<Soup_point>& points, const std::vector
   for(std::size_t f = 0; f < polygons.size(); ++f) {
     if(!valid[f]) continue;
     const Soup_polygon& p = polygons[f];
-    for(std::size_t k = 1; k + 1 < p.size(); ++k) {
-      const Tri t{f, {p[0], p[k], p[k + 1]}};
+    std::vector<std::array<std::size_t, 3>> pieces;
+    if(p.size() == 3) pieces.push_back({p[0], p[1], p[2]});
+    else pieces = triangulate_polygon(points, p);
+    for(const auto& piece : pieces) {
+      const Tri t{f, piece};
       if(!CGAL::collinear(to_point(points[t.v[0]]), to_point(points[t.v[1]]), to_point(points[t.v[2]])))
         tris.push_back(t);
     }
@@ -525,58 +580,6 @@ inline double signed_volume6(const std::vector<Soup_point>& points, const Soup_p
     v += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
   }
   return v;
-}
-
-// Ear clipping of one polygon in the plane of its Newell normal; fan when no ear is found.
-inline std::vector<std::array<std::size_t, 3>> triangulate_polygon(const std::vector<Soup_point>& points, const Soup_polygon& poly)
-{
-  std::vector<std::array<std::size_t, 3>> out;
-  const std::size_t n = poly.size();
-  double nx = 0, ny = 0, nz = 0;
-  for(std::size_t k = 0; k < n; ++k) {
-    const Soup_point& a = points[poly[k]];
-    const Soup_point& b = points[poly[(k + 1) % n]];
-    nx += (a[1] - b[1]) * (a[2] + b[2]);
-    ny += (a[2] - b[2]) * (a[0] + b[0]);
-    nz += (a[0] - b[0]) * (a[1] + b[1]);
-  }
-  int drop = 2;
-  if(std::fabs(nx) >= std::fabs(ny) && std::fabs(nx) >= std::fabs(nz)) drop = 0;
-  else if(std::fabs(ny) >= std::fabs(nz)) drop = 1;
-  const double sign = (drop == 0 ? nx : drop == 1 ? ny : nz) >= 0 ? 1.0 : -1.0;
-  const int ax = (drop + 1) % 3, ay = (drop + 2) % 3;
-  auto cross = [&](std::size_t a, std::size_t b, std::size_t c) {
-    const Soup_point& A = points[a];
-    const Soup_point& B = points[b];
-    const Soup_point& C = points[c];
-    return sign * ((B[ax] - A[ax]) * (C[ay] - A[ay]) - (B[ay] - A[ay]) * (C[ax] - A[ax]));
-  };
-  std::vector<std::size_t> ring(poly.begin(), poly.end());
-  while(ring.size() > 3) {
-    const std::size_t m = ring.size();
-    bool clipped = false;
-    for(std::size_t i = 0; i < m && !clipped; ++i) {
-      const std::size_t a = ring[(i + m - 1) % m], b = ring[i], c = ring[(i + 1) % m];
-      if(cross(a, b, c) <= 0) continue;
-      bool inside = false;
-      for(std::size_t j = 0; j < m && !inside; ++j) {
-        const std::size_t q = ring[j];
-        if(q == a || q == b || q == c) continue;
-        inside = cross(a, b, q) >= 0 && cross(b, c, q) >= 0 && cross(c, a, q) >= 0;
-      }
-      if(inside) continue;
-      out.push_back({a, b, c});
-      ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
-      clipped = true;
-    }
-    if(!clipped) break;
-  }
-  if(ring.size() == 3) {
-    out.push_back({ring[0], ring[1], ring[2]});
-  } else {
-    for(std::size_t k = 1; k + 1 < ring.size(); ++k) out.push_back({ring[0], ring[k], ring[k + 1]});
-  }
-  return out;
 }
 
 } // namespace internal

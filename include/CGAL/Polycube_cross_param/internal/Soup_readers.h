@@ -158,8 +158,6 @@ inline Soup_reader_result read_off(const std::string& bytes, std::vector<Soup_po
 {
   Soup_reader_result r;
   r.format = "OFF";
-  if(bytes.find('\0') != std::string::npos)
-    return soup_fail(r, Mesh_defect::malformed_file, "binary data in an OFF text file (binary OFF is not supported)");
   Line_cursor lc(bytes);
   std::string_view line;
   auto next_content_line = [&](std::string_view& out) {
@@ -172,6 +170,14 @@ inline Soup_reader_result read_off(const std::string& bytes, std::vector<Soup_po
   };
   if(!next_content_line(line))
     return soup_fail(r, Mesh_defect::truncated_file, "no OFF header (only comments or blank lines)");
+  // A line cut short is a truncation when nothing but blanks and comments follows it.
+  auto at_end = [&]() {
+    Line_cursor probe_cursor = lc;
+    std::string_view l;
+    while(probe_cursor.next(l))
+      if(!trim(strip_comment(l)).empty()) return false;
+    return true;
+  };
 
   std::string_view tok;
   next_token(line, tok);
@@ -194,6 +200,8 @@ inline Soup_reader_result read_off(const std::string& bytes, std::vector<Soup_po
   std::string_view probe = rest, first;
   if(next_token(probe, first) && first == "BINARY")
     return soup_fail(r, Mesh_defect::unknown_format, "binary OFF is not supported");
+  if(bytes.find('\0') != std::string::npos)
+    return soup_fail(r, Mesh_defect::malformed_file, "binary data in an OFF text file");
   if(trim(rest).empty() && !next_content_line(rest))
     return soup_fail(r, Mesh_defect::truncated_file, "the file ends after the OFF header (no vertex/face counts)");
   long long counts[2] = {0, 0};
@@ -215,7 +223,7 @@ inline Soup_reader_result read_off(const std::string& bytes, std::vector<Soup_po
     double c[4] = {0, 0, 0, 1};
     for(int k = 0; k < dim; ++k) {
       if(!next_token(line, tok))
-        return soup_fail(r, Mesh_defect::malformed_file,
+        return soup_fail(r, at_end() ? Mesh_defect::truncated_file : Mesh_defect::malformed_file,
                          at_line(lc.line()) + ": vertex " + std::to_string(i) + " has fewer than " + std::to_string(dim) + " coordinates");
       if(!parse_double(tok, c[k]))
         return soup_fail(r, Mesh_defect::malformed_file,
@@ -238,7 +246,7 @@ inline Soup_reader_result read_off(const std::string& bytes, std::vector<Soup_po
     for(long long k = 0; k < n; ++k) {
       long long idx = 0;
       if(!next_token(line, tok))
-        return soup_fail(r, Mesh_defect::malformed_file,
+        return soup_fail(r, at_end() ? Mesh_defect::truncated_file : Mesh_defect::malformed_file,
                          at_line(lc.line()) + ": face " + std::to_string(i) + " announces " + std::to_string(n) +
                          " corners but has " + std::to_string(k));
       if(!parse_integer(tok, idx))
