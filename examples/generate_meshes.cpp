@@ -28,7 +28,11 @@ int main(int argc, char** argv)
   std::string out_dir, only;
   app.add_option("--out", out_dir, "output folder (created if missing)")->required();
   app.add_option("--only", only, "write only this shape (blob, torus, genus2, tanglecube, animal_a, animal_b)");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch(const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2; // --help is not an error; a bad command line is bad input
+  }
 
   try {
     const std::vector<PCP::Implicit_shape> shapes =

@@ -15,6 +15,8 @@ The package is organised in stages (see the user manual); each stage has its own
 <tt>CGAL/Polycube_cross_param/</tt> and can be used alone:
 
 - <tt>Error.h</tt>: the exception type and exit-status conventions shared by all stages.
+- <tt>Implicit_shapes.h</tt>: the package's own test and default shapes (implicit functions)
+  and their deterministic meshing with CGAL Mesh_3 (not included here: Mesh_3 is heavy).
 */
 
 #include <CGAL/Polycube_cross_param/Error.h>

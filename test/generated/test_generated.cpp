@@ -418,7 +418,8 @@ TEST(Implicit_shapes, MeshingRejectsBadInput)
 
 TEST(Implicit_shapes, SeedAndSizeChangeTheMesh)
 {
-  // The options are really used: another size gives another mesh, the same options the same one.
+  // The options are really used: another size or seed gives another mesh, the same options the
+  // same one.
   Mesh a, b, c;
   PCP::Implicit_mesh_options o;
   PCP::make_implicit_shape_mesh(PCP::blob_shape(), a, o);
@@ -428,4 +429,13 @@ TEST(Implicit_shapes, SeedAndSizeChangeTheMesh)
   PCP::make_implicit_shape_mesh(PCP::blob_shape(), c, o);
   EXPECT_LT(num_faces(c), num_faces(a));
   EXPECT_TRUE(CGAL::is_closed(c));
+  // Another seed draws other initial points: another mesh of the same surface.
+  Mesh d;
+  o = PCP::Implicit_mesh_options();
+  o.seed = 7;
+  PCP::make_implicit_shape_mesh(PCP::torus_shape(), d, o);
+  Mesh t;
+  PCP::make_implicit_shape_mesh(PCP::torus_shape(), t);
+  EXPECT_FALSE(off_string(d) == off_string(t));
+  EXPECT_EQ(num_vertices(d) - num_edges(d) + num_faces(d), 0u);
 }
