@@ -438,6 +438,8 @@ The result depends only on the shape and the options: the random generators used
 seeded with `options.seed`, so two calls give identical meshes (the same vertices in the same
 order, the same faces).
 
+\note It reseeds `CGAL::get_default_random()` with `options.seed` (Mesh_3 draws from it).
+
 \tparam TriangleMesh a model of `MutableFaceGraph` and `FaceListGraph` whose internal point type
 is constructible from `Implicit_kernel::Point_3` (e.g. `CGAL::Surface_mesh<Implicit_kernel::Point_3>`)
 \param shape the shape
