@@ -206,6 +206,7 @@ public:
 
   /// \name Property maps
   /// @{
+
   /// \return the map from a squarelet to its voxel.
   typename Mesh::template Property_map<face_descriptor, Cell> voxel_map() const { return voxel_; }
   /// \return the map from a squarelet to its normal axis (0, 1, 2).
@@ -222,6 +223,7 @@ public:
 
   /// \name Planes, rectangles, corners
   /// @{
+
   /// \return the planes.
   const std::vector<Plane>& planes() const { return planes_; }
   /// \return the rectangles partitioning the planes (the paper's polycube faces).
@@ -262,6 +264,7 @@ public:
 
   /// \name Topology
   /// @{
+
   /// \return V - E + F of `mesh()`.
   long euler_characteristic() const
   {
