@@ -1,0 +1,158 @@
+// polycube_map MESH [--labeling FILE] [--polycube FILE] [--out DIR]
+// Maps a closed triangle mesh onto the polycube of a six-direction labeling (the given one, or
+// the automatic one), certifies the map, and writes DIR/mesh_on_polycube.off (the refined mesh
+// drawn on its polycube), DIR/charts.txt (the chart of every face of it), DIR/polycube.polycube
+// (the voxel form) and DIR/report.json. Progress per stage on stderr.
+// Exit status: 0 success (certified bijective), 1 usage, 2 bad input, 3 the method cannot succeed.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Polycube_cross_param/Polycube_io.h>
+#include <CGAL/Polycube_cross_param/Polycube_labeling.h>
+#include <CGAL/Polycube_cross_param/Polycube_map.h>
+
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace pcp = CGAL::Polycube_cross_param;
+using Mesh = pcp::Polycube_map::Mesh;
+using Clock = std::chrono::steady_clock;
+
+int main(int argc, char** argv)
+{
+  CLI::App app{"Map a closed triangle mesh bijectively onto its polycube"};
+  std::string mesh_file, labeling_file, polycube_file, out_dir = "polycube_map_out";
+  pcp::Polycube_map_options options;
+  app.add_option("mesh", mesh_file, "closed triangle mesh (OFF, OBJ, PLY, STL)")->required();
+  app.add_option("--labeling", labeling_file, "one label 0..5 (+X,-X,+Y,-Y,+Z,-Z) per face; default: automatic");
+  app.add_option("--polycube", polycube_file, "a polycube file to check against the mesh (genus)");
+  app.add_option("--out", out_dir, "output folder");
+  app.add_option("--min-edge", options.minimum_edge_length, "minimum polycube edge length / bbox diagonal");
+  try {
+    app.parse(argc, argv);
+  } catch(const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+  const auto t_start = Clock::now();
+  nlohmann::json report, seconds;
+  auto stage = [&](const std::string& name, Clock::time_point t0) {
+    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+    seconds[name] = s;
+    std::cerr << "[polycube_map] " << name << ": " << s << " s\n";
+  };
+  try {
+    auto t0 = Clock::now();
+    Mesh mesh;
+    if(!CGAL::IO::read_polygon_mesh(mesh_file, mesh) || num_faces(mesh) == 0)
+      throw pcp::Polycube_map_error(pcp::Polycube_map_error_code::not_closed_manifold,
+                                    mesh_file + ": cannot be read as a polygon mesh");
+    if(!CGAL::is_triangle_mesh(mesh))
+      throw pcp::Polycube_map_error(pcp::Polycube_map_error_code::not_a_triangle_mesh, mesh_file);
+    if(!CGAL::is_closed(mesh))
+      throw pcp::Polycube_map_error(pcp::Polycube_map_error_code::not_closed_manifold, mesh_file + " has a border");
+    const long euler = long(num_vertices(mesh)) - long(num_edges(mesh)) + long(num_faces(mesh));
+    stage("read", t0);
+    std::cerr << "[polycube_map] " << mesh_file << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh)
+              << " faces, genus " << (2 - euler) / 2 << "\n";
+    if(!polycube_file.empty()) {
+      const pcp::Polycube p = pcp::read_polycube(polycube_file);
+      if(p.genus() != (2 - euler) / 2) {
+        std::cerr << "polycube_map: " << polycube_file << " has genus " << p.genus() << ", the mesh "
+                  << (2 - euler) / 2 << ": no bijective map can exist\n";
+        return 3;
+      }
+      std::cerr << "polycube_map: mapping onto a given polycube (" << polycube_file
+                << ") is not supported: give a labeling (--labeling) or use the automatic one\n";
+      return 3;
+    }
+    t0 = Clock::now();
+    std::vector<int> labels;
+    bool automatic = labeling_file.empty();
+    if(automatic) {
+      const pcp::Labeling_result lr = pcp::compute_polycube_labeling(mesh);
+      labels = lr.labels;
+      report["labeling"] = {{"automatic", true}, {"charts", lr.charts}, {"valid", lr.check.valid()},
+                            {"summary", lr.check.summary()}};
+      stage("labeling", t0);
+      if(!lr.check.valid()) {
+        std::cerr << "polycube_map: the automatic labeling is not valid (" << lr.check.summary() << ")\n";
+        return 3;
+      }
+    } else {
+      labels = pcp::read_labeling(labeling_file, num_faces(mesh));
+      report["labeling"] = {{"automatic", false}, {"file", labeling_file}};
+      stage("labeling", t0);
+    }
+    pcp::Polycube_map map(mesh, labels, options);
+    for(const auto& s : map.stage_seconds()) {
+      seconds[s.first] = s.second;
+      std::cerr << "[polycube_map] " << s.first << ": " << s.second << " s\n";
+    }
+    t0 = Clock::now();
+    const pcp::Distortion_result d = map.distortion();
+    stage("metrics", t0);
+    const pcp::Polycube_map_certificate& c = map.certificate();
+    t0 = Clock::now();
+    std::filesystem::create_directories(out_dir);
+    const Mesh on = map.mesh_on_polycube();
+    CGAL::IO::write_polygon_mesh(out_dir + "/mesh_on_polycube.off", on, CGAL::parameters::stream_precision(17));
+    {
+      std::ofstream charts(out_dir + "/charts.txt");
+      for(auto f : faces(map.refined_mesh()))
+        charts << map.chart(f) << '\n';
+    }
+    if(map.polycube())
+      pcp::write_polycube(out_dir + "/polycube.polycube", *map.polycube(), true);
+    stage("write", t0);
+    seconds["total"] = std::chrono::duration<double>(Clock::now() - t_start).count();
+    report["mesh"] = {{"file", mesh_file}, {"vertices", num_vertices(mesh)}, {"faces", num_faces(mesh)},
+                      {"refined_vertices", num_vertices(map.refined_mesh())},
+                      {"refined_faces", num_faces(map.refined_mesh())}};
+    report["bijective"] = c.bijective;
+    report["flipped"] = c.flipped;
+    report["degenerate"] = c.degenerate;
+    report["certificate"] = {{"bijective", c.bijective}, {"flipped", c.flipped}, {"degenerate", c.degenerate},
+                             {"open_edges", c.open_edges}, {"inconsistent_vertices", c.inconsistent_vertices},
+                             {"bad_transitions", c.bad_transitions}, {"bad_boundary_edges", c.bad_boundary_edges},
+                             {"charts_not_covered", c.charts_not_covered}, {"missing_corners", c.missing_corners},
+                             {"degree", c.degree}, {"message", c.message}};
+    report["e_angle"] = d.e_angle;
+    report["e_area"] = d.e_area;
+    report["l2_stretch"] = d.l2_stretch;
+    report["l2_efficiency"] = d.l2_efficiency;
+    report["linf_stretch"] = d.linf_stretch;
+    report["symmetric_dirichlet"] = d.symmetric_dirichlet;
+    report["metrics_convention"] = "equal-area normalization; per refined triangle, Jacobian from mesh to chart plane";
+    report["polycube"] = {{"voxels", map.polycube() ? long(map.polycube()->number_of_voxels()) : -1},
+                          {"corners", map.number_of_corners()}, {"edges", map.number_of_edges()},
+                          {"charts", map.number_of_charts()}, {"genus", map.genus()},
+                          {"cuts", map.number_of_cuts()}, {"patches", map.number_of_patches()},
+                          {"split_edges", map.number_of_split_edges()}, {"problem", map.polycube_problem()}};
+    report["seconds"] = seconds;
+    std::ofstream(out_dir + "/report.json") << report.dump(2) << '\n';
+    std::cerr << "[polycube_map] bijective " << (c.bijective ? "yes" : "NO") << ", flipped " << c.flipped
+              << ", E_angle " << d.e_angle << ", E_area " << d.e_area << ", report " << out_dir << "/report.json\n";
+    if(!c.bijective) {
+      std::cerr << "polycube_map: the map is not certified bijective: " << c.message << "\n";
+      return 3;
+    }
+    return 0;
+  } catch(const pcp::Polycube_map_error& e) {
+    std::cerr << "polycube_map: " << e.what() << "\n";
+    return e.exit_status();
+  } catch(const pcp::Error& e) {
+    std::cerr << "polycube_map: " << e.what() << "\n";
+    return e.exit_status();
+  } catch(const std::exception& e) {
+    std::cerr << "polycube_map: " << e.what() << "\n";
+    return 3;
+  }
+}

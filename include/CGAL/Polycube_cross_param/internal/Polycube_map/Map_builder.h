@@ -1,0 +1,1038 @@
+// Copyright (c) 2026 The Polycube_cross_param authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Machinery of Polycube_map.h: from a valid six-direction labeling, the polycube it defines (charts,
+// corners, arcs, one plane coordinate per chart), the cut of every chart into rectangles along mesh
+// paths, the refinement that Floater's injectivity theorem needs, and the mean-value embedding of
+// every rectangle. Works on a flat indexed copy of the mesh that it refines by edge splits.
+#ifndef CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_POLYCUBE_MAP_MAP_BUILDER_H
+#define CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_POLYCUBE_MAP_MAP_BUILDER_H
+
+#include <CGAL/Polycube_cross_param/Polycube.h>
+#include <CGAL/Polycube_cross_param/Polycube_map_certificate.h>
+#include <CGAL/Polycube_cross_param/Polycube_map_error.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseLU>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <queue>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Polycube_cross_param {
+namespace internal {
+namespace polycube_map {
+
+constexpr std::size_t npos = (std::numeric_limits<std::size_t>::max)();
+using P3 = std::array<double, 3>;
+using P2 = std::array<double, 2>;
+
+inline P3 sub(const P3& a, const P3& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
+inline double dot(const P3& a, const P3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline P3 cross(const P3& a, const P3& b)
+{
+  return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+}
+inline double norm(const P3& a) { return std::sqrt(dot(a, a)); }
+inline double dist(const P3& a, const P3& b) { return norm(sub(a, b)); }
+
+// A triangle mesh by indices, refinable by edge splits, with the original face of every face and
+// the location of every vertex on the original mesh.
+struct Work_mesh
+{
+  std::vector<P3> points;
+  std::vector<std::array<std::size_t, 3>> faces;
+  std::vector<std::size_t> face_chart;
+  std::vector<std::size_t> face_parent;
+  std::vector<std::size_t> vertex_original;                       // npos for an inserted vertex
+  std::vector<std::pair<std::size_t, P3>> vertex_location;       // original face, barycentric coordinates
+  std::vector<std::array<P3, 3>> original_face_points;
+  std::unordered_map<std::uint64_t, std::size_t> halfedge_face;   // directed edge -> face
+
+  std::size_t face_of(std::size_t a, std::size_t b) const
+  {
+    auto it = halfedge_face.find(edge_key(a, b));
+    return it == halfedge_face.end() ? npos : it->second;
+  }
+  std::size_t third(std::size_t f, std::size_t a, std::size_t b) const
+  {
+    for(std::size_t v : faces[f])
+      if(v != a && v != b)
+        return v;
+    return npos;
+  }
+  void link(std::size_t f)
+  {
+    for(int k = 0; k < 3; ++k)
+      halfedge_face[edge_key(faces[f][k], faces[f][(k + 1) % 3])] = f;
+  }
+  void unlink(std::size_t f)
+  {
+    for(int k = 0; k < 3; ++k)
+      halfedge_face.erase(edge_key(faces[f][k], faces[f][(k + 1) % 3]));
+  }
+  // Barycentric coordinates of a point of an original face.
+  P3 barycentric(std::size_t of, const P3& p) const
+  {
+    const auto& t = original_face_points[of];
+    const P3 n = cross(sub(t[1], t[0]), sub(t[2], t[0]));
+    const double nn = dot(n, n);
+    if(!(nn > 0))
+      return {{1.0 / 3, 1.0 / 3, 1.0 / 3}};
+    P3 b{{dot(cross(sub(t[1], p), sub(t[2], p)), n) / nn, dot(cross(sub(t[2], p), sub(t[0], p)), n) / nn, 0}};
+    b[2] = 1 - b[0] - b[1];
+    double s = 0;
+    for(double& x : b) {
+      x = (std::max)(0.0, x);
+      s += x;
+    }
+    for(double& x : b)
+      x /= s;
+    return b;
+  }
+  // Splits the edge a-b at its midpoint (both of its faces into two); returns the new vertex.
+  std::size_t split(std::size_t a, std::size_t b)
+  {
+    const std::size_t f1 = face_of(a, b), f2 = face_of(b, a);
+    const std::size_t c = third(f1, a, b), d = third(f2, a, b);
+    const std::size_t m = points.size();
+    P3 p;
+    for(int i = 0; i < 3; ++i)
+      p[std::size_t(i)] = 0.5 * (points[a][std::size_t(i)] + points[b][std::size_t(i)]);
+    points.push_back(p);
+    vertex_original.push_back(npos);
+    vertex_location.emplace_back(face_parent[f1], barycentric(face_parent[f1], p));
+    unlink(f1);
+    unlink(f2);
+    faces[f1] = {{a, m, c}};
+    faces[f2] = {{b, m, d}};
+    const std::size_t f3 = faces.size();
+    faces.push_back({{m, b, c}});
+    faces.push_back({{m, a, d}});
+    for(std::size_t f : {f1, f3}) {
+      (void)f;
+      face_chart.push_back(0);
+      face_parent.push_back(0);
+    }
+    face_chart[f3] = face_chart[f1];
+    face_parent[f3] = face_parent[f1];
+    face_chart[f3 + 1] = face_chart[f2];
+    face_parent[f3 + 1] = face_parent[f2];
+    link(f1);
+    link(f2);
+    link(f3);
+    link(f3 + 1);
+    return m;
+  }
+};
+
+// A chain of mesh vertices mapped onto a straight segment: a polycube edge (arc) or a cut. Pinned
+// vertices have exact positions; the others are placed by arc length between pins.
+struct Chain
+{
+  std::vector<std::size_t> vertices;
+  std::map<std::size_t, P3> pins; // index in `vertices` -> position
+  int axis = 0;                   // the coordinate that varies along the chain
+};
+
+// Arc of a chart boundary between two corners.
+struct Chart_arc
+{
+  std::size_t chain;     // index into chains
+  bool reversed;         // the chain runs against this chart's boundary direction
+  std::size_t neighbor;  // the other chart
+  std::size_t first, last;
+};
+
+struct Builder_output
+{
+  std::vector<Polycube_chart_plane> charts;
+  std::vector<double> group_coordinate;
+  std::vector<std::size_t> chart_group;
+  std::size_t corners = 0, arcs = 0, cuts = 0, split_edges = 0, pieces = 0;
+  long euler = 0;
+  std::optional<Polycube> polycube;
+  std::string polycube_problem;
+};
+
+class Builder
+{
+public:
+  Work_mesh m;
+  Builder_output out;
+  std::vector<P3> image;          // image of every vertex in space
+  std::vector<bool> placed;
+  std::vector<std::size_t> vertex_chart; // one chart containing the vertex
+
+  Builder(std::vector<P3> points, std::vector<std::array<std::size_t, 3>> faces, std::vector<std::size_t> chart_of_face,
+          std::vector<int> chart_labels)
+      : labels_(std::move(chart_labels))
+  {
+    m.points = std::move(points);
+    m.faces = std::move(faces);
+    m.face_chart = std::move(chart_of_face);
+    const std::size_t nf = m.faces.size(), nv = m.points.size();
+    m.face_parent.resize(nf);
+    std::iota(m.face_parent.begin(), m.face_parent.end(), std::size_t(0));
+    m.vertex_original.resize(nv);
+    std::iota(m.vertex_original.begin(), m.vertex_original.end(), std::size_t(0));
+    m.vertex_location.assign(nv, {npos, P3{{0, 0, 0}}});
+    m.original_face_points.resize(nf);
+    for(std::size_t f = 0; f < nf; ++f)
+      for(int k = 0; k < 3; ++k) {
+        const std::size_t v = m.faces[f][std::size_t(k)];
+        m.original_face_points[f][std::size_t(k)] = m.points[v];
+        if(m.vertex_location[v].first == npos) {
+          P3 b{{0, 0, 0}};
+          b[std::size_t(k)] = 1;
+          m.vertex_location[v] = {f, b};
+        }
+      }
+    m.halfedge_face.reserve(3 * nf * 2);
+    for(std::size_t f = 0; f < nf; ++f)
+      for(int k = 0; k < 3; ++k) {
+        const std::uint64_t key = edge_key(m.faces[f][std::size_t(k)], m.faces[f][std::size_t((k + 1) % 3)]);
+        if(!m.halfedge_face.emplace(key, f).second)
+          throw Polycube_map_error(Polycube_map_error_code::not_closed_manifold,
+                                   "directed edge " + std::to_string(m.faces[f][std::size_t(k)]) + "-" +
+                                       std::to_string(m.faces[f][std::size_t((k + 1) % 3)]) +
+                                       " is used by two faces (face " + std::to_string(f) + ")");
+      }
+    for(std::size_t f = 0; f < nf; ++f)
+      for(int k = 0; k < 3; ++k)
+        if(m.face_of(m.faces[f][std::size_t((k + 1) % 3)], m.faces[f][std::size_t(k)]) == npos)
+          throw Polycube_map_error(Polycube_map_error_code::not_closed_manifold,
+                                   "edge " + std::to_string(m.faces[f][std::size_t(k)]) + "-" +
+                                       std::to_string(m.faces[f][std::size_t((k + 1) % 3)]) + " of face " +
+                                       std::to_string(f) + " has no opposite face");
+    P3 lo = m.points.empty() ? P3{{0, 0, 0}} : m.points[0], hi = lo;
+    for(const P3& p : m.points)
+      for(std::size_t a = 0; a < 3; ++a) {
+        lo[a] = (std::min)(lo[a], p[a]);
+        hi[a] = (std::max)(hi[a], p[a]);
+      }
+    diagonal_ = dist(lo, hi);
+  }
+
+  // Step 1: charts, corners, arcs, plane coordinates, polygons, voxel form.
+  void build_polycube(double minimum_gap_ratio, bool require_embedded)
+  {
+    const std::size_t nc = labels_.size();
+    out.charts.resize(nc);
+    for(std::size_t c = 0; c < nc; ++c) {
+      out.charts[c].axis = labels_[c] / 2;
+      out.charts[c].sign = (labels_[c] % 2 == 0) ? 1 : -1;
+    }
+    const std::size_t nv = m.points.size();
+    // Charts around every vertex.
+    vertex_charts_.assign(nv, {});
+    for(std::size_t f = 0; f < m.faces.size(); ++f)
+      for(std::size_t v : m.faces[f]) {
+        auto& vc = vertex_charts_[v];
+        if(std::find(vc.begin(), vc.end(), m.face_chart[f]) == vc.end())
+          vc.push_back(m.face_chart[f]);
+      }
+    is_corner_.assign(nv, false);
+    for(std::size_t v = 0; v < nv; ++v)
+      if(vertex_charts_[v].size() >= 3) {
+        is_corner_[v] = true;
+        ++out.corners;
+      }
+    // Boundary loop of every chart, split into arcs at corners.
+    std::vector<std::map<std::size_t, std::size_t>> next(nc);
+    for(std::size_t f = 0; f < m.faces.size(); ++f)
+      for(int k = 0; k < 3; ++k) {
+        const std::size_t a = m.faces[f][std::size_t(k)], b = m.faces[f][std::size_t((k + 1) % 3)];
+        const std::size_t g = m.face_of(b, a);
+        const std::size_t c = m.face_chart[f];
+        if(m.face_chart[g] != c && !next[c].emplace(a, b).second)
+          throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                   "the boundary of chart " + std::to_string(c) + " touches itself at vertex " +
+                                       std::to_string(a));
+      }
+    chart_arcs_.assign(nc, {});
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> chain_of_first_edge;
+    for(std::size_t c = 0; c < nc; ++c) {
+      if(next[c].empty())
+        throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                 "chart " + std::to_string(c) + " has no boundary");
+      std::size_t start = npos;
+      for(const auto& e : next[c])
+        if(is_corner_[e.first]) {
+          start = e.first;
+          break;
+        }
+      if(start == npos)
+        throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                 "chart " + std::to_string(c) + " has no corner on its boundary");
+      std::vector<std::size_t> loop;
+      std::size_t v = start;
+      do {
+        loop.push_back(v);
+        v = next[c].at(v);
+      } while(v != start && loop.size() <= next[c].size());
+      if(loop.size() != next[c].size())
+        throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                 "chart " + std::to_string(c) + " has more than one boundary loop");
+      loop.push_back(start);
+      std::vector<std::size_t> run{start};
+      for(std::size_t i = 1; i < loop.size(); ++i) {
+        run.push_back(loop[i]);
+        if(!is_corner_[loop[i]])
+          continue;
+        const std::size_t f = m.face_of(run[1], run[0]);
+        const std::size_t nb = m.face_chart[f];
+        Chart_arc arc{npos, false, nb, run.front(), run.back()};
+        auto it = chain_of_first_edge.find({run[run.size() - 1], run[run.size() - 2]});
+        if(it != chain_of_first_edge.end()) {
+          arc.chain = it->second;
+          arc.reversed = true;
+        } else {
+          Chain ch;
+          ch.vertices = run;
+          const int ax = 3 - out.charts[c].axis - out.charts[nb].axis;
+          if(out.charts[c].axis == out.charts[nb].axis)
+            throw Polycube_map_error(Polycube_map_error_code::invalid_labeling,
+                                     "charts " + std::to_string(c) + " and " + std::to_string(nb) +
+                                         " of the same axis are adjacent");
+          ch.axis = ax;
+          arc.chain = chains_.size();
+          chains_.push_back(ch);
+          chain_of_first_edge[{run[0], run[1]}] = arc.chain;
+        }
+        chart_arcs_[c].push_back(arc);
+        run.assign(1, loop[i]);
+      }
+    }
+    out.arcs = chains_.size();
+    out.euler = long(out.corners) - long(out.arcs) + long(nc);
+
+    // Plane coordinate groups: charts of one axis meeting at a corner share their plane.
+    std::vector<std::size_t> parent(nc);
+    std::iota(parent.begin(), parent.end(), std::size_t(0));
+    std::function<std::size_t(std::size_t)> find = [&](std::size_t x) {
+      return parent[x] == x ? x : parent[x] = find(parent[x]);
+    };
+    for(std::size_t v = 0; v < nv; ++v)
+      if(is_corner_[v])
+        for(std::size_t a : vertex_charts_[v])
+          for(std::size_t b : vertex_charts_[v])
+            if(a < b && out.charts[a].axis == out.charts[b].axis)
+              parent[find(a)] = find(b);
+    std::map<std::size_t, std::size_t> group_id;
+    out.chart_group.resize(nc);
+    for(std::size_t c = 0; c < nc; ++c) {
+      auto it = group_id.emplace(find(c), group_id.size()).first;
+      out.chart_group[c] = it->second;
+    }
+    const std::size_t ng = group_id.size();
+    std::vector<int> group_axis(ng);
+    std::vector<double> sum(ng, 0), weight(ng, 0);
+    for(std::size_t c = 0; c < nc; ++c)
+      group_axis[out.chart_group[c]] = out.charts[c].axis;
+    for(std::size_t f = 0; f < m.faces.size(); ++f) {
+      const std::size_t c = m.face_chart[f], g = out.chart_group[c];
+      const auto& t = m.faces[f];
+      const double area = 0.5 * norm(cross(sub(m.points[t[1]], m.points[t[0]]), sub(m.points[t[2]], m.points[t[0]])));
+      const std::size_t a = std::size_t(out.charts[c].axis);
+      const double w = area + 1e-300;
+      sum[g] += w * (m.points[t[0]][a] + m.points[t[1]][a] + m.points[t[2]][a]) / 3;
+      weight[g] += w;
+    }
+    std::vector<double>& X = out.group_coordinate;
+    X.resize(ng);
+    for(std::size_t g = 0; g < ng; ++g)
+      X[g] = sum[g] / weight[g];
+    // Order constraints: every arc runs, from its first to its last corner, in the direction of the
+    // mesh's displacement along its axis, with a minimum length.
+    struct Constraint { std::size_t lo, hi; };
+    std::vector<Constraint> cons;
+    auto corner_group = [&](std::size_t v, int axis) {
+      for(std::size_t c : vertex_charts_[v])
+        if(out.charts[c].axis == axis)
+          return out.chart_group[c];
+      return npos;
+    };
+    for(const Chain& ch : chains_) {
+      const std::size_t p = ch.vertices.front(), q = ch.vertices.back();
+      const std::size_t gp = corner_group(p, ch.axis), gq = corner_group(q, ch.axis);
+      if(gp == npos || gq == npos)
+        throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                 "corner " + std::to_string(gp == npos ? p : q) + " has no chart of axis " +
+                                     std::to_string(ch.axis));
+      const double d = m.points[q][std::size_t(ch.axis)] - m.points[p][std::size_t(ch.axis)];
+      if(gp == gq || d == 0)
+        throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                 "the polycube edge from vertex " + std::to_string(p) + " to vertex " +
+                                     std::to_string(q) + " has no length along its axis");
+      cons.push_back(d > 0 ? Constraint{gp, gq} : Constraint{gq, gp});
+    }
+    const double gap = minimum_gap_ratio * diagonal_;
+    bool ok = false;
+    for(int it = 0; it < 10000 && !ok; ++it) {
+      ok = true;
+      for(const Constraint& k : cons)
+        if(X[k.hi] - X[k.lo] < gap) {
+          ok = false;
+          const double mid = 0.5 * (X[k.hi] + X[k.lo]);
+          X[k.lo] = mid - 0.5000001 * gap;
+          X[k.hi] = mid + 0.5000001 * gap;
+        }
+    }
+    if(!ok)
+      throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                               "the order constraints of the plane coordinates have a cycle (" +
+                                   std::to_string(cons.size()) + " polycube edges)");
+    for(std::size_t c = 0; c < nc; ++c)
+      out.charts[c].coordinate = X[out.chart_group[c]];
+    // Corners in space, chart polygons, chain end pins.
+    image.assign(nv, P3{{0, 0, 0}});
+    placed.assign(nv, false);
+    for(std::size_t v = 0; v < nv; ++v)
+      if(is_corner_[v]) {
+        for(int a = 0; a < 3; ++a) {
+          const std::size_t g = corner_group(v, a);
+          if(g == npos)
+            throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                     "corner vertex " + std::to_string(v) + " has no chart of axis " + std::to_string(a));
+          image[v][std::size_t(a)] = X[g];
+        }
+        placed[v] = true;
+      }
+    for(Chain& ch : chains_) {
+      ch.pins[0] = image[ch.vertices.front()];
+      ch.pins[ch.vertices.size() - 1] = image[ch.vertices.back()];
+    }
+    for(std::size_t c = 0; c < nc; ++c) {
+      auto& poly = out.charts[c].polygon;
+      for(const Chart_arc& arc : chart_arcs_[c])
+        poly.push_back(frame(c, image[arc.first]));
+      check_polygon(c);
+    }
+    // The voxel form.
+    to_voxels(require_embedded);
+  }
+
+  // Step 2: split chords, cut every chart into rectangles, place the chains.
+  void cut_charts()
+  {
+    // Chords: interior edges of a chart joining two of its boundary vertices.
+    std::vector<std::pair<std::size_t, std::size_t>> chords;
+    for(std::size_t f = 0; f < m.faces.size(); ++f)
+      for(int k = 0; k < 3; ++k) {
+        const std::size_t a = m.faces[f][std::size_t(k)], b = m.faces[f][std::size_t((k + 1) % 3)];
+        if(a < b && m.face_chart[m.face_of(b, a)] == m.face_chart[f] && vertex_charts_[a].size() > 1 &&
+           vertex_charts_[b].size() > 1)
+          chords.emplace_back(a, b);
+      }
+    for(const auto& e : chords)
+      split_edge(e.first, e.second);
+    // Vertex adjacency for the paths.
+    neighbors_.assign(m.points.size(), {});
+    for(const auto& t : m.faces)
+      for(int k = 0; k < 3; ++k)
+        neighbors_[t[std::size_t(k)]].push_back(t[std::size_t((k + 1) % 3)]);
+    on_cut_.assign(m.points.size(), false);
+    for(std::size_t c = 0; c < out.charts.size(); ++c)
+      cut_chart(c);
+    for(Chain& ch : chains_)
+      place(ch);
+  }
+
+  // Step 3: pieces, Floater refinement, mean-value embedding of every piece.
+  void embed_pieces()
+  {
+    // Cut edges separate pieces.
+    std::set<std::uint64_t> cut_edges;
+    for(std::size_t i = out.arcs; i < chains_.size(); ++i) {
+      const auto& vs = chains_[i].vertices;
+      for(std::size_t k = 0; k + 1 < vs.size(); ++k) {
+        cut_edges.insert(edge_key(vs[k], vs[k + 1]));
+        cut_edges.insert(edge_key(vs[k + 1], vs[k]));
+      }
+    }
+    face_piece_.assign(m.faces.size(), npos);
+    std::size_t np = 0;
+    for(std::size_t f0 = 0; f0 < m.faces.size(); ++f0) {
+      if(face_piece_[f0] != npos)
+        continue;
+      std::vector<std::size_t> stack{f0};
+      face_piece_[f0] = np;
+      while(!stack.empty()) {
+        const std::size_t f = stack.back();
+        stack.pop_back();
+        for(int k = 0; k < 3; ++k) {
+          const std::size_t a = m.faces[f][std::size_t(k)], b = m.faces[f][std::size_t((k + 1) % 3)];
+          const std::size_t g = m.face_of(b, a);
+          if(face_piece_[g] == npos && m.face_chart[g] == m.face_chart[f] && !cut_edges.count(edge_key(a, b))) {
+            face_piece_[g] = np;
+            stack.push_back(g);
+          }
+        }
+      }
+      ++np;
+    }
+    out.pieces = np;
+    std::vector<std::vector<std::size_t>> piece_faces(np);
+    for(std::size_t f = 0; f < m.faces.size(); ++f)
+      piece_faces[face_piece_[f]].push_back(f);
+    for(std::size_t p = 0; p < np; ++p)
+      embed_piece(p, piece_faces[p]);
+  }
+
+  std::size_t chart_of_vertex(std::size_t v) const { return vertex_chart_.at(v); }
+
+  P2 frame(std::size_t c, const P3& p) const
+  {
+    const auto f = chart_frame_axes(out.charts[c].axis, out.charts[c].sign);
+    return {{p[std::size_t(f[0])], p[std::size_t(f[1])]}};
+  }
+
+  void finish()
+  {
+    vertex_chart.assign(m.points.size(), npos);
+    for(std::size_t f = 0; f < m.faces.size(); ++f)
+      for(std::size_t v : m.faces[f])
+        if(vertex_chart[v] == npos)
+          vertex_chart[v] = m.face_chart[f];
+  }
+
+  Polycube_map_image make_image() const
+  {
+    Polycube_map_image im;
+    im.charts = out.charts;
+    im.triangles = m.faces;
+    im.triangle_chart = m.face_chart;
+    im.triangle_coordinates.resize(m.faces.size());
+    for(std::size_t f = 0; f < m.faces.size(); ++f)
+      for(int k = 0; k < 3; ++k)
+        im.triangle_coordinates[f][std::size_t(k)] = frame(m.face_chart[f], image[m.faces[f][std::size_t(k)]]);
+    return im;
+  }
+
+private:
+  std::vector<int> labels_;
+  double diagonal_ = 1;
+  std::vector<std::vector<std::size_t>> vertex_charts_;
+  std::vector<bool> is_corner_;
+  std::vector<std::vector<Chart_arc>> chart_arcs_;
+  std::vector<Chain> chains_; // arcs first (out.arcs of them), then cuts
+  std::vector<std::vector<std::size_t>> neighbors_;
+  std::vector<bool> on_cut_;
+  std::vector<std::size_t> face_piece_;
+  std::vector<std::size_t> vertex_chart_;
+
+  void split_edge(std::size_t a, std::size_t b)
+  {
+    const std::size_t f1 = m.face_of(a, b);
+    const std::size_t v = m.split(a, b);
+    vertex_charts_.push_back({m.face_chart[f1]});
+    is_corner_.push_back(false);
+    image.push_back(P3{{0, 0, 0}});
+    placed.push_back(false);
+    if(!face_piece_.empty()) {
+      const std::size_t f2 = m.face_of(b, v); // the face (b, m, d) keeps f2's index
+      face_piece_.push_back(face_piece_[f1]);
+      face_piece_.push_back(face_piece_[f2]);
+    }
+    ++out.split_edges;
+  }
+
+  static int orient(const P2& a, const P2& b, const P2& c)
+  {
+    using K = Exact_predicates_inexact_constructions_kernel;
+    return int(CGAL::orientation(K::Point_2(a[0], a[1]), K::Point_2(b[0], b[1]), K::Point_2(c[0], c[1])));
+  }
+
+  void check_polygon(std::size_t c)
+  {
+    const auto& poly = out.charts[c].polygon;
+    const std::size_t n = poly.size();
+    double area = 0;
+    for(std::size_t i = 0; i < n; ++i) {
+      const P2& p = poly[i];
+      const P2& q = poly[(i + 1) % n];
+      area += p[0] * q[1] - q[0] * p[1];
+      if(!((p[0] == q[0]) != (p[1] == q[1])))
+        throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                 "side " + std::to_string(i) + " of chart " + std::to_string(c) +
+                                     " is not a segment of positive length along one axis");
+    }
+    if(!(area > 0))
+      throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                               "the polygon of chart " + std::to_string(c) + " is clockwise (area " +
+                                   std::to_string(0.5 * area) + ")");
+    // Simplicity: non-adjacent sides do not meet (axis-aligned segments, exact comparisons).
+    for(std::size_t i = 0; i < n; ++i)
+      for(std::size_t j = i + 2; j < n; ++j) {
+        if(i == 0 && j == n - 1)
+          continue;
+        const P2 &a = poly[i], &b = poly[(i + 1) % n], &p = poly[j], &q = poly[(j + 1) % n];
+        const bool meet = (std::min)(a[0], b[0]) <= (std::max)(p[0], q[0]) &&
+                          (std::min)(p[0], q[0]) <= (std::max)(a[0], b[0]) &&
+                          (std::min)(a[1], b[1]) <= (std::max)(p[1], q[1]) &&
+                          (std::min)(p[1], q[1]) <= (std::max)(a[1], b[1]);
+        if(meet)
+          throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                   "the polygon of chart " + std::to_string(c) + " is not simple (sides " +
+                                       std::to_string(i) + " and " + std::to_string(j) + " meet)");
+      }
+  }
+
+  void to_voxels(bool require_embedded)
+  {
+    Polycube::Grid_lines lines;
+    for(std::size_t c = 0; c < out.charts.size(); ++c)
+      lines[std::size_t(out.charts[c].axis)].push_back(out.charts[c].coordinate);
+    for(auto& l : lines) {
+      std::sort(l.begin(), l.end());
+      l.erase(std::unique(l.begin(), l.end()), l.end());
+    }
+    std::vector<Cell> voxels;
+    for(std::size_t j = 0; j + 1 < lines[1].size(); ++j)
+      for(std::size_t k = 0; k + 1 < lines[2].size(); ++k) {
+        const double y = 0.5 * (lines[1][j] + lines[1][j + 1]), z = 0.5 * (lines[2][k] + lines[2][k + 1]);
+        std::vector<double> crossings;
+        for(std::size_t c = 0; c < out.charts.size(); ++c) {
+          if(out.charts[c].axis != 0)
+            continue;
+          P3 p{{0, y, z}};
+          const P2 q = frame(c, p);
+          const auto& poly = out.charts[c].polygon;
+          bool inside = false;
+          for(std::size_t i = 0, n = poly.size(); i < n; ++i) {
+            const P2& a = poly[i];
+            const P2& b = poly[(i + 1) % n];
+            if((a[1] > q[1]) != (b[1] > q[1]) && q[0] < a[0] + (q[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1]))
+              inside = !inside;
+          }
+          if(inside)
+            crossings.push_back(out.charts[c].coordinate);
+        }
+        std::sort(crossings.begin(), crossings.end());
+        for(std::size_t i = 0; i + 1 < lines[0].size(); ++i) {
+          const double x = 0.5 * (lines[0][i] + lines[0][i + 1]);
+          const std::size_t right = std::size_t(crossings.end() - std::upper_bound(crossings.begin(), crossings.end(), x));
+          if(right % 2 == 1)
+            voxels.push_back(Cell{{int(i), int(j), int(k)}});
+        }
+      }
+    bool grid_ok = true;
+    for(const auto& l : lines)
+      if(l.size() < 2)
+        grid_ok = false;
+    if(!grid_ok) {
+      out.polycube_problem = "fewer than two planes along an axis";
+    } else {
+      Polycube p(lines, voxels);
+      if(std::optional<Polycube_error> e = p.diagnose())
+        out.polycube_problem = e->what();
+      else if(p.number_of_squarelets() == 0)
+        out.polycube_problem = "no voxel";
+      else {
+        const long chi = p.euler_characteristic();
+        if(chi != out.euler)
+          out.polycube_problem = "the voxel form has Euler characteristic " + std::to_string(chi) + ", the labeling " +
+                                 std::to_string(out.euler);
+        else
+          out.polycube = std::move(p);
+      }
+    }
+    if(require_embedded && !out.polycube)
+      throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                               "the plane coordinates do not give an embedded polycube: " + out.polycube_problem);
+  }
+
+  bool free_in(std::size_t v, std::size_t c) const
+  {
+    return vertex_charts_[v].size() == 1 && vertex_charts_[v][0] == c && !on_cut_[v];
+  }
+
+  // Positions of the vertices of a chain: pins exact, the others by arc length between pins.
+  void place(Chain& ch)
+  {
+    const auto& vs = ch.vertices;
+    std::vector<double> len(vs.size(), 0);
+    for(std::size_t k = 1; k < vs.size(); ++k)
+      len[k] = len[k - 1] + dist(m.points[vs[k - 1]], m.points[vs[k]]);
+    for(auto it = ch.pins.begin(); std::next(it) != ch.pins.end(); ++it) {
+      auto jt = std::next(it);
+      const std::size_t i = it->first, j = jt->first;
+      const P3 &A = it->second, &B = jt->second;
+      for(std::size_t k = i; k <= j; ++k) {
+        const std::size_t v = vs[k];
+        P3 p = A;
+        if(k == j)
+          p = B;
+        else if(k > i) {
+          const double L = len[j] - len[i];
+          const double t = L > 0 ? (len[k] - len[i]) / L : double(k - i) / double(j - i);
+          for(std::size_t a = 0; a < 3; ++a)
+            if(A[a] != B[a])
+              p[a] = A[a] + t * (B[a] - A[a]);
+        }
+        image[v] = p;
+        placed[v] = true;
+      }
+    }
+  }
+
+  // Current position along the chain's axis of every vertex (pins and arc-length placement).
+  std::vector<double> along(const Chain& ch)
+  {
+    Chain copy = ch;
+    std::vector<P3> saved;
+    for(std::size_t v : ch.vertices)
+      saved.push_back(image[v]);
+    std::vector<bool> saved_placed;
+    for(std::size_t v : ch.vertices)
+      saved_placed.push_back(placed[v]);
+    place(copy);
+    std::vector<double> r;
+    for(std::size_t k = 0; k < ch.vertices.size(); ++k) {
+      r.push_back(image[ch.vertices[k]][std::size_t(ch.axis)]);
+      image[ch.vertices[k]] = saved[k];
+      placed[ch.vertices[k]] = saved_placed[k];
+    }
+    return r;
+  }
+
+  struct Element
+  {
+    P2 a, b;           // segment in the chart frame
+    std::size_t chain; // npos for none
+    std::size_t corner_a, corner_b; // polygon corner indices of the ends, or npos
+  };
+
+  void cut_chart(std::size_t c)
+  {
+    const auto& poly = out.charts[c].polygon;
+    const std::size_t n = poly.size();
+    std::vector<Element> elems;
+    for(std::size_t i = 0; i < n; ++i)
+      elems.push_back(Element{poly[i], poly[(i + 1) % n], chart_arcs_[c][i].chain, i, (i + 1) % n});
+    std::vector<bool> concave(n, false), resolved(n, false);
+    for(std::size_t i = 0; i < n; ++i)
+      concave[i] = orient(poly[(i + n - 1) % n], poly[i], poly[(i + 1) % n]) < 0;
+    const P3 frame_axis_dummy{{0, 0, 0}};
+    (void)frame_axis_dummy;
+    const auto fa = chart_frame_axes(out.charts[c].axis, out.charts[c].sign);
+    for(std::size_t i = 0; i < n; ++i) {
+      if(!concave[i] || resolved[i])
+        continue;
+      const P2 O = poly[i];
+      struct Hit { double t; std::size_t elem; P2 point; std::size_t corner; bool ok; };
+      std::optional<Hit> best;
+      for(const P2& prev : {poly[(i + n - 1) % n], poly[(i + 1) % n]}) {
+        // The ray from O away from `prev` (continuing the side from prev to O).
+        const int k = (prev[0] != O[0]) ? 0 : 1; // varying coordinate
+        const double s = (O[std::size_t(k)] > prev[std::size_t(k)]) ? 1.0 : -1.0;
+        const std::size_t f = std::size_t(1 - k);
+        std::optional<Hit> h;
+        for(std::size_t e = 0; e < elems.size(); ++e) {
+          const Element& E = elems[e];
+          std::optional<Hit> cand;
+          if(E.a[std::size_t(k)] == E.b[std::size_t(k)]) {
+            const double lo = (std::min)(E.a[f], E.b[f]), hi = (std::max)(E.a[f], E.b[f]);
+            const double t = s * (E.a[std::size_t(k)] - O[std::size_t(k)]);
+            if(t > 0 && lo <= O[f] && O[f] <= hi) {
+              P2 H = O;
+              H[std::size_t(k)] = E.a[std::size_t(k)];
+              const bool at_end = (O[f] == lo || O[f] == hi);
+              std::size_t corner = npos;
+              if(at_end)
+                corner = (H == E.a) ? E.corner_a : E.corner_b;
+              cand = Hit{t, e, H, corner, !at_end};
+            }
+          } else if(E.a[f] == O[f]) {
+            for(const P2& P : {E.a, E.b}) {
+              const double t = s * (P[std::size_t(k)] - O[std::size_t(k)]);
+              if(t > 0 && (!cand || t < cand->t))
+                cand = Hit{t, e, P, P == E.a ? E.corner_a : E.corner_b, false};
+            }
+          }
+          if(cand && (!h || cand->t < h->t || (cand->t == h->t && !cand->ok)))
+            h = cand;
+        }
+        if(!h)
+          continue;
+        if(!h->ok && h->corner != npos && concave[h->corner] && !resolved[h->corner]) {
+          // A segment between two concave corners resolves both when it continues a side of each.
+          const std::size_t j = h->corner;
+          for(const P2& pj : {poly[(j + n - 1) % n], poly[(j + 1) % n]}) {
+            const double dj = (pj[std::size_t(k)] != poly[j][std::size_t(k)] && pj[f] == poly[j][f])
+                                  ? ((poly[j][std::size_t(k)] > pj[std::size_t(k)]) ? 1.0 : -1.0)
+                                  : 0.0;
+            if(dj == -s)
+              h->ok = true;
+          }
+        }
+        if(h->ok && (!best || h->t < best->t))
+          best = h;
+      }
+      if(!best)
+        throw Polycube_map_error(Polycube_map_error_code::cut_failed,
+                                 "no straight cut from the concave corner at vertex " +
+                                     std::to_string(chart_arcs_[c][i].first) + " of chart " + std::to_string(c) +
+                                     " reaches a side away from a corner");
+      // The target vertex.
+      std::size_t target = npos;
+      P3 H3{{0, 0, 0}};
+      H3[std::size_t(out.charts[c].axis)] = out.charts[c].coordinate;
+      H3[std::size_t(fa[0])] = best->point[0];
+      H3[std::size_t(fa[1])] = best->point[1];
+      const Element& E = elems[best->elem];
+      if(best->corner != npos) {
+        target = chart_arcs_[c][best->corner].first;
+        resolved[best->corner] = true;
+      } else {
+        Chain& ch = chains_[E.chain];
+        const std::vector<double> pos = along(ch);
+        const double h = H3[std::size_t(ch.axis)];
+        std::size_t lo = npos, hi = npos;
+        for(auto it = ch.pins.begin(); std::next(it) != ch.pins.end(); ++it) {
+          const double x0 = it->second[std::size_t(ch.axis)], x1 = std::next(it)->second[std::size_t(ch.axis)];
+          if((std::min)(x0, x1) < h && h < (std::max)(x0, x1)) {
+            lo = it->first;
+            hi = std::next(it)->first;
+          }
+        }
+        double best_d = std::numeric_limits<double>::infinity();
+        if(lo != npos)
+          for(std::size_t k = lo + 1; k < hi; ++k) {
+            const std::size_t v = ch.vertices[k];
+            bool has_free = false;
+            for(std::size_t w : neighbors_[v])
+              if(free_in(w, c))
+                has_free = true;
+            if(has_free && std::abs(pos[k] - h) < best_d) {
+              best_d = std::abs(pos[k] - h);
+              target = k;
+            }
+          }
+        if(target == npos)
+          throw Polycube_map_error(Polycube_map_error_code::cut_failed,
+                                   "no mesh vertex can end the cut from vertex " +
+                                       std::to_string(chart_arcs_[c][i].first) + " in chart " + std::to_string(c));
+        ch.pins[target] = H3;
+        target = ch.vertices[target];
+      }
+      // Shortest path through free vertices of the chart.
+      const std::size_t src = chart_arcs_[c][i].first;
+      std::unordered_map<std::size_t, double> d;
+      std::unordered_map<std::size_t, std::size_t> from;
+      using Q = std::pair<double, std::size_t>;
+      std::priority_queue<Q, std::vector<Q>, std::greater<Q>> pq;
+      d[src] = 0;
+      pq.push({0, src});
+      bool found = false;
+      while(!pq.empty()) {
+        const auto [dv, v] = pq.top();
+        pq.pop();
+        if(dv > d[v])
+          continue;
+        if(v == target) {
+          found = true;
+          break;
+        }
+        if(v != src && !free_in(v, c))
+          continue;
+        for(std::size_t w : neighbors_[v]) {
+          if(w != target && !free_in(w, c))
+            continue;
+          if(v == src && w == target && !on_cut_[target] && vertex_charts_[target].size() > 1)
+            continue; // a chord along the boundary
+          // The edge must lie in the chart.
+          const std::size_t f = m.face_of(v, w), g = m.face_of(w, v);
+          if(m.face_chart[f] != c || m.face_chart[g] != c)
+            continue;
+          const double nd = dv + dist(m.points[v], m.points[w]);
+          auto it = d.find(w);
+          if(it == d.end() || nd < it->second) {
+            d[w] = nd;
+            from[w] = v;
+            pq.push({nd, w});
+          }
+        }
+      }
+      if(!found)
+        throw Polycube_map_error(Polycube_map_error_code::cut_failed,
+                                 "no mesh path inside chart " + std::to_string(c) + " from vertex " +
+                                     std::to_string(src) + " to vertex " + std::to_string(target));
+      Chain cut;
+      for(std::size_t v = target; v != src; v = from[v])
+        cut.vertices.push_back(v);
+      cut.vertices.push_back(src);
+      std::reverse(cut.vertices.begin(), cut.vertices.end());
+      for(std::size_t k = 1; k + 1 < cut.vertices.size(); ++k)
+        on_cut_[cut.vertices[k]] = true;
+      cut.axis = (poly[i][0] != best->point[0]) ? fa[0] : fa[1];
+      cut.pins[0] = image[src];
+      cut.pins[cut.vertices.size() - 1] = H3;
+      const std::size_t id = chains_.size();
+      chains_.push_back(cut);
+      elems.push_back(Element{poly[i], best->point, id, npos, npos});
+      resolved[i] = true;
+      ++out.cuts;
+    }
+  }
+
+  void embed_piece(std::size_t p, std::vector<std::size_t> faces)
+  {
+    // Boundary of the piece: directed edges whose opposite face is in another piece.
+    auto boundary_of = [&](const std::vector<std::size_t>& fs, std::map<std::size_t, std::size_t>& next) {
+      next.clear();
+      for(std::size_t f : fs)
+        for(int k = 0; k < 3; ++k) {
+          const std::size_t a = m.faces[f][std::size_t(k)], b = m.faces[f][std::size_t((k + 1) % 3)];
+          if(face_piece_[m.face_of(b, a)] != p)
+            next[a] = b;
+        }
+    };
+    std::map<std::size_t, std::size_t> next;
+    boundary_of(faces, next);
+    const std::size_t c = m.face_chart[faces.front()];
+    double umin = std::numeric_limits<double>::infinity(), umax = -umin, vmin = umin, vmax = -umin;
+    for(const auto& e : next) {
+      if(!placed[e.first])
+        throw Polycube_map_error(Polycube_map_error_code::cut_failed,
+                                 "boundary vertex " + std::to_string(e.first) + " of a patch of chart " +
+                                     std::to_string(c) + " has no position");
+      const P2 q = frame(c, image[e.first]);
+      umin = (std::min)(umin, q[0]);
+      umax = (std::max)(umax, q[0]);
+      vmin = (std::min)(vmin, q[1]);
+      vmax = (std::max)(vmax, q[1]);
+    }
+    auto on_side = [&](const P2& q) {
+      int s = 0;
+      if(q[0] == umin) s |= 1;
+      if(q[0] == umax) s |= 2;
+      if(q[1] == vmin) s |= 4;
+      if(q[1] == vmax) s |= 8;
+      return s;
+    };
+    // The piece must be a rectangle: every boundary vertex on its sides, its 4 corners present.
+    int corners = 0;
+    for(const auto& e : next) {
+      const int s = on_side(frame(c, image[e.first]));
+      if(s == 0)
+        throw Polycube_map_error(Polycube_map_error_code::cut_failed,
+                                 "a patch of chart " + std::to_string(c) + " is not a rectangle (vertex " +
+                                     std::to_string(e.first) + ")");
+      if(s == 5 || s == 6 || s == 9 || s == 10)
+        ++corners;
+    }
+    if(corners != 4 || !(umax > umin) || !(vmax > vmin))
+      throw Polycube_map_error(Polycube_map_error_code::cut_failed,
+                               "a patch of chart " + std::to_string(c) + " has " + std::to_string(corners) +
+                                   " rectangle corners");
+    // Floater's condition: no interior edge joins two vertices of one side.
+    for(bool again = true; again;) {
+      again = false;
+      std::vector<std::pair<std::size_t, std::size_t>> bad;
+      for(std::size_t f : faces)
+        for(int k = 0; k < 3; ++k) {
+          const std::size_t a = m.faces[f][std::size_t(k)], b = m.faces[f][std::size_t((k + 1) % 3)];
+          if(a > b || !next.count(a) || !next.count(b) || face_piece_[m.face_of(b, a)] != p)
+            continue;
+          if(next.at(a) == b || next.at(b) == a)
+            continue; // a boundary edge
+          if(on_side(frame(c, image[a])) & on_side(frame(c, image[b])))
+            bad.emplace_back(a, b);
+        }
+      for(const auto& e : bad) {
+        const std::size_t before = m.faces.size();
+        split_edge(e.first, e.second);
+        faces.push_back(before);
+        faces.push_back(before + 1);
+        again = true;
+      }
+    }
+    // Interior vertices.
+    std::unordered_map<std::size_t, std::size_t> index;
+    std::vector<std::size_t> interior;
+    for(std::size_t f : faces)
+      for(std::size_t v : m.faces[f])
+        if(!next.count(v) && index.emplace(v, interior.size()).second)
+          interior.push_back(v);
+    if(interior.empty())
+      return;
+    const std::size_t ni = interior.size();
+    std::vector<Eigen::Triplet<double>> trip;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(ni), 2);
+    const double tiny = 1e-12 * diagonal_;
+    for(std::size_t f : faces)
+      for(int k = 0; k < 3; ++k) {
+        const std::size_t x = m.faces[f][std::size_t(k)];
+        auto ix = index.find(x);
+        if(ix == index.end())
+          continue;
+        const std::size_t y = m.faces[f][std::size_t((k + 1) % 3)], z = m.faces[f][std::size_t((k + 2) % 3)];
+        const P3 a = sub(m.points[y], m.points[x]), b = sub(m.points[z], m.points[x]);
+        const double la = norm(a), lb = norm(b);
+        const double den = la * lb + dot(a, b);
+        double th = den > 0 ? norm(cross(a, b)) / den : 1e6;
+        th = (std::min)(1e6, (std::max)(1e-6, th));
+        for(const auto& [w, l] : {std::make_pair(y, la), std::make_pair(z, lb)}) {
+          const double wt = th / (std::max)(l, tiny);
+          const Eigen::Index r = Eigen::Index(ix->second);
+          trip.emplace_back(r, r, wt);
+          auto iw = index.find(w);
+          if(iw != index.end())
+            trip.emplace_back(r, Eigen::Index(iw->second), -wt);
+          else {
+            const P2 q = frame(c, image[w]);
+            rhs(r, 0) += wt * q[0];
+            rhs(r, 1) += wt * q[1];
+          }
+        }
+      }
+    const Eigen::Index size = static_cast<Eigen::Index>(ni);
+    Eigen::SparseMatrix<double> A(size, size);
+    A.setFromTriplets(trip.begin(), trip.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
+    solver.analyzePattern(A);
+    solver.factorize(A);
+    if(solver.info() != Eigen::Success)
+      throw Polycube_map_error(Polycube_map_error_code::embedding_failed,
+                               "the factorization of a patch of chart " + std::to_string(c) + " failed (" +
+                                   std::to_string(ni) + " vertices)");
+    const Eigen::MatrixXd X = solver.solve(rhs);
+    if(solver.info() != Eigen::Success || !X.allFinite())
+      throw Polycube_map_error(Polycube_map_error_code::embedding_failed,
+                               "the solve of a patch of chart " + std::to_string(c) + " failed");
+    const auto fa = chart_frame_axes(out.charts[c].axis, out.charts[c].sign);
+    for(std::size_t i = 0; i < ni; ++i) {
+      P3 q{{0, 0, 0}};
+      q[std::size_t(out.charts[c].axis)] = out.charts[c].coordinate;
+      q[std::size_t(fa[0])] = X(Eigen::Index(i), 0);
+      q[std::size_t(fa[1])] = X(Eigen::Index(i), 1);
+      image[interior[i]] = q;
+      placed[interior[i]] = true;
+    }
+  }
+};
+
+} // namespace polycube_map
+} // namespace internal
+} // namespace Polycube_cross_param
+} // namespace CGAL
+
+#endif // CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_POLYCUBE_MAP_MAP_BUILDER_H
