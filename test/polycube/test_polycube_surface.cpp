@@ -472,3 +472,37 @@ TEST(PolycubeStructure, CoordinatesThatDoNotRealiseTheStructureAreRejected)
   EXPECT_EQ(code(nan), Code::invalid_structure);
   EXPECT_EQ(code(co), static_cast<Code>(0));
 }
+
+// Many more random voxel sets, with the cheaper checks: the surface builds, is closed, and its
+// genus, cone-angle defects and structure agree with the voxel form.
+TEST(PolycubeSurface, ManyRandomPolycubes)
+{
+  std::map<int, int> genus_count;
+  for(unsigned seed = 100; seed < 300; ++seed) {
+    const pcp::Polycube p = pcp_test::random_polycube(seed, 4 + seed % 4, 10 + static_cast<int>(seed % 70));
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    ASSERT_TRUE(p.is_valid());
+    const Surface s(p);
+    EXPECT_TRUE(CGAL::is_closed(s.mesh()));
+    EXPECT_EQ(s.genus(), p.genus());
+    ++genus_count[s.genus()];
+    double defect = 0;
+    for(const Surface::Corner& k : s.corners())
+      defect += 2 * CGAL_PI - k.cone_angle;
+    EXPECT_NEAR(defect, 2 * CGAL_PI * s.euler_characteristic(), 1e-9);
+    std::size_t in_rects = 0;
+    for(const Surface::Rectangle& r : s.rectangles())
+      in_rects += r.squarelets.size();
+    EXPECT_EQ(in_rects, s.number_of_squarelets());
+    std::vector<double> co;
+    const pcp::Polycube_structure st = pcp::Polycube_structure::from_polycube(p, co);
+    const pcp::Polycube back = st.to_polycube(co);
+    EXPECT_NEAR(volume(back), volume(p), 1e-9 * volume(p));
+    EXPECT_EQ(back.genus(), p.genus());
+  }
+  std::ostringstream summary;
+  for(const auto& gc : genus_count)
+    summary << " genus " << gc.first << ": " << gc.second;
+  std::cout << "random polycubes by genus:" << summary.str() << '\n';
+  EXPECT_GE(genus_count.size(), 2u); // the generator reaches beyond genus 0
+}
