@@ -229,7 +229,10 @@ inline Soup_reader_result read_off(const std::string& bytes, std::vector<Soup_po
         return soup_fail(r, Mesh_defect::malformed_file,
                          at_line(lc.line()) + ": vertex " + std::to_string(i) + ": cannot parse coordinate " + quote(tok));
     }
-    if(dim == 4) { c[0] /= c[3]; c[1] /= c[3]; c[2] /= c[3]; }
+    if(dim == 4) {
+      if(c[3] == 0.0) c[0] = c[1] = c[2] = std::numeric_limits<double>::quiet_NaN(); // a point at infinity
+      else { c[0] /= c[3]; c[1] /= c[3]; c[2] /= c[3]; }
+    }
     points.push_back({c[0], c[1], c[2]});
   }
   for(std::size_t i = 0; i < nf; ++i) {
@@ -311,7 +314,7 @@ inline Soup_reader_result read_obj(const std::string& bytes, std::vector<Soup_po
         const long long nv = static_cast<long long>(points.size());
         if(idx > 0)
           poly.push_back(static_cast<std::size_t>(idx - 1));
-        else if(idx < 0 && -idx <= nv)
+        else if(idx < 0 && idx >= -nv) // written so that idx = LLONG_MIN cannot overflow
           poly.push_back(static_cast<std::size_t>(nv + idx));
         else
           poly.push_back(soup_invalid_index);
