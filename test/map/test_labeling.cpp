@@ -197,3 +197,84 @@ TEST(LabelingCheck, EncrustedCubeLabelingIsInvalid)
   EXPECT_THROW(pcp::read_labeling(pcp_test::shared_mesh("encrusted_cube_nop_labeling.txt"), num_faces(m) + 1),
                pcp::Labeling_error);
 }
+
+namespace {
+Mesh read_any(const std::string& path)
+{
+  Mesh m;
+  EXPECT_TRUE(CGAL::IO::read_polygon_mesh(path, m)) << path;
+  return m;
+}
+} // namespace
+
+TEST(LabelingAutomatic, CubeGetsItsSixSides)
+{
+  const Mesh m = cube();
+  const pcp::Labeling_result r = pcp::compute_polycube_labeling(m);
+  EXPECT_TRUE(r.check.valid()) << r.check.summary();
+  EXPECT_EQ(r.charts, 6u);
+  EXPECT_EQ(r.labels, normal_labels(m));
+}
+
+TEST(LabelingAutomatic, GeneratedShapesAndRealMeshesBecomeValid)
+{
+  std::vector<std::string> files;
+  for(const char* g : {"blob.off", "torus.off", "animal_a.off", "animal_b.off"})
+    files.push_back(pcp_test::generated_mesh(g));
+  if(pcp_test::has_mesh_dir())
+    for(const char* s : {"torus_cinolib.obj", "spot.obj", "horse_closed_vhacd.off", "cow_libigl.off"})
+      files.push_back(pcp_test::shared_mesh(s));
+  for(const std::string& file : files) {
+    if(!std::filesystem::exists(file)) {
+      ADD_FAILURE() << file << " is missing";
+      continue;
+    }
+    const Mesh m = read_any(file);
+    const pcp::Labeling_result r = pcp::compute_polycube_labeling(m);
+    std::cout << file << ": charts " << r.charts_by_normals << " -> " << r.charts_after_graph_cut << " -> "
+              << r.charts << ", " << r.check.summary() << ", compactness " << r.compactness << "\n";
+    EXPECT_TRUE(r.check.valid()) << file << ": " << r.check.summary();
+    EXPECT_LT(r.charts_after_graph_cut, r.charts_by_normals + 1);
+    // The result's check is the independent checker's verdict.
+    const pcp::Labeling_check again = pcp::check_polycube_labeling(m, r.labels);
+    EXPECT_EQ(again.valid(), r.check.valid());
+    EXPECT_EQ(again.charts, r.charts);
+  }
+}
+
+TEST(LabelingAutomatic, HardMeshesAreReportedHonestly)
+{
+  // genus2.off, camel and bunny keep one turning-number violation with the greedy repair (see
+  // doc): whatever the outcome, the reported check must be the independent checker's.
+  std::vector<std::string> files = {pcp_test::generated_mesh("genus2.off")};
+  if(pcp_test::has_mesh_dir())
+    for(const char* s : {"camel_closed_cgal.off", "bunny_libigl.off"})
+      files.push_back(pcp_test::shared_mesh(s));
+  for(const std::string& file : files) {
+    if(!std::filesystem::exists(file))
+      continue;
+    const Mesh m = read_any(file);
+    const pcp::Labeling_result r = pcp::compute_polycube_labeling(m);
+    std::cout << file << ": " << r.check.summary() << "\n";
+    const pcp::Labeling_check again = pcp::check_polycube_labeling(m, r.labels);
+    EXPECT_EQ(again.violations.size(), r.check.violations.size());
+    EXPECT_LT(r.check.violations.size(), 5u) << file;
+  }
+}
+
+TEST(LabelingAutomatic, ScaleInvariance)
+{
+  const std::string file = pcp_test::generated_mesh("animal_a.off");
+  if(!std::filesystem::exists(file))
+    GTEST_SKIP() << file << " is missing";
+  const Mesh m = read_any(file);
+  const pcp::Labeling_result r = pcp::compute_polycube_labeling(m);
+  for(double s : {1e-8, 1e8}) {
+    Mesh t = m;
+    for(auto v : vertices(t))
+      t.point(v) = CGAL::ORIGIN + s * (t.point(v) - CGAL::ORIGIN);
+    const pcp::Labeling_result rs = pcp::compute_polycube_labeling(t);
+    EXPECT_EQ(rs.labels, r.labels) << s;
+    EXPECT_EQ(rs.check.valid(), r.check.valid()) << s;
+  }
+}

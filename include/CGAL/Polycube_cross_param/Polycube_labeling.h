@@ -8,6 +8,7 @@
 #define CGAL_POLYCUBE_CROSS_PARAM_POLYCUBE_LABELING_H
 
 #include <CGAL/Polycube_cross_param/Error.h>
+#include <CGAL/Polycube_cross_param/internal/Polycube_labeling/automatic.h>
 #include <CGAL/Polycube_cross_param/internal/Polycube_labeling/charts.h>
 #include <CGAL/Polycube_cross_param/internal/Polycube_labeling/face_graph.h>
 
@@ -15,6 +16,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <fstream>
 #include <sstream>
@@ -353,18 +355,15 @@ inline Labeling_check check(const Face_graph& g, const std::vector<int>& labels)
     if(!chart.disk())
       continue;
     int turns = 0, left = 0, right = 0, reversals = 0;
-    const bool directed = chart_turning(chart, s.charts, turns, left, right, reversals);
-    if(directed && turns == 4)
+    if(chart_turning(chart, s.charts, turns, left, right, reversals))
       continue;
     std::string why;
-    if(!directed && reversals > 0)
-      why = std::to_string(reversals) + " boundary reversal(s)";
-    else if(!directed)
-      why = "an arc without a direction (opposite neighbour or no extent along its axis)";
+    if(chart.arcs.size() < 2)
+      why = "its boundary has no corner (one neighbouring chart)";
     else
       why = "turning number " + std::to_string(turns) + " quarter turns (" + std::to_string(left) + " convex, " +
-            std::to_string(right) + " concave corners over " + std::to_string(chart.arcs.size()) +
-            " arcs), a polycube face needs 4";
+            std::to_string(right) + " concave corners, " + std::to_string(reversals) + " reversals over " +
+            std::to_string(chart.arcs.size()) + " arcs), a polycube face needs 4";
     add(Labeling_violation_code::wrong_turning_number, c, chart.faces.front(), npos, chart_text(c) + ": " + why);
   }
   return r;
@@ -387,12 +386,15 @@ when
   axis orthogonal to its two charts, pair up by axis leaving nothing or exactly one edge per axis,
   and use at least two axes (the vertex configurations of a polycube; Mestrallet et al. 2025);
 - the boundary of every chart, walked with the chart on its left and each arc directed along its
-  axis by the net displacement of its end points, turns by exactly four quarter turns (convex minus
-  concave corners), as the boundary of a polycube face does; this also rejects charts with fewer
-  than four corners.
+  axis, turns by exactly four quarter turns (convex minus concave corners) without turning back,
+  as the boundary of a polycube face does; this also rejects charts with fewer than four corners.
+  An arc's direction is the sign of the net displacement of its end points along its axis; when
+  that displacement is below 0.2 times the arc's length (the mesh does not extend the arc along
+  its axis, e.g. the end of a thin step) both directions are tried, chart by chart.
 
 The first three conditions are combinatorial; the last one uses the positions of the arc end
-points.
+points, and is a necessary condition (the free directions are not made consistent between the
+two charts of an arc).
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam NamedParameters a sequence of named parameters
 \param tm a closed triangle mesh
@@ -418,6 +420,127 @@ Labeling_check check_polycube_labeling(const TriangleMesh& tm, const std::vector
       throw Labeling_error(Labeling_error_code::label_out_of_range,
                            "face " + std::to_string(f) + ": " + std::to_string(labels[f]));
   return internal::labeling::check(g, labels);
+}
+
+/*!
+\brief Options of the automatic labeling, with their defaults. All costs are scale-free.
+*/
+struct Labeling_options
+{
+  /// Run the Potts graph cut after the per-face normal labeling.
+  bool graph_cut = true;
+  /// Weights of the Potts smoothness term per edge (edge length over mean edge length), relative
+  /// to the data term per face (area over mean area times the fidelity cost), tried in order until
+  /// the repaired labeling is valid; the result is the first valid one, else the one with the
+  /// fewest violations. Larger: fewer, more compact charts.
+  std::vector<double> compactness = {1.0, 2.0, 0.5, 3.0};
+  /// Width of the Gaussian fidelity cost \f$1 - \exp(-\frac12((n\cdot d - 1)/\sigma)^2)\f$ of
+  /// giving a face of unit normal \f$n\f$ the direction \f$d\f$.
+  double fidelity_sigma = 0.2;
+  /// Run the validity repair loop.
+  bool repair = true;
+  /// Charts with less than this fraction of the total area are absorbed into a neighbour first.
+  double min_chart_area_fraction = 1e-3;
+  /// Maximum number of repair rounds (one accepted edit per round).
+  std::size_t max_repair_rounds = 400;
+  /// Maximum number of candidate edits tried per round.
+  std::size_t max_trials_per_round = 200;
+  /// Weight, in the repair objective, of the area fraction of misaligned normals
+  /// (\f$\sum A (1 - n\cdot d) / \sum A\f$) against the violations (weights 1 to 4 each).
+  double repair_fidelity_weight = 10.0;
+};
+
+/*!
+\brief The result of the automatic labeling, with what each step did.
+*/
+struct Labeling_result
+{
+  std::vector<int> labels;                ///< one label per face, in face index order
+  std::size_t charts_by_normals = 0;      ///< charts of the per-face normal labeling
+  std::size_t charts_after_graph_cut = 0; ///< charts after the graph cut (of the returned attempt)
+  std::size_t charts = 0;                 ///< charts of the final labeling
+  std::size_t repair_rounds = 0;          ///< rounds of the repair loop
+  std::size_t repair_edits = 0;           ///< accepted edits (including tiny-chart absorptions)
+  std::size_t repair_trials = 0;          ///< candidate edits evaluated
+  Labeling_check check;                   ///< the independent check of the final labeling
+  double compactness = 0;                 ///< the compactness of the returned attempt
+  std::size_t attempts = 0;               ///< number of compactness values tried
+  double seconds_graph_cut = 0;           ///< time of the graph cuts (all attempts)
+  double seconds_repair = 0;              ///< time of the repair loops (all attempts)
+};
+
+/*!
+\brief computes a six-direction polycube labeling of a closed triangle mesh: each face gets the
+direction closest to its normal, a Potts graph cut (`CGAL::alpha_expansion_graphcut` with
+`CGAL::Alpha_expansion_MaxFlow_tag`) makes the charts compact, and a greedy repair loop edits the
+labels around each violation of `check_polycube_labeling()` (absorbing small charts, bands along
+opposite contacts relabelled with an orthogonal direction, strips cutting charts with several
+boundary loops, relabelled corner neighbourhoods), keeping an edit only when it lowers a weighted
+count of violations.
+
+The result is checked independently; it may still be invalid (see `Labeling_result::check`).
+\tparam TriangleMesh a model of `FaceListGraph`
+\tparam NamedParameters a sequence of named parameters
+\param tm a closed triangle mesh
+\param options the options
+\param np an optional sequence of named parameters among: `vertex_point_map`, `vertex_index_map`,
+`face_index_map`
+\return the labels, the chart counts of every step and the check of the final labeling
+\throws Labeling_error if a face is not a triangle
+*/
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling_options& options = Labeling_options(),
+                                          const NamedParameters& np = parameters::default_values())
+{
+  using Clock = std::chrono::steady_clock;
+  namespace il = internal::labeling;
+  const il::Face_graph g = il::make_face_graph(tm, np);
+  if(!g.triangles)
+    throw Labeling_error(Labeling_error_code::not_a_triangle_mesh, "a face is not a triangle");
+  Labeling_result best;
+  bool have_best = false;
+  const std::vector<int> by_normals = il::normal_labeling(g);
+  const std::size_t charts_by_normals = il::analyse_charts(g, by_normals).charts.size();
+  std::vector<double> schedule = options.compactness;
+  if(schedule.empty() || !options.graph_cut)
+    schedule.assign(1, schedule.empty() ? 1.0 : schedule.front());
+  double seconds_graph_cut = 0, seconds_repair = 0;
+  for(double compactness : schedule) {
+    Labeling_result r;
+    const auto t0 = Clock::now();
+    r.labels = by_normals;
+    r.charts_by_normals = charts_by_normals;
+    if(options.graph_cut)
+      il::graph_cut(g, r.labels, compactness, options.fidelity_sigma);
+    r.charts_after_graph_cut = il::analyse_charts(g, r.labels).charts.size();
+    const auto t1 = Clock::now();
+    if(options.repair) {
+      const il::Repair_statistics st = il::repair(g, r.labels, options.max_repair_rounds,
+                                                  options.min_chart_area_fraction, options.max_trials_per_round,
+                                                  options.repair_fidelity_weight);
+      r.repair_rounds = st.iterations;
+      r.repair_edits = st.edits;
+      r.repair_trials = st.trials;
+    }
+    const auto t2 = Clock::now();
+    r.check = il::check(g, r.labels);
+    r.charts = r.check.charts;
+    r.compactness = compactness;
+    seconds_graph_cut += std::chrono::duration<double>(t1 - t0).count();
+    seconds_repair += std::chrono::duration<double>(t2 - t1).count();
+    ++best.attempts;
+    if(!have_best || r.check.violations.size() < best.check.violations.size()) {
+      const std::size_t attempts = best.attempts;
+      best = std::move(r);
+      best.attempts = attempts;
+      have_best = true;
+    }
+    if(best.check.valid())
+      break;
+  }
+  best.seconds_graph_cut = seconds_graph_cut;
+  best.seconds_repair = seconds_repair;
+  return best;
 }
 
 } // namespace Polycube_cross_param

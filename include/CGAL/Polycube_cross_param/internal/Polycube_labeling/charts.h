@@ -9,6 +9,7 @@
 #include <CGAL/Polycube_cross_param/internal/Polycube_labeling/face_graph.h>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <cstddef>
 #include <map>
@@ -103,45 +104,50 @@ inline Chart_structure analyse_charts(const Face_graph& g, const std::vector<int
   }
   auto in_chart = [&](std::size_t f, std::size_t c) { return f != no_index && s.chart_of_face[f] == c; };
 
-  // Euler characteristic V - E + F of each chart, and its boundary loops.
+  // Euler characteristic V - E + F of each chart, and its boundary loops (flags per halfedge and
+  // a vertex stamp instead of sets: this runs once per repair trial).
+  std::vector<char> done(3 * nf, 0);
+  std::vector<std::size_t> vertex_stamp(g.num_vertices(), no_index);
   for(std::size_t c = 0; c < s.charts.size(); ++c) {
     Chart& chart = s.charts[c];
-    std::set<std::size_t> verts;
-    long interior_edges2 = 0, boundary_edges = 0;
-    std::set<std::pair<std::size_t, int>> boundary;
+    long nverts = 0, interior_edges2 = 0, boundary_edges = 0;
+    std::vector<std::size_t> boundary;
     for(std::size_t f : chart.faces)
       for(int i = 0; i < 3; ++i) {
-        verts.insert(g.vertices[f][i]);
+        const std::size_t v = g.vertices[f][i];
+        if(vertex_stamp[v] != c) {
+          vertex_stamp[v] = c;
+          ++nverts;
+        }
         if(in_chart(g.neighbor[f][i], c))
           ++interior_edges2;
         else {
           ++boundary_edges;
-          boundary.insert({f, i});
+          boundary.push_back(3 * f + std::size_t(i));
           if(g.neighbor[f][i] != no_index)
             chart.neighbors.insert(s.chart_of_face[g.neighbor[f][i]]);
         }
       }
-    chart.euler = long(verts.size()) - (interior_edges2 / 2 + boundary_edges) + long(chart.faces.size());
+    chart.euler = nverts - (interior_edges2 / 2 + boundary_edges) + long(chart.faces.size());
     // Chain boundary halfedges into loops: after (f,i) comes the next boundary halfedge of the chart
     // leaving the end vertex, found by turning around it inside the chart.
-    std::set<std::pair<std::size_t, int>> done;
-    for(const auto& start : boundary) {
-      if(done.count(start))
+    for(std::size_t start : boundary) {
+      if(done[start])
         continue;
       std::vector<Half> loop;
-      std::pair<std::size_t, int> h = start;
+      std::size_t h = start;
       std::size_t guard = 0;
       do {
-        done.insert(h);
-        loop.push_back(Half{h.first, h.second});
-        std::size_t f = h.first;
-        int e = (h.second + 1) % 3;
+        done[h] = 1;
+        std::size_t f = h / 3;
+        loop.push_back(Half{f, int(h % 3)});
+        int e = (int(h % 3) + 1) % 3;
         while(in_chart(g.neighbor[f][e], c)) {
           const int t = g.twin[f][e];
           f = g.neighbor[f][e];
           e = (t + 1) % 3;
         }
-        h = {f, e};
+        h = 3 * f + std::size_t(e);
       } while(h != start && ++guard <= boundary.size());
       chart.loops.push_back(std::move(loop));
     }
@@ -199,23 +205,24 @@ inline Chart_structure analyse_charts(const Face_graph& g, const std::vector<int
     }
 
   // Corner vertices: three or more sectors (runs of equally labelled faces) around the vertex.
-  std::vector<std::pair<std::size_t, int>> fan;
   for(std::size_t v = 0; v < g.num_vertices(); ++v) {
-    if(!g.fan(v, fan) || fan.size() < 3)
+    const std::size_t* fan = g.fan_faces.data() + g.fan_offsets[v];
+    const std::size_t fs = g.fan_offsets[v + 1] - g.fan_offsets[v];
+    if(fs < 3)
       continue;
     std::size_t changes = 0;
-    for(std::size_t k = 0; k < fan.size(); ++k)
-      if(labels[fan[k].first] != labels[fan[(k + 1) % fan.size()].first])
+    for(std::size_t k = 0; k < fs; ++k)
+      if(labels[fan[k]] != labels[fan[(k + 1) % fs]])
         ++changes;
     if(changes < 3)
       continue;
     Corner_vertex cv;
     cv.vertex = v;
     std::size_t first = 0;
-    while(labels[fan[first].first] == labels[fan[(first + fan.size() - 1) % fan.size()].first])
+    while(labels[fan[first]] == labels[fan[(first + fs - 1) % fs]])
       ++first;
-    for(std::size_t k = 0; k < fan.size(); ++k) {
-      const std::size_t f = fan[(first + k) % fan.size()].first;
+    for(std::size_t k = 0; k < fs; ++k) {
+      const std::size_t f = fan[(first + k) % fs];
       if(cv.sector_labels.empty() || cv.sector_labels.back() != labels[f]) {
         cv.sector_labels.push_back(labels[f]);
         cv.sector_charts.push_back(s.chart_of_face[f]);
@@ -247,42 +254,71 @@ inline bool corner_is_possible(const Corner_vertex& cv)
 }
 
 // Turning number of a disk chart's boundary, in quarter turns (4 for a polygon of a polycube face).
-// Each arc runs along the axis orthogonal to both charts, in the direction of its net displacement;
-// returns false if an arc has no direction (zero displacement or opposite labels) or reverses.
+// Each arc runs along the axis orthogonal to its two charts. Its direction is the sign of the net
+// displacement of its end points along that axis when that displacement is at least
+// `free_ratio` times the arc's length; otherwise (an arc the mesh does not extend along its axis,
+// e.g. the end of a thin step) both directions are tried. Returns true if some choice of the free
+// directions gives 4 quarter turns without a reversal; `quarter_turns`, `left`, `right` and
+// `reversals` describe the geometric choice (or the successful one).
 inline bool chart_turning(const Chart& chart, const std::vector<Chart>& charts, int& quarter_turns, int& left, int& right,
-                          int& reversals)
+                          int& reversals, double free_ratio = 0.2)
 {
   quarter_turns = left = right = reversals = 0;
   if(chart.arcs.size() < 2)
-    return true; // one arc: no corner, turning number 0
+    return false; // one arc (or none): no corner at all
   const int n = chart.label;
   std::vector<std::array<int, 3>> t;
+  std::vector<std::size_t> free_arcs;
   for(const Chart_arc& arc : chart.arcs) {
     if(arc.neighbor_chart == no_index)
       return false;
     const int na = charts[arc.neighbor_chart].label;
-    if(axis_of(na) == axis_of(n) || arc.displacement == 0)
+    if(axis_of(na) == axis_of(n))
       return false;
     std::array<int, 3> d{{0, 0, 0}};
-    d[third_axis(axis_of(na), axis_of(n))] = arc.displacement > 0 ? 1 : -1;
+    d[std::size_t(third_axis(axis_of(na), axis_of(n)))] = arc.displacement >= 0 ? 1 : -1;
+    if(std::abs(arc.displacement) < free_ratio * arc.length && free_arcs.size() < 12)
+      free_arcs.push_back(t.size());
     t.push_back(d);
   }
   std::array<int, 3> nv{{0, 0, 0}};
-  nv[axis_of(n)] = sign_of(n);
-  for(std::size_t k = 0; k < t.size(); ++k) {
-    const auto& a = t[k];
-    const auto& b = t[(k + 1) % t.size()];
-    const int cross[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-    const int turn = cross[0] * nv[0] + cross[1] * nv[1] + cross[2] * nv[2];
-    if(turn > 0)
-      ++left;
-    else if(turn < 0)
-      ++right;
-    else if(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < 0)
-      ++reversals;
+  nv[std::size_t(axis_of(n))] = sign_of(n);
+  auto evaluate = [&](int& q, int& l, int& r, int& rev) {
+    q = l = r = rev = 0;
+    for(std::size_t k = 0; k < t.size(); ++k) {
+      const auto& a = t[k];
+      const auto& b = t[(k + 1) % t.size()];
+      const int cross[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+      const int turn = cross[0] * nv[0] + cross[1] * nv[1] + cross[2] * nv[2];
+      if(turn > 0)
+        ++l;
+      else if(turn < 0)
+        ++r;
+      else if(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < 0)
+        ++rev;
+    }
+    q = l - r;
+    return rev == 0 && q == 4;
+  };
+  if(evaluate(quarter_turns, left, right, reversals))
+    return true;
+  const std::vector<std::array<int, 3>> geometric = t;
+  for(std::size_t mask = 1; mask < (std::size_t(1) << free_arcs.size()); ++mask) {
+    t = geometric;
+    for(std::size_t k = 0; k < free_arcs.size(); ++k)
+      if(mask & (std::size_t(1) << k))
+        for(int& c : t[free_arcs[k]])
+          c = -c;
+    int q, l, r, rev;
+    if(evaluate(q, l, r, rev)) {
+      quarter_turns = q;
+      left = l;
+      right = r;
+      reversals = rev;
+      return true;
+    }
   }
-  quarter_turns = left - right;
-  return reversals == 0;
+  return false;
 }
 
 } // namespace labeling

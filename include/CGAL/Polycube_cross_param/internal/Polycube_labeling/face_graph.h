@@ -39,6 +39,10 @@ struct Face_graph
   double mean_edge_length = 0;
   double total_area = 0;
   bool triangles = true; // false if a face of the mesh is not a triangle (then nothing else is filled)
+  // The closed fans of all vertices, computed once: faces of vertex v are
+  // fan_faces[fan_offsets[v] .. fan_offsets[v+1]) (empty for an open or isolated fan).
+  std::vector<std::size_t> fan_offsets;
+  std::vector<std::size_t> fan_faces;
 
   std::size_t num_faces() const { return vertices.size(); }
   std::size_t num_vertices() const { return points.size(); }
@@ -158,6 +162,14 @@ Face_graph make_face_graph(const TriangleMesh& tm, const NamedParameters& np)
       g.normals[f] = {0, 0, 0};
   }
   g.mean_edge_length = length_count > 0 ? length_sum / double(length_count) : 0.0;
+  g.fan_offsets.assign(1, 0);
+  std::vector<std::pair<std::size_t, int>> fan;
+  for(std::size_t v = 0; v < nv; ++v) {
+    if(g.fan(v, fan))
+      for(const auto& fi : fan)
+        g.fan_faces.push_back(fi.first);
+    g.fan_offsets.push_back(g.fan_faces.size());
+  }
   return g;
 }
 

@@ -1,0 +1,79 @@
+// labeling_table [MESH...] [--compactness C] [--fidelity W] [--out DIR]
+// (--compactness C: only that value instead of the default schedule)
+// Automatic six-direction polycube labeling (normals, Potts graph cut, validity repair) of each
+// mesh; prints a table: faces, charts after each step, repair rounds, validity, times. With no
+// mesh, runs the generated shapes (PCP_GENERATED_DIR) and a few real meshes (PCP_MESH_DIR).
+// --out DIR writes DIR/<mesh>.labels (one label per face) for rendering.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Polycube_cross_param/Polycube_labeling.h>
+#include <CGAL/Polycube_cross_param/check_mesh.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace pcp = CGAL::Polycube_cross_param;
+namespace fs = std::filesystem;
+using Mesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
+
+int main(int argc, char** argv)
+{
+  std::vector<std::string> files;
+  std::string out_dir;
+  pcp::Labeling_options options;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if(a == "--compactness" && i + 1 < argc)
+      options.compactness = {std::atof(argv[++i])};
+    else if(a == "--fidelity" && i + 1 < argc)
+      options.repair_fidelity_weight = std::atof(argv[++i]);
+    else if(a == "--out" && i + 1 < argc)
+      out_dir = argv[++i];
+    else
+      files.push_back(a);
+  }
+  if(files.empty()) {
+    const char* env = std::getenv("PCP_MESH_DIR");
+    const fs::path mesh_dir = (env && *env) ? fs::path(env) : fs::path(PCP_MESH_DIR_DEFAULT);
+    for(const char* g : {"blob.off", "torus.off", "genus2.off", "animal_a.off", "animal_b.off"})
+      if(fs::exists(fs::path(PCP_GENERATED_DIR) / g))
+        files.push_back((fs::path(PCP_GENERATED_DIR) / g).string());
+    for(const char* m : {"camel_closed_cgal.off", "horse_closed_vhacd.off", "bunny_libigl.off", "spot.obj",
+                         "cow_libigl.off", "torus_cinolib.obj"})
+      if(fs::exists(mesh_dir / m))
+        files.push_back((mesh_dir / m).string());
+  }
+  if(!out_dir.empty())
+    fs::create_directories(out_dir);
+  std::printf("| mesh | faces | charts (normals) | charts (graph cut) | charts (final) | repair rounds / edits / trials "
+              "| compactness (attempts) | result | graph cut s | repair s |\n|---|---:|---:|---:|---:|---|---|---|---:|---:|\n");
+  int status = 0;
+  for(const std::string& file : files) {
+    Mesh m;
+    try {
+      pcp::read_closed_manifold_mesh(file, m);
+    } catch(const pcp::Error& e) {
+      std::fprintf(stderr, "%s: %s\n", file.c_str(), e.what());
+      status = 2;
+      continue;
+    }
+    const pcp::Labeling_result r = pcp::compute_polycube_labeling(m, options);
+    std::printf("| %s | %zu | %zu | %zu | %zu | %zu / %zu / %zu | %g (%zu) | %s | %.2f | %.2f |\n",
+                fs::path(file).filename().string().c_str(), std::size_t(num_faces(m)), r.charts_by_normals,
+                r.charts_after_graph_cut, r.charts, r.repair_rounds, r.repair_edits, r.repair_trials,
+                r.compactness, r.attempts, r.check.summary().c_str(), r.seconds_graph_cut, r.seconds_repair);
+    std::fflush(stdout);
+    for(std::size_t k = 0; k < r.check.violations.size() && k < 5; ++k)
+      std::fprintf(stderr, "  %s: %s\n", fs::path(file).filename().string().c_str(),
+                   r.check.violations[k].message.c_str());
+    if(!out_dir.empty())
+      pcp::write_labeling((fs::path(out_dir) / (fs::path(file).stem().string() + ".labels")).string(), r.labels);
+  }
+  return status;
+}

@@ -1,0 +1,563 @@
+// Copyright (c) 2026 The Polycube_cross_param authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Machinery of Polycube_labeling.h: the automatic labeling (normal directions, Potts graph cut)
+// and the validity repair loop (greedy: candidate edits of the labels around each violation, the
+// first one that lowers a weighted violation count is kept).
+#ifndef CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_LABELING_AUTOMATIC_H
+#define CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_LABELING_AUTOMATIC_H
+
+#include <CGAL/Polycube_cross_param/internal/Polycube_labeling/charts.h>
+#include <CGAL/Polycube_cross_param/internal/Polycube_labeling/face_graph.h>
+
+#include <CGAL/boost/graph/alpha_expansion_graphcut.h>
+#include <CGAL/boost/graph/Alpha_expansion_MaxFlow_tag.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <deque>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Polycube_cross_param {
+namespace internal {
+namespace labeling {
+
+inline double alignment(const Face_graph& g, std::size_t f, int label)
+{
+  return sign_of(label) * g.normals[f][std::size_t(axis_of(label))];
+}
+
+inline int best_label(const Face_graph& g, std::size_t f)
+{
+  int best = 0;
+  double v = -2;
+  for(int l = 0; l < 6; ++l)
+    if(alignment(g, f, l) > v) {
+      v = alignment(g, f, l);
+      best = l;
+    }
+  return best;
+}
+
+inline std::vector<int> normal_labeling(const Face_graph& g)
+{
+  std::vector<int> labels(g.num_faces());
+  for(std::size_t f = 0; f < g.num_faces(); ++f)
+    labels[f] = best_label(g, f);
+  return labels;
+}
+
+// Fidelity cost of a label (PolyCut-style Gaussian of the angle to the direction), in [0, 1).
+inline double fidelity_cost(double alignment_value, double sigma)
+{
+  const double t = (alignment_value - 1.0) / sigma;
+  return 1.0 - std::exp(-0.5 * t * t);
+}
+
+// Potts graph cut: data term area/mean area * fidelity, smoothness compactness * edge length /
+// mean edge length, lowered across sharp edges. All terms are scale-free.
+inline void graph_cut(const Face_graph& g, std::vector<int>& labels, double compactness, double sigma)
+{
+  const std::size_t nf = g.num_faces();
+  if(nf == 0)
+    return;
+  const double mean_area = g.total_area / double(nf);
+  const double mean_len = g.mean_edge_length > 0 ? g.mean_edge_length : 1.0;
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  std::vector<double> edge_costs;
+  for(std::size_t f = 0; f < nf; ++f)
+    for(int i = 0; i < 3; ++i) {
+      const std::size_t n = g.neighbor[f][i];
+      if(n == no_index || n < f)
+        continue;
+      const double dot = g.normals[f][0] * g.normals[n][0] + g.normals[f][1] * g.normals[n][1] +
+                         g.normals[f][2] * g.normals[n][2];
+      const double t = (dot - 1.0) / 0.5;
+      edges.emplace_back(f, n);
+      edge_costs.push_back(compactness * (g.edge_length(f, i) / mean_len) * std::exp(-0.5 * t * t));
+    }
+  std::vector<std::vector<double>> cost(6, std::vector<double>(nf));
+  for(std::size_t f = 0; f < nf; ++f) {
+    const double w = mean_area > 0 ? g.areas[f] / mean_area : 1.0;
+    for(int l = 0; l < 6; ++l)
+      cost[std::size_t(l)][f] = w * fidelity_cost(alignment(g, f, l), sigma);
+  }
+  std::vector<std::size_t> lab(labels.begin(), labels.end());
+  CGAL::alpha_expansion_graphcut(edges, edge_costs, cost, lab, CGAL::Alpha_expansion_MaxFlow_tag());
+  for(std::size_t f = 0; f < nf; ++f)
+    labels[f] = int(lab[f]);
+}
+
+// Weighted count of violations (the repair loop's objective) and the structure it came from.
+struct Scored
+{
+  Chart_structure s;
+  double score = 0;
+  std::size_t violations = 0;
+};
+
+inline Scored score(const Face_graph& g, const std::vector<int>& labels, double fidelity_weight)
+{
+  Scored r;
+  r.s = analyse_charts(g, labels);
+  std::size_t opposite_pairs = 0;
+  {
+    std::vector<std::pair<std::size_t, std::size_t>> pairs;
+    for(const auto& e : r.s.opposite_edges) {
+      std::size_t a = r.s.chart_of_face[e.first], b = r.s.chart_of_face[g.neighbor[e.first][e.second]];
+      if(a > b)
+        std::swap(a, b);
+      pairs.emplace_back(a, b);
+    }
+    std::sort(pairs.begin(), pairs.end());
+    opposite_pairs = std::size_t(std::unique(pairs.begin(), pairs.end()) - pairs.begin());
+  }
+  std::size_t non_disk = 0, bad_corner = 0, bad_turn = 0;
+  double non_disk_defect = 0; // how far from a disk: |1 - Euler| + |1 - loops|, so one cut of two counts
+  for(const Chart& c : r.s.charts) {
+    if(!c.disk()) {
+      ++non_disk;
+      non_disk_defect += std::abs(1.0 - double(c.euler)) + std::abs(1.0 - double(c.loops.size()));
+      continue;
+    }
+    int t, l, rr, rev;
+    if(!chart_turning(c, r.s.charts, t, l, rr, rev))
+      ++bad_turn;
+  }
+  for(const Corner_vertex& cv : r.s.corners)
+    if(!corner_is_possible(cv))
+      ++bad_corner;
+  r.violations = opposite_pairs + non_disk + bad_corner + bad_turn;
+  // Opposite contacts weigh per edge too, so that shrinking a bad boundary counts as progress.
+  r.score = 4.0 * double(opposite_pairs) + 0.05 * double(r.s.opposite_edges.size()) + 2.0 * non_disk_defect +
+            1.0 * double(bad_corner) + 2.0 * double(bad_turn) + 0.001 * double(r.s.charts.size());
+  // Fidelity: the area fraction of misaligned normals, so that edits repair locally instead of
+  // merging large parts of the surface into one chart.
+  double misfit_sum = 0;
+  for(std::size_t f = 0; f < g.num_faces(); ++f)
+    misfit_sum += g.areas[f] * (1.0 - alignment(g, f, labels[f]));
+  if(g.total_area > 0)
+    r.score += fidelity_weight * misfit_sum / g.total_area;
+  return r;
+}
+
+// A candidate edit: new labels for some faces.
+using Edit = std::vector<std::pair<std::size_t, int>>;
+
+inline void apply(std::vector<int>& labels, const Edit& e)
+{
+  for(const auto& fl : e)
+    labels[fl.first] = fl.second;
+}
+
+// Cost of giving a label to a set of faces (area-weighted misalignment).
+inline double misfit(const Face_graph& g, const std::vector<std::size_t>& faces, int label)
+{
+  double c = 0;
+  for(std::size_t f : faces)
+    c += g.areas[f] * (1.0 - alignment(g, f, label));
+  return c;
+}
+
+// Relabel a whole chart with the label of a neighbouring chart (one edit per distinct label).
+inline void absorb_edits(const Face_graph& g, const Chart_structure& s, std::size_t c, std::vector<Edit>& out)
+{
+  std::vector<int> cand;
+  for(std::size_t n : s.charts[c].neighbors)
+    if(std::find(cand.begin(), cand.end(), s.charts[n].label) == cand.end())
+      cand.push_back(s.charts[n].label);
+  std::sort(cand.begin(), cand.end(), [&](int a, int b) {
+    return misfit(g, s.charts[c].faces, a) < misfit(g, s.charts[c].faces, b);
+  });
+  for(int l : cand) {
+    Edit e;
+    for(std::size_t f : s.charts[c].faces)
+      e.emplace_back(f, l);
+    out.push_back(std::move(e));
+  }
+}
+
+// Split a chart among its neighbours: each face takes the label of the neighbouring chart reached
+// first by a breadth-first flood from the chart's boundary.
+inline void dissolve_edit(const Face_graph& g, const Chart_structure& s, std::size_t c, std::vector<Edit>& out)
+{
+  const Chart& chart = s.charts[c];
+  std::vector<int> label_of(g.num_faces(), -1);
+  std::deque<std::size_t> queue;
+  for(std::size_t f : chart.faces)
+    for(int i = 0; i < 3; ++i) {
+      const std::size_t n = g.neighbor[f][std::size_t(i)];
+      if(n != no_index && s.chart_of_face[n] != c && label_of[f] < 0) {
+        label_of[f] = s.charts[s.chart_of_face[n]].label;
+        queue.push_back(f);
+      }
+    }
+  while(!queue.empty()) {
+    const std::size_t f = queue.front();
+    queue.pop_front();
+    for(int i = 0; i < 3; ++i) {
+      const std::size_t n = g.neighbor[f][std::size_t(i)];
+      if(n != no_index && s.chart_of_face[n] == c && label_of[n] < 0) {
+        label_of[n] = label_of[f];
+        queue.push_back(n);
+      }
+    }
+  }
+  Edit e;
+  for(std::size_t f : chart.faces)
+    if(label_of[f] >= 0)
+      e.emplace_back(f, label_of[f]);
+  out.push_back(std::move(e));
+}
+
+// Faces of chart c within `rings` face-rings of the given seed faces (seeds included).
+inline std::vector<std::size_t> grow(const Face_graph& g, const Chart_structure& s, std::size_t c,
+                                     const std::vector<std::size_t>& seeds, int rings)
+{
+  std::vector<std::size_t> out;
+  std::vector<std::size_t> frontier;
+  std::vector<char> seen;
+  seen.assign(g.num_faces(), 0);
+  for(std::size_t f : seeds)
+    if(!seen[f] && s.chart_of_face[f] == c) {
+      seen[f] = 1;
+      out.push_back(f);
+      frontier.push_back(f);
+    }
+  for(int r = 0; r < rings; ++r) {
+    std::vector<std::size_t> next;
+    for(std::size_t f : frontier)
+      for(int i = 0; i < 3; ++i) {
+        const std::size_t n = g.neighbor[f][i];
+        if(n != no_index && !seen[n] && s.chart_of_face[n] == c) {
+          seen[n] = 1;
+          out.push_back(n);
+          next.push_back(n);
+        }
+      }
+    frontier.swap(next);
+  }
+  return out;
+}
+
+// Labels orthogonal to `label`, best aligned with the faces first.
+inline std::vector<int> orthogonal_labels(const Face_graph& g, const std::vector<std::size_t>& faces, int label)
+{
+  std::vector<int> out;
+  for(int l = 0; l < 6; ++l)
+    if(axis_of(l) != axis_of(label))
+      out.push_back(l);
+  std::sort(out.begin(), out.end(), [&](int a, int b) { return misfit(g, faces, a) < misfit(g, faces, b); });
+  return out;
+}
+
+// Cut a chart with several boundary loops by a strip of faces joining two loops (shortest path in
+// the chart's face adjacency), relabelled with the direction orthogonal to the chart and to the
+// neighbour where the strip starts. One candidate per run of neighbours along the first loop,
+// starting at the middle of the run, so that the strip ends away from corners.
+inline void strip_edits(const Face_graph& g, const Chart_structure& s, std::size_t c, std::vector<Edit>& out)
+{
+  const Chart& chart = s.charts[c];
+  if(chart.loops.size() < 2)
+    return;
+  std::vector<char> target(g.num_faces(), 0);
+  for(std::size_t k = 1; k < chart.loops.size(); ++k)
+    for(const Half& h : chart.loops[k])
+      target[h.f] = 1;
+  const std::vector<Half>& loop = chart.loops[0];
+  auto nb = [&](const Half& h) {
+    const std::size_t n = g.neighbor[h.f][std::size_t(h.i)];
+    return n == no_index ? no_index : s.chart_of_face[n];
+  };
+  // Runs of equal neighbour chart along loop 0: (first index, length).
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
+  std::size_t start = 0;
+  for(std::size_t k = 0; k < loop.size(); ++k)
+    if(nb(loop[k]) != nb(loop[(k + loop.size() - 1) % loop.size()])) {
+      start = k;
+      break;
+    }
+  for(std::size_t k = 0; k < loop.size(); ++k) {
+    const std::size_t idx = (start + k) % loop.size();
+    if(runs.empty() || nb(loop[idx]) != nb(loop[(idx + loop.size() - 1) % loop.size()]))
+      runs.emplace_back(idx, 0);
+    ++runs.back().second;
+  }
+  std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  if(runs.size() > 6)
+    runs.resize(6);
+  std::vector<std::size_t> parent(g.num_faces());
+  for(const auto& run : runs) {
+    const Half& mid = loop[(run.first + run.second / 2) % loop.size()];
+    const std::size_t wall = nb(mid);
+    std::fill(parent.begin(), parent.end(), no_index);
+    std::deque<std::size_t> queue(1, mid.f);
+    parent[mid.f] = mid.f;
+    std::size_t hit = no_index;
+    while(!queue.empty()) {
+      const std::size_t f = queue.front();
+      queue.pop_front();
+      if(target[f]) {
+        hit = f;
+        break;
+      }
+      for(int i = 0; i < 3; ++i) {
+        const std::size_t n = g.neighbor[f][std::size_t(i)];
+        if(n != no_index && s.chart_of_face[n] == c && parent[n] == no_index) {
+          parent[n] = f;
+          queue.push_back(n);
+        }
+      }
+    }
+    if(hit == no_index)
+      continue;
+    std::vector<std::size_t> path;
+    for(std::size_t f = hit;; f = parent[f]) {
+      path.push_back(f);
+      if(parent[f] == f)
+        break;
+    }
+    for(int rings : {1, 2, 0}) {
+      const std::vector<std::size_t> strip = grow(g, s, c, path, rings);
+      std::vector<int> labels = orthogonal_labels(g, strip, chart.label);
+      if(wall != no_index) {
+        const int ax = third_axis(axis_of(chart.label), axis_of(s.charts[wall].label));
+        if(axis_of(s.charts[wall].label) != axis_of(chart.label))
+          std::stable_partition(labels.begin(), labels.end(), [&](int l) { return axis_of(l) == ax; });
+      }
+      for(int l : labels) {
+        Edit e;
+        for(std::size_t f : strip)
+          e.emplace_back(f, l);
+        out.push_back(std::move(e));
+      }
+    }
+  }
+}
+
+// Relabel the faces of the smaller side of an opposite contact with orthogonal directions.
+inline void opposite_edits(const Face_graph& g, const Chart_structure& s, std::size_t f, int i, std::vector<Edit>& out)
+{
+  const std::size_t n = g.neighbor[f][std::size_t(i)];
+  const std::size_t a = s.chart_of_face[f], b = s.chart_of_face[n];
+  const std::size_t small = s.charts[a].area <= s.charts[b].area ? a : b;
+  const std::size_t big = small == a ? b : a;
+  for(std::size_t side : {small, big}) {
+    // Faces of `side` along its whole contact with the other chart.
+    const std::size_t other = side == a ? b : a;
+    std::vector<std::size_t> seeds;
+    for(std::size_t x : s.charts[side].faces)
+      for(int k = 0; k < 3; ++k) {
+        const std::size_t y = g.neighbor[x][std::size_t(k)];
+        if(y != no_index && s.chart_of_face[y] == other) {
+          seeds.push_back(x);
+          break;
+        }
+      }
+    for(int rings : {0, 1, 3}) {
+      const std::vector<std::size_t> band = grow(g, s, side, seeds, rings);
+      // Per-face best orthogonal direction, and one common direction.
+      Edit each;
+      for(std::size_t x : band) {
+        std::vector<std::size_t> one(1, x);
+        each.emplace_back(x, orthogonal_labels(g, one, s.charts[side].label).front());
+      }
+      out.push_back(std::move(each));
+      for(int l : orthogonal_labels(g, band, s.charts[side].label)) {
+        Edit e;
+        for(std::size_t x : band)
+          e.emplace_back(x, l);
+        out.push_back(std::move(e));
+      }
+    }
+    absorb_edits(g, s, side, out);
+  }
+}
+
+// Relabel the faces around an impossible corner with one of the labels met there.
+inline void corner_edits(const Face_graph& g, const Chart_structure& s, const Corner_vertex& cv, std::vector<Edit>& out)
+{
+  std::vector<std::pair<std::size_t, int>> fan;
+  g.fan(cv.vertex, fan);
+  std::vector<std::size_t> ring;
+  for(const auto& fi : fan)
+    ring.push_back(fi.first);
+  for(int rings : {0, 1, 2}) {
+    std::vector<std::size_t> region = ring;
+    for(int r = 0; r < rings; ++r) {
+      std::vector<std::size_t> grown = region;
+      for(std::size_t f : region)
+        for(int i = 0; i < 3; ++i)
+          if(g.neighbor[f][std::size_t(i)] != no_index)
+            grown.push_back(g.neighbor[f][std::size_t(i)]);
+      std::sort(grown.begin(), grown.end());
+      grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
+      region.swap(grown);
+    }
+    std::vector<int> cand = cv.sector_labels;
+    std::sort(cand.begin(), cand.end());
+    cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+    std::sort(cand.begin(), cand.end(), [&](int a, int b) { return misfit(g, region, a) < misfit(g, region, b); });
+    for(int l : cand) {
+      Edit e;
+      for(std::size_t f : region)
+        e.emplace_back(f, l);
+      out.push_back(std::move(e));
+    }
+  }
+  // Absorbing the smallest chart met at the corner.
+  std::size_t smallest = cv.sector_charts.front();
+  for(std::size_t c : cv.sector_charts)
+    if(s.charts[c].area < s.charts[smallest].area)
+      smallest = c;
+  absorb_edits(g, s, smallest, out);
+}
+
+struct Repair_statistics
+{
+  std::size_t iterations = 0;
+  std::size_t edits = 0;
+  std::size_t trials = 0;
+};
+
+// Greedy repair: each round, candidate edits around the violations (smallest charts first); the
+// first edit that lowers the score is kept. Stops when valid, when no edit helps, or after
+// max_rounds.
+inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, std::size_t max_rounds,
+                                double min_chart_fraction, std::size_t max_trials_per_round, double fidelity_weight)
+{
+  Repair_statistics st;
+  Scored cur = score(g, labels, fidelity_weight);
+  // Tiny charts first: absorbed into a neighbour whenever that does not make things worse.
+  {
+    bool changed = true;
+    while(changed) {
+      changed = false;
+      std::vector<std::size_t> order(cur.s.charts.size());
+      for(std::size_t c = 0; c < order.size(); ++c)
+        order[c] = c;
+      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return cur.s.charts[a].area < cur.s.charts[b].area;
+      });
+      for(std::size_t c : order) {
+        if(cur.s.charts[c].area >= min_chart_fraction * g.total_area)
+          break;
+        std::vector<Edit> edits;
+        absorb_edits(g, cur.s, c, edits);
+        for(const Edit& e : edits) {
+          std::vector<int> trial = labels;
+          apply(trial, e);
+          Scored sc = score(g, trial, fidelity_weight);
+          ++st.trials;
+          if(sc.score <= cur.score) {
+            labels.swap(trial);
+            cur = std::move(sc);
+            ++st.edits;
+            changed = true;
+            break;
+          }
+        }
+        if(changed)
+          break;
+      }
+    }
+  }
+  for(; st.iterations < max_rounds && cur.violations > 0; ++st.iterations) {
+    // Collect candidate edits, violations of the smallest charts first.
+    std::vector<std::pair<double, std::vector<Edit>>> groups;
+    const Chart_structure& s = cur.s;
+    {
+      std::vector<std::pair<std::size_t, std::size_t>> seen_pairs;
+      for(const auto& e : s.opposite_edges) {
+        std::size_t a = s.chart_of_face[e.first], b = s.chart_of_face[g.neighbor[e.first][std::size_t(e.second)]];
+        if(a > b)
+          std::swap(a, b);
+        if(std::find(seen_pairs.begin(), seen_pairs.end(), std::make_pair(a, b)) != seen_pairs.end())
+          continue;
+        seen_pairs.emplace_back(a, b);
+        std::vector<Edit> edits;
+        opposite_edits(g, s, e.first, e.second, edits);
+        groups.emplace_back((std::min)(s.charts[a].area, s.charts[b].area), std::move(edits));
+      }
+    }
+    for(std::size_t c = 0; c < s.charts.size(); ++c) {
+      const Chart& chart = s.charts[c];
+      std::vector<Edit> edits;
+      if(!chart.disk()) {
+        // Islands: neighbours whose only neighbour is this chart are absorbed into it.
+        for(std::size_t n : chart.neighbors)
+          if(s.charts[n].neighbors.size() == 1) {
+            Edit e;
+            for(std::size_t f : s.charts[n].faces)
+              e.emplace_back(f, chart.label);
+            edits.push_back(std::move(e));
+          }
+        strip_edits(g, s, c, edits);
+        absorb_edits(g, s, c, edits);
+      } else {
+        int t, l, r, rev;
+        if(chart_turning(chart, s.charts, t, l, r, rev))
+          continue;
+        absorb_edits(g, s, c, edits);
+        dissolve_edit(g, s, c, edits);
+        // Or absorb a neighbour.
+        for(std::size_t n : chart.neighbors) {
+          Edit e;
+          for(std::size_t f : s.charts[n].faces)
+            e.emplace_back(f, chart.label);
+          edits.push_back(std::move(e));
+        }
+      }
+      if(!edits.empty())
+        groups.emplace_back(chart.area, std::move(edits));
+    }
+    for(const Corner_vertex& cv : s.corners) {
+      if(corner_is_possible(cv))
+        continue;
+      std::vector<Edit> edits;
+      corner_edits(g, s, cv, edits);
+      double a = std::numeric_limits<double>::max();
+      for(std::size_t c : cv.sector_charts)
+        a = (std::min)(a, s.charts[c].area);
+      groups.emplace_back(a, std::move(edits));
+    }
+    std::stable_sort(groups.begin(), groups.end(),
+                     [](const auto& x, const auto& y) { return x.first < y.first; });
+    bool improved = false;
+    std::size_t trials = 0;
+    for(const auto& grp : groups) {
+      for(const Edit& e : grp.second) {
+        std::vector<int> trial = labels;
+        apply(trial, e);
+        Scored sc = score(g, trial, fidelity_weight);
+        ++st.trials;
+        ++trials;
+        if(sc.score < cur.score - 1e-9) {
+          labels.swap(trial);
+          cur = std::move(sc);
+          ++st.edits;
+          improved = true;
+          break;
+        }
+        if(trials >= max_trials_per_round)
+          break;
+      }
+      if(improved || trials >= max_trials_per_round)
+        break;
+    }
+    if(!improved)
+      break;
+  }
+  return st;
+}
+
+} // namespace labeling
+} // namespace internal
+} // namespace Polycube_cross_param
+} // namespace CGAL
+
+#endif
