@@ -244,6 +244,15 @@ TEST(PolycubeSurface, PointsOnThePolycubeRoundTrip)
     EXPECT_DOUBLE_EQ(p0[a], moved[a][g[a]]);
     EXPECT_DOUBLE_EQ(p0[u], 0.5 * (moved[u][g[u]] + moved[u][g[u] + 1]));
     EXPECT_DOUBLE_EQ(p0[v], 0.75 * moved[v][g[v]] + 0.25 * moved[v][g[v] + 1]);
+    const pcp::Polycube_point r0 = s.locate(p0, moved);
+    EXPECT_EQ(r0.squarelet, f0);
+    EXPECT_NEAR(r0.s, 0.5, 1e-9);
+    EXPECT_NEAR(r0.t, 0.25, 1e-9);
+    for(face_descriptor f : s.mesh().faces()) {
+      const pcp::Polycube_point q{f, unit(rng), unit(rng)};
+      const Point_3 x = s.point(q, moved);
+      EXPECT_LE(dist(s.point(s.locate(x, moved), moved), x), 1e-9 * (moved[0].back() + moved[1].back() + moved[2].back()));
+    }
   }
   // Errors.
   const Surface s(pcp::Polycube::unit({{{0, 0, 0}}}));
@@ -353,6 +362,11 @@ TEST(PolycubeSurface, WritesTriangulatedAndQuadOff)
   EXPECT_EQ(nv, s.mesh().number_of_vertices());
   EXPECT_EQ(nf, 2 * s.number_of_squarelets());
   EXPECT_NE(quad.str().find("\n4 "), std::string::npos);
+  std::ostringstream obj;
+  s.write_obj(obj, true);
+  const std::string o = obj.str();
+  EXPECT_EQ(static_cast<std::size_t>(std::count(o.begin(), o.end(), 'v')), s.mesh().number_of_vertices());
+  EXPECT_EQ(static_cast<std::size_t>(std::count(o.begin(), o.end(), 'f')), 2 * s.number_of_squarelets());
 }
 
 TEST(PolycubeSurface, CopiesKeepTheirOwnPropertyMaps)

@@ -317,28 +317,48 @@ public:
   */
   Polycube_point locate(const Point_3& p, double tolerance = -1) const
   {
+    return locate(p, polycube_.all_grid_lines(), tolerance);
+  }
+
+  /*!
+  \brief finds a point on the polycube at a 3D position, with other grid-line coordinates (the
+  same voxels fitted elsewhere); the inverse of `point(const Polycube_point&, const Polycube::Grid_lines&) const`.
+  \param p the position, on the surface placed with `lines` up to `tolerance`
+  \param lines grid lines with as many strictly increasing lines per axis as the polycube's
+  \param tolerance the largest distance to the surface accepted; a negative value means
+         1e-9 times the largest extent of `lines`
+  \return the point on the polycube (the squarelet with the smallest index when several hold it)
+  \throws Polycube_error `point_not_on_surface`, or `grid_line_count_mismatch` for `lines` of
+          the wrong size
+  */
+  Polycube_point locate(const Point_3& p, const Polycube::Grid_lines& lines, double tolerance = -1) const
+  {
+    for(int a = 0; a < 3; ++a)
+      if(lines[a].size() != polycube_.grid_lines(a).size())
+        throw Polycube_error(Polycube_error_code::grid_line_count_mismatch, "grid lines of axis " +
+                             Polycube::axis_name(a), 0, a);
     const std::array<double, 3> x{{to_double(p.x()), to_double(p.y()), to_double(p.z())}};
     if(tolerance < 0) {
       double ext = 0;
       for(int a = 0; a < 3; ++a)
-        ext = (std::max)(ext, polycube_.grid_lines(a).back() - polycube_.grid_lines(a).front());
+        ext = (std::max)(ext, lines[a].back() - lines[a].front());
       tolerance = 1e-9 * ext;
     }
     bool found = false;
     Polycube_point best;
     for(int a = 0; a < 3; ++a) {
       const int u = (a + 1) % 3, v = (a + 2) % 3;
-      for(int level : near_lines(a, x[a], tolerance))
-        for(int cu : near_cells(u, x[u], tolerance))
-          for(int cv : near_cells(v, x[v], tolerance))
+      for(int level : near_lines(lines[a], x[a], tolerance))
+        for(int cu : near_cells(lines[u], x[u], tolerance))
+          for(int cv : near_cells(lines[v], x[v], tolerance))
             for(int s = -1; s <= 1; s += 2) {
               auto it = squarelet_of_.find(key(a, s, level, cu, cv));
               if(it == squarelet_of_.end() || (found && !(it->second < best.squarelet)))
                 continue;
               found = true;
               best.squarelet = it->second;
-              best.s = local(u, cu, x[u]);
-              best.t = local(v, cv, x[v]);
+              best.s = local(lines[u], cu, x[u]);
+              best.t = local(lines[v], cv, x[v]);
             }
     }
     if(!found)
@@ -462,6 +482,30 @@ public:
     return out;
   }
 
+  /*!
+  \brief writes the surface in OBJ format.
+  \param out the stream
+  \param triangulated write two triangles per squarelet (diagonal from its first vertex) instead of one quad
+  \return `out`
+  */
+  std::ostream& write_obj(std::ostream& out, bool triangulated = true) const
+  {
+    out.precision(17);
+    for(vertex_descriptor v : mesh_.vertices())
+      out << "v " << mesh_.point(v) << '\n';
+    for(face_descriptor f : mesh_.faces()) {
+      std::vector<std::size_t> ids;
+      for(vertex_descriptor v : vertices_around_face(mesh_.halfedge(f), mesh_))
+        ids.push_back(static_cast<std::size_t>(v) + 1);
+      if(triangulated)
+        out << "f " << ids[0] << ' ' << ids[1] << ' ' << ids[2] << "\nf " << ids[0] << ' ' << ids[2] << ' ' << ids[3]
+            << '\n';
+      else
+        out << "f " << ids[0] << ' ' << ids[1] << ' ' << ids[2] << ' ' << ids[3] << '\n';
+    }
+    return out;
+  }
+
 private:
   static std::int64_t key(int a, int s, int level, int cu, int cv)
   {
@@ -489,9 +533,8 @@ private:
     return p;
   }
 
-  std::vector<int> near_lines(int a, double x, double tol) const
+  static std::vector<int> near_lines(const std::vector<double>& l, double x, double tol)
   {
-    const std::vector<double>& l = polycube_.grid_lines(a);
     std::vector<int> out;
     auto it = std::lower_bound(l.begin(), l.end(), x - tol);
     for(; it != l.end() && *it <= x + tol; ++it)
@@ -499,20 +542,21 @@ private:
     return out;
   }
 
-  std::vector<int> near_cells(int a, double x, double tol) const
+  // The cells [l[i], l[i+1]] that hold x up to tol.
+  static std::vector<int> near_cells(const std::vector<double>& l, double x, double tol)
   {
-    const std::vector<double>& l = polycube_.grid_lines(a);
     std::vector<int> out;
-    for(int i = 0; i + 1 < static_cast<int>(l.size()); ++i)
-      if(l[i] - tol <= x && x <= l[i + 1] + tol)
+    const int n = static_cast<int>(l.size()) - 1;
+    int i = static_cast<int>(std::lower_bound(l.begin(), l.end(), x - tol) - l.begin()) - 1;
+    for(i = (std::max)(i, 0); i < n && l[i] - tol <= x; ++i)
+      if(x <= l[i + 1] + tol)
         out.push_back(i);
     return out;
   }
 
-  double local(int a, int cell, double x) const
+  static double local(const std::vector<double>& l, int cell, double x)
   {
-    const double lo = polycube_.grid_line(a, cell), hi = polycube_.grid_line(a, cell + 1);
-    return (std::min)(1.0, (std::max)(0.0, (x - lo) / (hi - lo)));
+    return (std::min)(1.0, (std::max)(0.0, (x - l[cell]) / (l[cell + 1] - l[cell])));
   }
 
   static Plane_unfolding swap_sides(Plane_unfolding u)
