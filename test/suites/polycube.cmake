@@ -3,4 +3,5 @@
 pcp_add_gtest(test_polycube
   ${CMAKE_CURRENT_SOURCE_DIR}/polycube/test_polycube_core.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/polycube/test_polycube_surface.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/polycube/test_construction.cpp
 )

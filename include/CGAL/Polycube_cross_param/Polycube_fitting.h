@@ -5,6 +5,7 @@
 
 #include <CGAL/Polycube_cross_param/Error.h>
 #include <CGAL/Polycube_cross_param/Polycube.h>
+#include <CGAL/Polycube_cross_param/internal/Grid_line_optimizer.h>
 #include <CGAL/Polycube_cross_param/internal/Indexed_triangles.h>
 #include <CGAL/Polycube_cross_param/internal/Squarelet_soup.h>
 #include <CGAL/Polycube_cross_param/internal/Winding_occupancy.h>
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -91,7 +93,7 @@ struct Polycube_fit
   double mean_distance_mesh_to_polycube = 0; ///< mean distance from the mesh surface to the polycube surface
   double mean_distance_polycube_to_mesh = 0; ///< mean distance from the polycube surface to the mesh surface
   double bbox_diagonal = 0;                  ///< diagonal of the mesh's bounding box (the unit of relative distances)
-  int iterations = 0;                        ///< fitting iterations done (0 for `measure_fit()` alone)
+  int iterations = 0;                        ///< assignment iterations done (0 for `measure_fit()`)
 };
 
 /*!
@@ -109,8 +111,16 @@ struct Polycube_fitting_options
   double normal_cosine = 0.5;
   /// Largest number of mesh faces sampled (evenly, by index) for the fitting and the distances.
   std::size_t max_samples = 20000;
-  /// Sampling cells along the longest side for the volume measurements.
+  /// Sampling cells along the longest side for the volume measurements and the volume descent.
   int measure_resolution = 128;
+  /// Whether the assignment iterations are followed by a coordinate descent that moves every
+  /// grid line, among the lines of the sampling grid, to minimise the symmetric-difference
+  /// volume with the voxels fixed.
+  bool volume_descent = true;
+  /// The fitted grid is the best of several starts (iterations from the initial placement,
+  /// descent first, both followed by a descent) by the score `relative symmetric difference +
+  /// distance_weight * (sum of the two mean distances) / bbox diagonal`.
+  double distance_weight = 10;
   /// Whether `initial_scale` / `initial_offset` give the initial placement; otherwise the unit
   /// grid of the voxels' bounding box is stretched onto the mesh's bounding box.
   bool use_initial_transform = false;
@@ -331,6 +341,92 @@ inline Polycube_fit measure(const Polycube& p, const Indexed_triangles& mesh, co
   return fit;
 }
 
+// Moves the grid lines, among the lines of a fine grid over the mesh, to minimise the volume of
+// the symmetric difference with the voxels fixed (coordinate descent, order and gap kept).
+// Returns false (and leaves p) when an axis has more lines than the fine grid.
+inline bool descend_symmetric_difference(Polycube& p, const Indexed_triangles& mesh, int resolution,
+                                         double min_gap)
+{
+  const Triangle_soup soup = mesh.soup();
+  const std::array<double, 6> bb = mesh.bbox();
+  const double extent = std::max({bb[3] - bb[0], bb[4] - bb[1], bb[5] - bb[2]});
+  const double h = extent / resolution;
+  std::array<int, 3> n;
+  Point3d origin;
+  for(int a = 0; a < 3; ++a) {
+    n[a] = std::max(3, int(std::ceil((bb[a + 3] - bb[a]) / h)) + 2);
+    origin[a] = 0.5 * (bb[a] + bb[a + 3]) - 0.5 * n[a] * h;
+  }
+  const int g = std::max(1, int(std::ceil(min_gap / h)));
+  Fine_lines L;
+  for(int a = 0; a < 3; ++a) {
+    const int m = int(p.grid_lines(a).size());
+    if((m - 1) * g > n[a]) return false;
+    for(double x : p.grid_lines(a)) L[a].push_back(int(std::lround((x - origin[a]) / h)));
+    for(int i = 0; i < m; ++i) L[a][i] = std::max(std::max(L[a][i], 0), i > 0 ? L[a][i - 1] + g : 0);
+    for(int i = m - 1; i >= 0; --i) L[a][i] = std::min(L[a][i], i + 1 < m ? L[a][i + 1] - g : n[a]);
+  }
+  const double sv = soup.signed_volume();
+  const Fine_occupancy occ = compute_occupancy(soup, origin, h, n, sv >= 0 ? 1 : -1);
+  const std::vector<float> ones(occ.cells(), 1.f);
+  const Grid_line_optimizer opt(occ, ones, ones);
+  auto slab_cost = [&](int a, int slab, int x0, int x1) {
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    double cost = 0;
+    Cell q;
+    q[a] = slab;
+    for(int u = 0; u + 1 < int(L[b].size()); ++u)
+      for(int v = 0; v + 1 < int(L[c].size()); ++v) {
+        std::array<int, 3> lo, hi;
+        lo[a] = x0;
+        hi[a] = x1;
+        lo[b] = L[b][u];
+        hi[b] = L[b][u + 1];
+        lo[c] = L[c][v];
+        hi[c] = L[c][v + 1];
+        q[b] = u;
+        q[c] = v;
+        const double in = opt.inside(lo, hi);
+        cost += p.is_voxel(q) ? double(x1 - x0) * (hi[b] - lo[b]) * (hi[c] - lo[c]) - in : in;
+      }
+    return cost;
+  };
+  for(int sweep = 0; sweep < 20; ++sweep) {
+    bool changed = false;
+    for(int a = 0; a < 3; ++a)
+      for(int l = 0; l < int(L[a].size()); ++l) {
+        const int lo = l > 0 ? L[a][l - 1] + g : 0;
+        const int hi = l + 1 < int(L[a].size()) ? L[a][l + 1] - g : n[a];
+        auto cost_at = [&](int x) {
+          double c = 0;
+          if(l > 0) c += slab_cost(a, l - 1, L[a][l - 1], x);
+          if(l + 1 < int(L[a].size())) c += slab_cost(a, l, x, L[a][l + 1]);
+          return c;
+        };
+        double best = cost_at(L[a][l]);
+        int best_x = L[a][l];
+        for(int x = lo; x <= hi; ++x) {
+          const double c = cost_at(x);
+          if(c < best - 1e-9) {
+            best = c;
+            best_x = x;
+          }
+        }
+        if(best_x != L[a][l]) {
+          L[a][l] = best_x;
+          changed = true;
+        }
+      }
+    if(!changed) break;
+  }
+  for(int a = 0; a < 3; ++a) {
+    std::vector<double> x;
+    for(int i : L[a]) x.push_back(origin[a] + i * h);
+    p.set_grid_lines(a, x);
+  }
+  return true;
+}
+
 inline Indexed_triangles checked_mesh_copy_impl(const Indexed_triangles& m)
 {
   if(m.triangles.empty()) throw Polycube_fitting_error(Polycube_fitting_error_code::empty_mesh);
@@ -387,7 +483,10 @@ The initial grid stretches the voxels' grid onto the mesh's bounding box (or fol
 section 2): every sampled mesh face is assigned to the nearest squarelet whose outward normal is
 compatible with the face's normal, and every grid line moves to the area-weighted mean of the
 coordinates (along its axis) of the faces assigned to its squarelets; lines keep their order
-with a gap of at least `min_gap` (weighted least-squares projection). The same voxel set can so
+with a gap of at least `min_gap` (weighted least-squares projection). Finally a coordinate
+descent moves each grid line to the position of the sampling grid that minimises the
+symmetric-difference volume between voxels and mesh (`volume_descent`). Both are also tried in
+the other order, and the grid with the best score (`distance_weight`) is returned. The same voxel set can so
 be fitted to several meshes, each with its own grid lines.
 
 \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map
@@ -433,55 +532,92 @@ Polycube fit_polycube(const Polycube& polycube, const TriangleMesh& tm,
     p.set_grid_lines(a, L);
   }
   const std::vector<internal::Face_sample> samples = internal::face_samples(mesh, options.max_samples);
-  int it = 0;
-  for(; it < options.iterations; ++it) {
-    const auto rects = internal::squarelet_rects(p);
-    std::array<std::vector<double>, 3> sw, swx;
-    for(int a = 0; a < 3; ++a) {
-      sw[a].assign(p.grid_lines(a).size(), 0.0);
-      swx[a].assign(p.grid_lines(a).size(), 0.0);
-    }
-    for(const internal::Face_sample& s : samples) {
-      double best = std::numeric_limits<double>::max();
-      const internal::Squarelet_rect* chosen = nullptr;
-      for(int d = 0; d < 6; ++d) {
-        const double cosine = (d % 2 ? 1.0 : -1.0) * s.n[d / 2];
-        if(cosine < options.normal_cosine) continue;
-        for(const internal::Squarelet_rect& r : rects[d]) {
-          const double d2 = r.dist2(s.p);
-          if(d2 < best) {
-            best = d2;
-            chosen = &r;
+  // assignment / mean iterations from the current grid of q; returns the iterations done
+  auto assign = [&](Polycube& p) {
+    int it = 0;
+    for(; it < options.iterations; ++it) {
+      const auto rects = internal::squarelet_rects(p);
+      std::array<std::vector<double>, 3> sw, swx;
+      for(int a = 0; a < 3; ++a) {
+        sw[a].assign(p.grid_lines(a).size(), 0.0);
+        swx[a].assign(p.grid_lines(a).size(), 0.0);
+      }
+      for(const internal::Face_sample& s : samples) {
+        double best = std::numeric_limits<double>::max();
+        const internal::Squarelet_rect* chosen = nullptr;
+        for(int d = 0; d < 6; ++d) {
+          const double cosine = (d % 2 ? 1.0 : -1.0) * s.n[d / 2];
+          if(cosine < options.normal_cosine) continue;
+          for(const internal::Squarelet_rect& r : rects[d]) {
+            const double d2 = r.dist2(s.p);
+            if(d2 < best) {
+              best = d2;
+              chosen = &r;
+            }
           }
         }
+        if(!chosen) continue;
+        sw[chosen->axis][chosen->line] += s.w;
+        swx[chosen->axis][chosen->line] += s.w * s.p[chosen->axis];
       }
-      if(!chosen) continue;
-      sw[chosen->axis][chosen->line] += s.w;
-      swx[chosen->axis][chosen->line] += s.w * s.p[chosen->axis];
-    }
-    double moved = 0;
-    for(int a = 0; a < 3; ++a) {
-      const std::vector<double>& old = p.grid_lines(a);
-      double total = 0;
-      for(double w : sw[a]) total += w;
-      std::vector<double> target(old.size()), weight(old.size());
-      for(std::size_t l = 0; l < old.size(); ++l) {
-        target[l] = sw[a][l] > 0 ? swx[a][l] / sw[a][l] : old[l];
-        weight[l] = sw[a][l] + 1e-6 * (total > 0 ? total : 1.0); // unassigned lines follow their neighbours
+      double moved = 0;
+      for(int a = 0; a < 3; ++a) {
+        const std::vector<double>& old = p.grid_lines(a);
+        double total = 0;
+        for(double w : sw[a]) total += w;
+        std::vector<double> target(old.size()), weight(old.size());
+        for(std::size_t l = 0; l < old.size(); ++l) {
+          target[l] = sw[a][l] > 0 ? swx[a][l] / sw[a][l] : old[l];
+          weight[l] = sw[a][l] + 1e-6 * (total > 0 ? total : 1.0); // unassigned lines follow their neighbours
+        }
+        std::vector<double> next = internal::monotone_projection(target, weight, gap);
+        for(std::size_t l = 0; l < old.size(); ++l) moved = std::max(moved, std::abs(next[l] - old[l]));
+        p.set_grid_lines(a, next);
       }
-      std::vector<double> next = internal::monotone_projection(target, weight, gap);
-      for(std::size_t l = 0; l < old.size(); ++l) moved = std::max(moved, std::abs(next[l] - old[l]));
-      p.set_grid_lines(a, next);
+      if(moved < 1e-9 * diag) {
+        ++it;
+        break;
+      }
     }
-    if(moved < 1e-9 * diag) {
-      ++it;
-      break;
+    return it;
+  };
+  auto descend = [&](Polycube& q) {
+    return options.volume_descent && internal::descend_symmetric_difference(q, mesh, options.measure_resolution, gap);
+  };
+  // Several starts (the iterations alone can drift from a poor placement, the descent alone can
+  // collapse a limb it does not overlap): keep the grid with the best score.
+  struct Trial { Polycube p; int iterations; };
+  std::vector<Trial> trials;
+  {
+    Polycube a = p;
+    const int ia = assign(a);
+    trials.push_back({a, ia});
+    if(descend(a)) trials.push_back({a, ia});
+    Polycube d = p;
+    if(descend(d)) {
+      trials.push_back({d, 0});
+      const int id = assign(d);
+      trials.push_back({d, id});
+      if(descend(d)) trials.push_back({d, id});
     }
   }
-  if(fit) {
-    *fit = internal::measure(p, mesh, options);
-    fit->iterations = it;
+  double best_score = std::numeric_limits<double>::max();
+  Polycube_fit result;
+  int it = 0;
+  for(const Trial& t : trials) {
+    const Polycube_fit f = internal::measure(t.p, mesh, options);
+    const double score = f.relative_symmetric_difference +
+                         options.distance_weight *
+                             (f.mean_distance_mesh_to_polycube + f.mean_distance_polycube_to_mesh) / f.bbox_diagonal;
+    if(score < best_score) {
+      best_score = score;
+      result = f;
+      p = t.p;
+      it = t.iterations;
+    }
   }
+  result.iterations = it;
+  if(fit) *fit = result;
   return p;
 }
 
