@@ -267,3 +267,76 @@ TEST(PolycubeIo, ValidFileInTheRepository)
   EXPECT_FALSE(p.is_unit());
   EXPECT_EQ(p.grid_line(0, 5), 9.5);
 }
+
+// All 254 non-trivial configurations of the eight cells around one grid vertex, against an
+// independent classification: the link of the vertex is the graph on the six half-axes whose
+// edges are the squarelets at the vertex. A half-axis of degree 4 is an edge contact; otherwise
+// the surface is a disk at the vertex iff the link is one cycle.
+TEST(Polycube, EveryConfigurationAroundAVertex)
+{
+  int edge_cases = 0, vertex_cases = 0;
+  for(int mask = 1; mask < 255; ++mask) {
+    std::vector<pcp::Cell> voxels;
+    for(int o = 0; o < 8; ++o)
+      if(mask >> o & 1)
+        voxels.push_back({{o & 1, (o >> 1) & 1, (o >> 2) & 1}});
+    const pcp::Polycube p({{2, 2, 2}}, voxels);
+    // Independent link graph: node 2*axis + side.
+    std::vector<std::vector<int>> adj(6);
+    for(int o = 0; o < 8; ++o)
+      for(int b = 0; b < 3; ++b) {
+        const int q = o ^ (1 << b);
+        if(q < o || ((mask >> o & 1) == (mask >> q & 1)))
+          continue;
+        const int c = (b + 1) % 3, d = (b + 2) % 3;
+        const int n1 = 2 * c + (o >> c & 1), n2 = 2 * d + (o >> d & 1);
+        adj[n1].push_back(n2);
+        adj[n2].push_back(n1);
+      }
+    bool degree4 = false;
+    for(const auto& a : adj)
+      degree4 = degree4 || a.size() == 4;
+    int cycles = 0;
+    std::vector<bool> seen(6, false);
+    for(int s = 0; s < 6; ++s) {
+      if(seen[s] || adj[s].empty())
+        continue;
+      ++cycles;
+      std::vector<int> stack{s};
+      seen[s] = true;
+      while(!stack.empty()) {
+        const int x = stack.back();
+        stack.pop_back();
+        for(int y : adj[x])
+          if(!seen[y]) {
+            seen[y] = true;
+            stack.push_back(y);
+          }
+      }
+    }
+    const std::vector<pcp::Polycube_error> bad = p.non_manifold_elements();
+    bool edge_reported = false, centre_reported = false;
+    for(const pcp::Polycube_error& e : bad) {
+      if(e.code() == Code::edge_contact)
+        edge_reported = true;
+      else if(e.element() == pcp::Cell{{1, 1, 1}})
+        centre_reported = true;
+      else
+        ADD_FAILURE() << "mask " << mask << ": unexpected " << e.what();
+    }
+    EXPECT_EQ(edge_reported, degree4) << "mask " << mask;
+    EXPECT_EQ(centre_reported, !degree4 && cycles > 1) << "mask " << mask;
+    edge_cases += degree4 ? 1 : 0;
+    vertex_cases += (!degree4 && cycles > 1) ? 1 : 0;
+    // A one-cycle link means the voxels and the empty cells of the block are each face-connected:
+    // the polycube is valid.
+    if(!degree4 && cycles == 1) {
+      const std::optional<pcp::Polycube_error> e = p.diagnose();
+      EXPECT_FALSE(e) << "mask " << mask << ": " << e->what();
+    }
+  }
+  EXPECT_GT(edge_cases, 0);
+  EXPECT_GT(vertex_cases, 0);
+  std::cout << "around a vertex: " << edge_cases << " configurations with an edge contact, " << vertex_cases
+            << " with only a vertex contact\n";
+}
