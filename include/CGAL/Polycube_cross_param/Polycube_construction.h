@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -111,8 +112,8 @@ struct Polycube_construction_options
   double max_weight = 20;
   /// Genus required of the polycube; negative: the mesh's genus (Euler characteristic).
   int target_genus = -1;
-  /// If the search fails, it is retried this many times with a 1.5 times finer sampling,
-  /// 1.5 times more grid lines and twice the voxels.
+  /// If the search fails, it is retried this many times with a 1.5 times finer sampling (at most
+  /// 240 cells along the longest side), 1.5 times more grid lines and twice the voxels.
   int retries = 2;
 };
 
@@ -298,7 +299,10 @@ Polycube construct_polycube(const TriangleMesh& tm,
     }
     rep.fine_resolution = resolution;
     rep.fine_cells = n;
-    const internal::Fine_occupancy occ = internal::compute_occupancy(soup, origin, h, n, orientation);
+    // The occupancy only lives until the optimizer has its prefix sums (memory: about 40 bytes
+    // per fine cell at the peak).
+    auto occ = std::make_unique<internal::Fine_occupancy>(
+        internal::compute_occupancy(soup, origin, h, n, orientation));
     // Thin parts weigh more: a unit of volume of local thickness t (fine cells) costs
     // clamp(T / t, 1, max_weight) with T = thin_reference * resolution, inside and outside alike.
     const double T = options.thin_reference * resolution;
@@ -308,7 +312,8 @@ Polycube construct_polycube(const TriangleMesh& tm,
         w[i] = float(std::min(options.max_weight, std::max(1.0, T / std::max(1e-3, double(thickness[i])))));
       return w;
     };
-    const internal::Grid_line_optimizer opt(occ, weight(occ.inside_thickness), weight(occ.outside_thickness));
+    const internal::Grid_line_optimizer opt(*occ, weight(occ->inside_thickness), weight(occ->outside_thickness));
+    occ.reset();
     const double mesh_fine_volume = rep.mesh_volume / (h * h * h);
     const double weighted_volume = opt.cost_excluded({{0, 0, 0}}, n);
     internal::Fine_lines L;
@@ -345,7 +350,7 @@ Polycube construct_polycube(const TriangleMesh& tm,
       }
     }
     if(best == nullptr) {
-      resolution = resolution * 3 / 2;
+      resolution = std::max(resolution, std::min(resolution * 3 / 2, 240)); // memory grows as its cube
       if(options.grid_lines == 0) max_lines = max_lines * 3 / 2;
       max_voxels *= 2;
     }
