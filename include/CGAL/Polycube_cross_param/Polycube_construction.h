@@ -100,8 +100,11 @@ struct Polycube_construction_options
   /// If positive: use at most this many grid lines in total (and the smallest symmetric
   /// difference among such polycubes); 0 chooses the number automatically.
   int grid_lines = 0;
-  /// Largest number of voxels of the result.
+  /// Largest number of voxels of the result, for a genus-0 mesh.
   std::size_t max_voxels = 200;
+  /// Voxels allowed in addition per handle of the target genus (each handle needs its own ring
+  /// of voxels): the limit is `max_voxels + voxels_per_handle * genus`.
+  std::size_t voxels_per_handle = 50;
   /// Automatic choice: each grid line costs this fraction of the (weighted) mesh volume in the
   /// score `weighted_difference + line_cost * grid lines` (see `Polycube_candidate`).
   double line_cost = 0.004;
@@ -238,7 +241,8 @@ voxel columns with few voxels:
 3. each such grid gives a candidate: largest face-connected component, filled cavities, edge and
    vertex contacts repaired by adding or removing the voxel that costs the least volume, then the
    genus of its surface (Euler);
-4. among the candidates of the required genus with at most `max_voxels` voxels, the one with
+4. among the candidates of the required genus with at most `max_voxels` (plus
+   `voxels_per_handle` per handle) voxels, the one with
    the best score (see `Polycube_construction_options::line_cost`) is returned.
 
 \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map (polygons are
@@ -282,7 +286,7 @@ Polycube construct_polycube(const TriangleMesh& tm,
 
   int resolution = options.fine_resolution;
   int max_lines = options.grid_lines > 0 ? options.grid_lines : options.max_grid_lines;
-  std::size_t max_voxels = options.max_voxels;
+  std::size_t max_voxels = options.max_voxels + options.voxels_per_handle * std::size_t(std::max(0, rep.target_genus));
   const internal::Construction_candidate* best = nullptr;
   std::vector<internal::Construction_candidate> all;
   internal::Point3d origin{{0, 0, 0}};
