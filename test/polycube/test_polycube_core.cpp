@@ -27,7 +27,7 @@ Code code_of(const pcp::Polycube& p)
 TEST(PolycubeError, EveryCodeHasItsOwnMessage)
 {
   std::set<std::string> seen;
-  for(int c = static_cast<int>(Code::too_few_grid_lines); c <= static_cast<int>(Code::point_not_on_surface); ++c) {
+  for(int c = static_cast<int>(Code::too_few_grid_lines); c <= static_cast<int>(Code::grid_too_large); ++c) {
     const std::string m = pcp::message(static_cast<Code>(c));
     EXPECT_NE(m, "unknown polycube error") << "code " << c;
     EXPECT_TRUE(seen.insert(m).second) << "message of code " << c << " repeats: " << m;
@@ -237,6 +237,8 @@ TEST(PolycubeIo, InvalidFilesGiveTheirCodeAndLine)
     {"unknown_keyword.polycube", Code::unexpected_content, 2},
     {"one_grid_line.polycube", Code::too_few_grid_lines, 2},
     {"missing_voxels_line.polycube", Code::truncated_file, 3},
+    {"huge_index.polycube", Code::grid_too_large, 4},
+    {"huge_grid.polycube", Code::grid_too_large, 6},
   };
   for(const Case& c : cases) {
     SCOPED_TRACE(c.file);

@@ -43,6 +43,13 @@ public:
   /// Grid-line coordinates of the three axes.
   using Grid_lines = std::array<std::vector<double>, 3>;
 
+  /// The largest number of cells along one axis that the reader and the surface accept.
+  static constexpr int max_cells_per_axis = (1 << 19) - 1;
+
+  /// The largest total number of grid cells that the reader accepts (the voxel form stores one
+  /// byte per grid cell).
+  static constexpr long long max_cells = 1LL << 28;
+
   /// constructs an empty polycube with no grid cell.
   Polycube() { rebuild(); }
 

@@ -36,7 +36,8 @@ enum class Polycube_error_code : int {
   write_failed,             ///< writing a polycube file failed
   invalid_structure,        ///< a combinatorial polycube structure is inconsistent
   invalid_point,            ///< a point on the polycube names no squarelet or has s,t outside [0,1]
-  point_not_on_surface      ///< a 3D point is not on the polycube surface
+  point_not_on_surface,     ///< a 3D point is not on the polycube surface
+  grid_too_large            ///< the grid has too many cells (see `Polycube::max_cells_per_axis`)
 };
 
 /*!
@@ -67,6 +68,7 @@ inline const char* message(Polycube_error_code code)
   case Polycube_error_code::invalid_structure: return "the combinatorial polycube structure is inconsistent";
   case Polycube_error_code::invalid_point: return "invalid point on the polycube";
   case Polycube_error_code::point_not_on_surface: return "the point is not on the polycube surface";
+  case Polycube_error_code::grid_too_large: return "the grid has too many cells";
   }
   return "unknown polycube error";
 }

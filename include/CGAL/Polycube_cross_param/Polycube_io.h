@@ -85,7 +85,9 @@ without grid lines gets the unit grid 0,1,...,m+1 where m is the largest voxel i
         (a voxel line with fewer than three indices, or fewer voxel lines than announced),
         `unexpected_content`, the grid-line codes, `voxel_outside_grid`, `duplicate_voxel`,
         `empty`, and the surface codes (`edge_contact`, `vertex_contact`, `disconnected`,
-        `cavity`: the line is that of the last listed voxel around the grid element)
+        `cavity`: the line is that of the last listed voxel around the grid element),
+        `grid_too_large` (more than `Polycube::max_cells_per_axis` cells along an axis or
+        `Polycube::max_cells` in all)
 */
 inline Polycube read_polycube(std::istream& in, const std::string& name = "<stream>")
 {
@@ -128,6 +130,9 @@ inline Polycube read_polycube(std::istream& in, const std::string& name = "<stre
           throw fail(Code::unexpected_content, line,
                      "second grid-line line for axis " + Polycube::axis_name(a) + " (first on line " +
                        std::to_string(lines_at[a]) + ")");
+        if(static_cast<long long>(tok.size()) - 2 > Polycube::max_cells_per_axis)
+          throw fail(Code::grid_too_large, line, "more than " + std::to_string(Polycube::max_cells_per_axis) +
+                                                   " cells along " + Polycube::axis_name(a));
         std::vector<double> l;
         for(std::size_t i = 1; i < tok.size(); ++i) {
           double x = 0;
@@ -172,6 +177,10 @@ inline Polycube read_polycube(std::istream& in, const std::string& name = "<stre
       if(!internal::parse_int(tok[a], c[a]))
         throw fail(Code::bad_token, line, "voxel index '" + tok[a] + "' is not an integer");
     for(int a = 0; a < 3; ++a)
+      if(!lines[a] && c[a] >= Polycube::max_cells_per_axis)
+        throw fail(Code::grid_too_large, line, "voxel index " + tok[a] + " along " + Polycube::axis_name(a) +
+                                                 " (at most " + std::to_string(Polycube::max_cells_per_axis - 1) + ")");
+    for(int a = 0; a < 3; ++a)
       if(c[a] < 0 || (lines[a] && c[a] + 1 >= static_cast<int>(lines[a]->size())))
         throw Polycube_error(Code::voxel_outside_grid,
                              "voxel (" + tok[0] + ", " + tok[1] + ", " + tok[2] + "): index along " +
@@ -205,6 +214,11 @@ inline Polycube read_polycube(std::istream& in, const std::string& name = "<stre
     for(int i = 0; i <= (std::max)(m, 1); ++i)
       grid[a].push_back(i);
   }
+  const long long cells = static_cast<long long>(grid[0].size() - 1) * static_cast<long long>(grid[1].size() - 1) *
+                          static_cast<long long>(grid[2].size() - 1);
+  if(cells > Polycube::max_cells)
+    throw fail(Code::grid_too_large, voxels_line, std::to_string(cells) + " grid cells (at most " +
+                                                    std::to_string(Polycube::max_cells) + ")");
   Polycube p(std::move(grid), std::move(voxels));
   if(std::optional<Polycube_error> e = p.diagnose()) {
     // Locate the problem in the file: the last listed voxel among the cells around it.

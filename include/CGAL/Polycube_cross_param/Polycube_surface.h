@@ -146,11 +146,16 @@ public:
   /*!
   \brief builds the surface of a polycube.
   \param polycube the polycube
-  \throws Polycube_error when the polycube is invalid (`Polycube::validate()`)
+  \throws Polycube_error when the polycube is invalid (`Polycube::validate()`), or
+          `grid_too_large` with more than `Polycube::max_cells_per_axis` cells along an axis
   */
   explicit Polycube_surface(const Polycube& polycube) : polycube_(polycube)
   {
     polycube_.validate();
+    for(int a = 0; a < 3; ++a)
+      if(polycube_.number_of_cells(a) > Polycube::max_cells_per_axis)
+        throw Polycube_error(Polycube_error_code::grid_too_large,
+                             std::to_string(polycube_.number_of_cells(a)) + " cells along " + Polycube::axis_name(a), 0, a);
     build_mesh();
     build_planes();
     build_rectangles();
