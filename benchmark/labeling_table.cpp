@@ -1,5 +1,6 @@
 // labeling_table [MESH...] [--compactness C] [--fidelity W] [--out DIR]
-// (--compactness C: only that value instead of the default schedule)
+// (--compactness C: only that value instead of the default schedule). 'misfit' is the
+// area-weighted mean of 1 - n.d (face normal against its label's direction).
 // Automatic six-direction polycube labeling (normals, Potts graph cut, validity repair) of each
 // mesh; prints a table: faces, charts after each step, repair rounds, validity, times. With no
 // mesh, runs the generated shapes (PCP_GENERATED_DIR) and a few real meshes (PCP_MESH_DIR).
@@ -52,7 +53,7 @@ int main(int argc, char** argv)
   if(!out_dir.empty())
     fs::create_directories(out_dir);
   std::printf("| mesh | faces | charts (normals) | charts (graph cut) | charts (final) | repair rounds / edits / trials "
-              "| compactness (attempts) | result | graph cut s | repair s |\n|---|---:|---:|---:|---:|---|---|---|---:|---:|\n");
+              "| compactness, absorb ratio (attempts) | misfit (normals -> final) | result | graph cut s | repair s |\n|---|---:|---:|---:|---:|---|---|---|---|---:|---:|\n");
   int status = 0;
   for(const std::string& file : files) {
     Mesh m;
@@ -64,10 +65,10 @@ int main(int argc, char** argv)
       continue;
     }
     const pcp::Labeling_result r = pcp::compute_polycube_labeling(m, options);
-    std::printf("| %s | %zu | %zu | %zu | %zu | %zu / %zu / %zu | %g (%zu) | %s | %.2f | %.2f |\n",
+    std::printf("| %s | %zu | %zu | %zu | %zu | %zu / %zu / %zu | %g, %g (%zu) | %.3f -> %.3f | %s | %.2f | %.2f |\n",
                 fs::path(file).filename().string().c_str(), std::size_t(num_faces(m)), r.charts_by_normals,
                 r.charts_after_graph_cut, r.charts, r.repair_rounds, r.repair_edits, r.repair_trials,
-                r.compactness, r.attempts, r.check.summary().c_str(), r.seconds_graph_cut, r.seconds_repair);
+                r.compactness, r.absorb_ratio, r.attempts, r.misfit_by_normals, r.misfit, r.check.summary().c_str(), r.seconds_graph_cut, r.seconds_repair);
     std::fflush(stdout);
     for(std::size_t k = 0; k < r.check.violations.size() && k < 5; ++k)
       std::fprintf(stderr, "  %s: %s\n", fs::path(file).filename().string().c_str(),

@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cstddef>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -430,9 +431,9 @@ struct Labeling_options
   /// Run the Potts graph cut after the per-face normal labeling.
   bool graph_cut = true;
   /// Weights of the Potts smoothness term per edge (edge length over mean edge length), relative
-  /// to the data term per face (area over mean area times the fidelity cost), tried in order until
-  /// the repaired labeling is valid; the result is the first valid one, else the one with the
-  /// fewest violations. Larger: fewer, more compact charts.
+  /// to the data term per face (area over mean area times the fidelity cost), tried in order (each
+  /// with every `absorb_ratios` value) until the repaired labeling is valid; the result is the
+  /// first valid one, else the one with the fewest violations. Larger: fewer, more compact charts.
   std::vector<double> compactness = {1.0, 2.0, 0.5, 3.0};
   /// Width of the Gaussian fidelity cost \f$1 - \exp(-\frac12((n\cdot d - 1)/\sigma)^2)\f$ of
   /// giving a face of unit normal \f$n\f$ the direction \f$d\f$.
@@ -448,6 +449,11 @@ struct Labeling_options
   /// Weight, in the repair objective, of the area fraction of misaligned normals
   /// (\f$\sum A (1 - n\cdot d) / \sum A\f$) against the violations (weights 1 to 4 each).
   double repair_fidelity_weight = 10.0;
+  /// Ratios of neighbour area to chart area up to which the repair may relabel a whole
+  /// neighbouring chart with the label of a chart whose boundary turns wrongly; one attempt per
+  /// value (for each compactness), in order: the small ratio keeps the labeling close to the
+  /// normals, the unbounded one (infinity) merges more readily and reaches validity more often.
+  std::vector<double> absorb_ratios = {2.0, std::numeric_limits<double>::infinity()};
 };
 
 /*!
@@ -463,8 +469,15 @@ struct Labeling_result
   std::size_t repair_edits = 0;           ///< accepted edits (including tiny-chart absorptions)
   std::size_t repair_trials = 0;          ///< candidate edits evaluated
   Labeling_check check;                   ///< the independent check of the final labeling
+  /// Area-weighted mean of \f$1 - n\cdot d\f$ (face normal against its label's direction) of the
+  /// per-face normal labeling: the lower bound of `misfit`.
+  double misfit_by_normals = 0;
+  /// Area-weighted mean of \f$1 - n\cdot d\f$ of the returned labeling (0: every face labelled
+  /// by its exact normal direction; 1: 90 degrees on average).
+  double misfit = 0;
   double compactness = 0;                 ///< the compactness of the returned attempt
-  std::size_t attempts = 0;               ///< number of compactness values tried
+  double absorb_ratio = 0;                ///< the absorb ratio of the returned attempt
+  std::size_t attempts = 0;               ///< number of (compactness, absorb ratio) attempts made
   double seconds_graph_cut = 0;           ///< time of the graph cuts (all attempts)
   double seconds_repair = 0;              ///< time of the repair loops (all attempts)
 };
@@ -505,7 +518,15 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
   if(schedule.empty() || !options.graph_cut)
     schedule.assign(1, schedule.empty() ? 1.0 : schedule.front());
   double seconds_graph_cut = 0, seconds_repair = 0;
-  for(double compactness : schedule) {
+  std::vector<double> ratios = options.absorb_ratios;
+  if(ratios.empty())
+    ratios.assign(1, std::numeric_limits<double>::infinity());
+  std::vector<std::pair<double, double>> attempts;
+  for(double compactness : schedule)
+    for(double ratio : ratios)
+      attempts.emplace_back(compactness, ratio);
+  for(const auto& attempt : attempts) {
+    const double compactness = attempt.first;
     Labeling_result r;
     const auto t0 = Clock::now();
     r.labels = by_normals;
@@ -517,7 +538,7 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
     if(options.repair) {
       const il::Repair_statistics st = il::repair(g, r.labels, options.max_repair_rounds,
                                                   options.min_chart_area_fraction, options.max_trials_per_round,
-                                                  options.repair_fidelity_weight);
+                                                  options.repair_fidelity_weight, attempt.second);
       r.repair_rounds = st.iterations;
       r.repair_edits = st.edits;
       r.repair_trials = st.trials;
@@ -526,6 +547,7 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
     r.check = il::check(g, r.labels);
     r.charts = r.check.charts;
     r.compactness = compactness;
+    r.absorb_ratio = attempt.second;
     seconds_graph_cut += std::chrono::duration<double>(t1 - t0).count();
     seconds_repair += std::chrono::duration<double>(t2 - t1).count();
     ++best.attempts;
@@ -538,6 +560,14 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
     if(best.check.valid())
       break;
   }
+  auto mean_misfit = [&](const std::vector<int>& labels) {
+    double m = 0;
+    for(std::size_t f = 0; f < g.num_faces(); ++f)
+      m += g.areas[f] * (1.0 - il::alignment(g, f, labels[f]));
+    return g.total_area > 0 ? m / g.total_area : 0.0;
+  };
+  best.misfit_by_normals = mean_misfit(by_normals);
+  best.misfit = mean_misfit(best.labels);
   best.seconds_graph_cut = seconds_graph_cut;
   best.seconds_repair = seconds_repair;
   return best;

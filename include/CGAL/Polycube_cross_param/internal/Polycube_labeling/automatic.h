@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <deque>
 #include <limits>
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -374,7 +375,8 @@ inline void opposite_edits(const Face_graph& g, const Chart_structure& s, std::s
         out.push_back(std::move(e));
       }
     }
-    absorb_edits(g, s, side, out);
+    if(side == small)
+      absorb_edits(g, s, side, out);
   }
 }
 
@@ -428,9 +430,21 @@ struct Repair_statistics
 // first edit that lowers the score is kept. Stops when valid, when no edit helps, or after
 // max_rounds.
 inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, std::size_t max_rounds,
-                                double min_chart_fraction, std::size_t max_trials_per_round, double fidelity_weight)
+                                double min_chart_fraction, std::size_t max_trials_per_round, double fidelity_weight,
+                                double max_absorbed_ratio)
 {
   Repair_statistics st;
+  // Edits that failed recently are not tried again for a few rounds (most of them keep failing,
+  // and each trial costs a full analysis).
+  std::map<std::array<std::size_t, 4>, std::size_t> failed;
+  auto signature = [](const Edit& e) {
+    std::size_t h = 0;
+    for(const auto& fl : e)
+      h = h * 1000003u + fl.first * 7u + std::size_t(fl.second);
+    return std::array<std::size_t, 4>{{e.empty() ? 0 : e.front().first, e.size(), h,
+                                       e.empty() ? 0 : std::size_t(e.front().second)}};
+  };
+  const std::size_t tabu_rounds = 8;
   Scored cur = score(g, labels, fidelity_weight);
   // Tiny charts first: absorbed into a neighbour whenever that does not make things worse.
   {
@@ -504,8 +518,10 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
           continue;
         absorb_edits(g, s, c, edits);
         dissolve_edit(g, s, c, edits);
-        // Or absorb a neighbour.
+        // Or absorb a neighbour that is not much larger (large merges wreck the fidelity).
         for(std::size_t n : chart.neighbors) {
+          if(s.charts[n].area > max_absorbed_ratio * chart.area)
+            continue;
           Edit e;
           for(std::size_t f : s.charts[n].faces)
             e.emplace_back(f, chart.label);
@@ -531,11 +547,17 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
     std::size_t trials = 0;
     for(const auto& grp : groups) {
       for(const Edit& e : grp.second) {
+        const auto sig = signature(e);
+        const auto it = failed.find(sig);
+        if(it != failed.end() && st.iterations < it->second + tabu_rounds)
+          continue;
         std::vector<int> trial = labels;
         apply(trial, e);
         Scored sc = score(g, trial, fidelity_weight);
         ++st.trials;
         ++trials;
+        if(!(sc.score < cur.score - 1e-9))
+          failed[sig] = st.iterations;
         if(sc.score < cur.score - 1e-9) {
           labels.swap(trial);
           cur = std::move(sc);
