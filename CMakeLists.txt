@@ -43,6 +43,12 @@ target_link_libraries(Polycube_cross_param INTERFACE CGAL::CGAL CGAL::Eigen3_sup
 if(EXISTS /usr/include/stb/stb_image_write.h)
   target_include_directories(Polycube_cross_param SYSTEM INTERFACE /usr/include/stb)
 endif()
+# Debian's libstb-dev also ships stb compiled (libstb.so): link it so that no program has to
+# compile stb's implementation itself (Image_io.h; without it see internal/Stb_implementation.h).
+find_library(PCP_STB_LIBRARY NAMES stb)
+if(PCP_STB_LIBRARY)
+  target_link_libraries(Polycube_cross_param INTERFACE ${PCP_STB_LIBRARY})
+endif()
 
 # Optional TetGen: Debian ships only the header and libtet.so, no CMake/pkg-config file.
 if(PCP_WITH_TETGEN)
