@@ -1,7 +1,7 @@
 // polycube_map MESH [--labeling FILE] [--polycube FILE] [--out DIR]
 // Maps a closed triangle mesh onto the polycube of a six-direction labeling (the given one, or
 // the automatic one), certifies the map, and writes DIR/mesh_on_polycube.off (the refined mesh
-// drawn on its polycube), DIR/charts.txt (the chart of every face of it), DIR/polycube.polycube
+// drawn on its polycube), DIR/charts.txt (the chart of every face of it), DIR/face_e_angle.txt (its E_angle per face), DIR/polycube.polycube
 // (the voxel form) and DIR/report.json. Progress per stage on stderr.
 // Exit status: 0 success (certified bijective), 1 usage, 2 bad input, 3 the method cannot succeed.
 // SPDX-License-Identifier: GPL-3.0-or-later
@@ -36,6 +36,7 @@ int main(int argc, char** argv)
   app.add_option("--polycube", polycube_file, "a polycube file to check against the mesh (genus)");
   app.add_option("--out", out_dir, "output folder");
   app.add_option("--min-edge", options.minimum_edge_length, "minimum polycube edge length / bbox diagonal");
+  app.add_option("--relax", options.relaxation_iterations, "relaxation iterations per chart (0: mean-value map only)");
   try {
     app.parse(argc, argv);
   } catch(const CLI::ParseError& e) {
@@ -97,7 +98,9 @@ int main(int argc, char** argv)
       std::cerr << "[polycube_map] " << s.first << ": " << s.second << " s\n";
     }
     t0 = Clock::now();
-    const pcp::Distortion_result d = map.distortion();
+    pcp::Distortion_options dopt;
+    dopt.keep_per_face = true;
+    const pcp::Distortion_result d = map.distortion(dopt);
     stage("metrics", t0);
     const pcp::Polycube_map_certificate& c = map.certificate();
     t0 = Clock::now();
@@ -108,6 +111,11 @@ int main(int argc, char** argv)
       std::ofstream charts(out_dir + "/charts.txt");
       for(auto f : faces(map.refined_mesh()))
         charts << map.chart(f) << '\n';
+    }
+    {
+      std::ofstream fe(out_dir + "/face_e_angle.txt");
+      for(const auto& f : d.per_face)
+        fe << (f.degenerate ? 1e3 : f.e_angle) << '\n';
     }
     if(map.polycube())
       pcp::write_polycube(out_dir + "/polycube.polycube", *map.polycube(), true);

@@ -47,6 +47,14 @@ struct Polycube_map_options
   /// Fail (`unrealizable_polycube`) when the plane coordinates do not give an embedded polycube
   /// (its voxel form is invalid or has another Euler characteristic than the mesh).
   bool require_embedded_polycube = true;
+  /// Planes of one axis whose initial coordinates differ by at most this fraction of the
+  /// bounding-box diagonal get the same coordinate (their area-weighted mean), before the order
+  /// constraints are enforced.
+  double snap_tolerance = 1e-6;
+  /// Number of relaxation iterations per chart (as-rigid-as-possible local/global steps with a
+  /// flip-preventing line search, accepted only while the symmetric Dirichlet energy decreases);
+  /// 0 keeps the mean-value map.
+  int relaxation_iterations = 30;
 };
 
 /*!
@@ -88,7 +96,10 @@ Construction (ALGORITHM.md section 3; the choices are explained in `doc/polycube
    in every rectangle, interior edges joining two vertices of one side are split (Floater's
    condition), and the interior vertices are placed by mean-value weights (positive), solved
    with a sparse LU factorisation;
-4. the result is certified by `certify_polycube_map()`.
+4. every chart is relaxed with its polycube edges fixed and its interior free (cut vertices
+   included): as-rigid-as-possible local/global steps with a flip-preventing line search, kept
+   while the symmetric Dirichlet energy decreases (`Polycube_map_options::relaxation_iterations`);
+5. the result is certified by `certify_polycube_map()`.
 
 The map is defined on `refined_mesh()`, a copy of the input with extra vertices at the midpoints
 of split edges (the same mesh when nothing is split); `original_vertex()` and `original_face()`
@@ -170,13 +181,15 @@ public:
     lap("labeling_check");
 
     ip::Builder b(std::move(points), std::move(faces), check.chart_of_face, check.chart_labels);
-    b.build_polycube(options.minimum_edge_length, options.require_embedded_polycube);
+    b.build_polycube(options.minimum_edge_length, options.snap_tolerance, options.require_embedded_polycube);
     lap("polycube");
     b.cut_charts();
     lap("cuts");
     b.embed_pieces();
-    b.finish();
     lap("embedding");
+    b.relax(options.relaxation_iterations);
+    b.finish();
+    lap("relaxation");
 
     // Results.
     const ip::Work_mesh& w = b.m;
@@ -292,7 +305,7 @@ public:
   const std::optional<Polycube>& polycube() const { return out_.polycube; }
   /// \return why there is no voxel form ("" when there is one).
   const std::string& polycube_problem() const { return out_.polycube_problem; }
-  /// \return the wall-clock seconds of every stage, in order (labeling_check, polycube, cuts, embedding, certificate).
+  /// \return the wall-clock seconds of every stage, in order (labeling_check, polycube, cuts, embedding, relaxation, certificate).
   const std::vector<std::pair<std::string, double>>& stage_seconds() const { return seconds_; }
 
   /*!

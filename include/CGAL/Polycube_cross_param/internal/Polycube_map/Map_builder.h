@@ -231,7 +231,7 @@ public:
   }
 
   // Step 1: charts, corners, arcs, plane coordinates, polygons, voxel form.
-  void build_polycube(double minimum_gap_ratio, bool require_embedded)
+  void build_polycube(double minimum_gap_ratio, double snap_ratio, bool require_embedded)
   {
     const std::size_t nc = labels_.size();
     out.charts.resize(nc);
@@ -359,6 +359,27 @@ public:
     X.resize(ng);
     for(std::size_t g = 0; g < ng; ++g)
       X[g] = sum[g] / weight[g];
+    // Planes of one axis closer than the snap tolerance get one coordinate (fewer grid lines).
+    for(int a = 0; a < 3; ++a) {
+      std::vector<std::size_t> order;
+      for(std::size_t g = 0; g < ng; ++g)
+        if(group_axis[g] == a)
+          order.push_back(g);
+      std::sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) { return X[p] < X[q]; });
+      for(std::size_t i = 0; i < order.size();) {
+        std::size_t j = i + 1;
+        while(j < order.size() && X[order[j]] - X[order[j - 1]] <= snap_ratio * diagonal_)
+          ++j;
+        double s = 0, w = 0;
+        for(std::size_t k = i; k < j; ++k) {
+          s += weight[order[k]] * X[order[k]];
+          w += weight[order[k]];
+        }
+        for(std::size_t k = i; k < j; ++k)
+          X[order[k]] = s / w;
+        i = j;
+      }
+    }
     // Order constraints: every arc runs, from its first to its last corner, in the direction of the
     // mesh's displacement along its axis, with a minimum length.
     struct Constraint { std::size_t lo, hi; };
@@ -384,46 +405,88 @@ public:
       cons.push_back(d > 0 ? Constraint{gp, gq} : Constraint{gq, gp});
     }
     const double gap = minimum_gap_ratio * diagonal_;
-    bool ok = false;
-    for(int it = 0; it < 10000 && !ok; ++it) {
-      ok = true;
-      for(const Constraint& k : cons)
-        if(X[k.hi] - X[k.lo] < gap) {
-          ok = false;
-          const double mid = 0.5 * (X[k.hi] + X[k.lo]);
-          X[k.lo] = mid - 0.5000001 * gap;
-          X[k.hi] = mid + 0.5000001 * gap;
-        }
-    }
-    if(!ok)
-      throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
-                               "the order constraints of the plane coordinates have a cycle (" +
-                                   std::to_string(cons.size()) + " polycube edges)");
-    for(std::size_t c = 0; c < nc; ++c)
-      out.charts[c].coordinate = X[out.chart_group[c]];
-    // Corners in space, chart polygons, chain end pins.
+    const std::vector<double> X0 = X;
     image.assign(nv, P3{{0, 0, 0}});
     placed.assign(nv, false);
-    for(std::size_t v = 0; v < nv; ++v)
-      if(is_corner_[v]) {
-        for(int a = 0; a < 3; ++a) {
-          const std::size_t g = corner_group(v, a);
-          if(g == npos)
-            throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
-                                     "corner vertex " + std::to_string(v) + " has no chart of axis " + std::to_string(a));
-          image[v][std::size_t(a)] = X[g];
-        }
-        placed[v] = true;
+    std::set<std::pair<std::size_t, std::size_t>> added;
+    for(int round = 0;; ++round) {
+      X = X0;
+      bool ok = false;
+      for(int it = 0; it < 10000 && !ok; ++it) {
+        ok = true;
+        for(const Constraint& k : cons)
+          if(X[k.hi] - X[k.lo] < gap) {
+            ok = false;
+            const double mid = 0.5 * (X[k.hi] + X[k.lo]);
+            X[k.lo] = mid - 0.5000001 * gap;
+            X[k.hi] = mid + 0.5000001 * gap;
+          }
       }
+      if(!ok)
+        throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                 "the order constraints of the plane coordinates have a cycle (" +
+                                     std::to_string(cons.size()) + " constraints)");
+      for(std::size_t c = 0; c < nc; ++c)
+        out.charts[c].coordinate = X[out.chart_group[c]];
+      // Corners in space and chart polygons.
+      for(std::size_t v = 0; v < nv; ++v)
+        if(is_corner_[v]) {
+          for(int ax = 0; ax < 3; ++ax) {
+            const std::size_t g = corner_group(v, ax);
+            if(g == npos)
+              throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                       "corner vertex " + std::to_string(v) + " has no chart of axis " +
+                                           std::to_string(ax));
+            image[v][std::size_t(ax)] = X[g];
+          }
+          placed[v] = true;
+        }
+      std::optional<std::array<std::size_t, 3>> meet; // chart, side i, side j
+      for(std::size_t c = 0; c < nc; ++c) {
+        auto& poly = out.charts[c].polygon;
+        poly.clear();
+        for(const Chart_arc& arc : chart_arcs_[c])
+          poly.push_back(frame(c, image[arc.first]));
+        const auto sides = check_polygon(c);
+        if(sides && !meet)
+          meet = std::array<std::size_t, 3>{{c, sides->first, sides->second}};
+      }
+      if(!meet)
+        break;
+      // Two sides of a chart meet: separate them along one frame axis, in the order the mesh
+      // (the initial plane coordinates) shows with the largest margin.
+      const std::size_t c = meet->at(0), n = chart_arcs_[c].size();
+      const auto fa = chart_frame_axes(out.charts[c].axis, out.charts[c].sign);
+      auto side_groups = [&](std::size_t i, int k) { // groups of the two ends' coordinate k
+        return std::array<std::size_t, 2>{{corner_group(chart_arcs_[c][i].first, fa[std::size_t(k)]),
+                                            corner_group(chart_arcs_[c][(i + 1) % n].first, fa[std::size_t(k)])}};
+      };
+      double best_margin = -std::numeric_limits<double>::infinity();
+      Constraint best{npos, npos};
+      for(int k = 0; k < 2; ++k)
+        for(int order = 0; order < 2; ++order) {
+          // side p entirely below side q along k: max over p's ends < min over q's ends.
+          const std::size_t p = order == 0 ? meet->at(1) : meet->at(2), q = order == 0 ? meet->at(2) : meet->at(1);
+          const auto gp = side_groups(p, k), gq = side_groups(q, k);
+          const std::size_t hi_p = X0[gp[0]] >= X0[gp[1]] ? gp[0] : gp[1];
+          const std::size_t lo_q = X0[gq[0]] <= X0[gq[1]] ? gq[0] : gq[1];
+          const double margin = X0[lo_q] - X0[hi_p];
+          if(hi_p != lo_q && margin > best_margin && !added.count({hi_p, lo_q})) {
+            best_margin = margin;
+            best = Constraint{hi_p, lo_q};
+          }
+        }
+      if(best.lo == npos || round > 200)
+        throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                 "the polygon of chart " + std::to_string(c) + " is not simple (sides " +
+                                     std::to_string(meet->at(1)) + " and " + std::to_string(meet->at(2)) +
+                                     " meet) and no order constraint separates them");
+      added.insert({best.lo, best.hi});
+      cons.push_back(best);
+    }
     for(Chain& ch : chains_) {
       ch.pins[0] = image[ch.vertices.front()];
       ch.pins[ch.vertices.size() - 1] = image[ch.vertices.back()];
-    }
-    for(std::size_t c = 0; c < nc; ++c) {
-      auto& poly = out.charts[c].polygon;
-      for(const Chart_arc& arc : chart_arcs_[c])
-        poly.push_back(frame(c, image[arc.first]));
-      check_polygon(c);
     }
     // The voxel form.
     to_voxels(require_embedded);
@@ -504,6 +567,29 @@ public:
     return {{p[std::size_t(f[0])], p[std::size_t(f[1])]}};
   }
 
+  // Step 4: lower the distortion of every chart with its boundary (polycube edges) fixed and its
+  // interior (cut vertices included) free: as-rigid-as-possible local/global steps, each taken
+  // with a flip-preventing line search (the largest step before a triangle's area reaches zero,
+  // Smith and Schaefer 2015) and accepted only when the symmetric Dirichlet energy decreases.
+  // A chart whose result is not exactly positively oriented everywhere keeps its previous map.
+  void relax(int iterations)
+  {
+    if(iterations <= 0)
+      return;
+    double mesh_area = 0, poly_area = 0;
+    for(const auto& t : m.faces)
+      mesh_area += 0.5 * norm(cross(sub(m.points[t[1]], m.points[t[0]]), sub(m.points[t[2]], m.points[t[0]])));
+    for(const auto& c : out.charts)
+      for(std::size_t i = 0, n = c.polygon.size(); i < n; ++i)
+        poly_area += 0.5 * (c.polygon[i][0] * c.polygon[(i + 1) % n][1] - c.polygon[(i + 1) % n][0] * c.polygon[i][1]);
+    const double scale = (mesh_area > 0 && poly_area > 0) ? std::sqrt(poly_area / mesh_area) : 1.0;
+    std::vector<std::vector<std::size_t>> chart_faces(out.charts.size());
+    for(std::size_t f = 0; f < m.faces.size(); ++f)
+      chart_faces[m.face_chart[f]].push_back(f);
+    for(std::size_t c = 0; c < out.charts.size(); ++c)
+      relax_chart(c, chart_faces[c], scale, iterations);
+  }
+
   void finish()
   {
     vertex_chart.assign(m.points.size(), npos);
@@ -535,14 +621,20 @@ private:
   std::vector<Chain> chains_; // arcs first (out.arcs of them), then cuts
   std::vector<std::vector<std::size_t>> neighbors_;
   std::vector<bool> on_cut_;
+  std::set<std::uint64_t> cut_edge_set_;
   std::vector<std::size_t> face_piece_;
   std::vector<std::size_t> vertex_chart_;
 
   void split_edge(std::size_t a, std::size_t b)
   {
-    const std::size_t f1 = m.face_of(a, b);
+    const std::size_t f1 = m.face_of(a, b), f0 = m.face_of(b, a);
     const std::size_t v = m.split(a, b);
-    vertex_charts_.push_back({m.face_chart[f1]});
+    if(m.face_chart[f1] == m.face_chart[f0])
+      vertex_charts_.push_back({m.face_chart[f1]});
+    else
+      vertex_charts_.push_back({m.face_chart[f1], m.face_chart[f0]});
+    if(!on_cut_.empty())
+      on_cut_.push_back(false);
     is_corner_.push_back(false);
     image.push_back(P3{{0, 0, 0}});
     placed.push_back(false);
@@ -560,7 +652,9 @@ private:
     return int(CGAL::orientation(K::Point_2(a[0], a[1]), K::Point_2(b[0], b[1]), K::Point_2(c[0], c[1])));
   }
 
-  void check_polygon(std::size_t c)
+  // Checks a chart polygon (axis-aligned sides of positive length, counterclockwise); returns two
+  // non-adjacent sides that meet, if any.
+  std::optional<std::pair<std::size_t, std::size_t>> check_polygon(std::size_t c)
   {
     const auto& poly = out.charts[c].polygon;
     const std::size_t n = poly.size();
@@ -574,10 +668,6 @@ private:
                                  "side " + std::to_string(i) + " of chart " + std::to_string(c) +
                                      " is not a segment of positive length along one axis");
     }
-    if(!(area > 0))
-      throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
-                               "the polygon of chart " + std::to_string(c) + " is clockwise (area " +
-                                   std::to_string(0.5 * area) + ")");
     // Simplicity: non-adjacent sides do not meet (axis-aligned segments, exact comparisons).
     for(std::size_t i = 0; i < n; ++i)
       for(std::size_t j = i + 2; j < n; ++j) {
@@ -589,10 +679,13 @@ private:
                           (std::min)(a[1], b[1]) <= (std::max)(p[1], q[1]) &&
                           (std::min)(p[1], q[1]) <= (std::max)(a[1], b[1]);
         if(meet)
-          throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
-                                   "the polygon of chart " + std::to_string(c) + " is not simple (sides " +
-                                       std::to_string(i) + " and " + std::to_string(j) + " meet)");
+          return std::make_pair(i, j);
       }
+    if(!(area > 0))
+      throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                               "the polygon of chart " + std::to_string(c) + " is clockwise (area " +
+                                   std::to_string(0.5 * area) + ")");
+    return std::nullopt;
   }
 
   void to_voxels(bool require_embedded)
@@ -803,7 +896,7 @@ private:
         resolved[best->corner] = true;
       } else {
         Chain& ch = chains_[E.chain];
-        const std::vector<double> pos = along(ch);
+        std::vector<double> pos = along(ch);
         const double h = H3[std::size_t(ch.axis)];
         std::size_t lo = npos, hi = npos;
         for(auto it = ch.pins.begin(); std::next(it) != ch.pins.end(); ++it) {
@@ -813,8 +906,76 @@ private:
             hi = std::next(it)->first;
           }
         }
+        auto has_free_neighbor = [&](std::size_t v) {
+          for(std::size_t w : neighbors_[v])
+            if(free_in(w, c))
+              return true;
+          return false;
+        };
+        auto rebuild_neighbors = [&]() {
+          neighbors_.assign(m.points.size(), {});
+          for(const auto& t : m.faces)
+            for(int q = 0; q < 3; ++q)
+              neighbors_[t[std::size_t(q)]].push_back(t[std::size_t((q + 1) % 3)]);
+        };
+        std::size_t pinned = npos;
+        for(const auto& pin : ch.pins)
+          if(pin.second == H3)
+            pinned = pin.first;
+        if(pinned != npos) {
+          // The cut ends where a cut of the other side ends: reuse that vertex.
+          const std::size_t v = ch.vertices[pinned];
+          if(!has_free_neighbor(v)) {
+            for(std::size_t w : std::vector<std::size_t>(neighbors_[v]))
+              if(m.face_chart[m.face_of(v, w)] == c && m.face_chart[m.face_of(w, v)] == c &&
+                 !cut_edge_set_.count(edge_key(v, w))) {
+                split_edge(v, w);
+                break;
+              }
+            rebuild_neighbors();
+          }
+          lo = pinned - 1;
+          hi = pinned + 1;
+        }
+        if(lo == npos)
+          throw Polycube_map_error(Polycube_map_error_code::cut_failed,
+                                   "the cut from vertex " + std::to_string(chart_arcs_[c][i].first) + " in chart " +
+                                       std::to_string(c) + " ends at a pinned point");
+        bool any = false;
+        for(std::size_t k = lo + 1; k < hi && !any; ++k)
+          any = has_free_neighbor(ch.vertices[k]);
+        if(!any) {
+          // No vertex can end the cut: split the chain edge at the cut's end, and the edge from
+          // the new vertex into the chart if needed, so that the new vertex has a free neighbour.
+          std::size_t k = lo;
+          while(k + 1 < hi && !((pos[k] - h) * (pos[k + 1] - h) <= 0))
+            ++k;
+          const std::size_t a = ch.vertices[k], b = ch.vertices[k + 1];
+          const std::size_t side = m.face_chart[m.face_of(a, b)] == c ? m.face_of(a, b) : m.face_of(b, a);
+          const std::size_t opposite = m.third(side, a, b);
+          split_edge(a, b);
+          const std::size_t nvx = m.points.size() - 1;
+          const bool cut_chain = E.chain >= out.arcs;
+          if(cut_chain) {
+            on_cut_[nvx] = true;
+            cut_edge_set_.erase(edge_key(a, b));
+            cut_edge_set_.erase(edge_key(b, a));
+            for(auto e : {edge_key(a, nvx), edge_key(nvx, a), edge_key(nvx, b), edge_key(b, nvx)})
+              cut_edge_set_.insert(e);
+          }
+          ch.vertices.insert(ch.vertices.begin() + std::ptrdiff_t(k + 1), nvx);
+          std::map<std::size_t, P3> shifted;
+          for(const auto& pin : ch.pins)
+            shifted[pin.first > k ? pin.first + 1 : pin.first] = pin.second;
+          ch.pins = shifted;
+          ++hi;
+          if(!free_in(opposite, c))
+            split_edge(nvx, opposite);
+          rebuild_neighbors();
+          pos.insert(pos.begin() + std::ptrdiff_t(k + 1), h);
+        }
         double best_d = std::numeric_limits<double>::infinity();
-        if(lo != npos)
+        {
           for(std::size_t k = lo + 1; k < hi; ++k) {
             const std::size_t v = ch.vertices[k];
             bool has_free = false;
@@ -826,6 +987,7 @@ private:
               target = k;
             }
           }
+        }
         if(target == npos)
           throw Polycube_map_error(Polycube_map_error_code::cut_failed,
                                    "no mesh vertex can end the cut from vertex " +
@@ -833,41 +995,48 @@ private:
         ch.pins[target] = H3;
         target = ch.vertices[target];
       }
-      // Shortest path through free vertices of the chart.
+      // Shortest path through free vertices of the chart; when there is none, the edges joining
+      // two vertices that are not free are split (their midpoints are free) and the search is
+      // repeated.
       const std::size_t src = chart_arcs_[c][i].first;
-      std::unordered_map<std::size_t, double> d;
       std::unordered_map<std::size_t, std::size_t> from;
-      using Q = std::pair<double, std::size_t>;
-      std::priority_queue<Q, std::vector<Q>, std::greater<Q>> pq;
-      d[src] = 0;
-      pq.push({0, src});
       bool found = false;
-      while(!pq.empty()) {
-        const auto [dv, v] = pq.top();
-        pq.pop();
-        if(dv > d[v])
-          continue;
-        if(v == target) {
-          found = true;
-          break;
-        }
-        if(v != src && !free_in(v, c))
-          continue;
-        for(std::size_t w : neighbors_[v]) {
-          if(w != target && !free_in(w, c))
+      for(int attempt = 0; attempt < 4 && !found; ++attempt) {
+        if(attempt > 0)
+          split_blocking_edges(c);
+        std::unordered_map<std::size_t, double> d;
+        from.clear();
+        using Q = std::pair<double, std::size_t>;
+        std::priority_queue<Q, std::vector<Q>, std::greater<Q>> pq;
+        d[src] = 0;
+        pq.push({0, src});
+        while(!pq.empty()) {
+          const auto [dv, v] = pq.top();
+          pq.pop();
+          if(dv > d[v])
             continue;
-          if(v == src && w == target && !on_cut_[target] && vertex_charts_[target].size() > 1)
-            continue; // a chord along the boundary
-          // The edge must lie in the chart.
-          const std::size_t f = m.face_of(v, w), g = m.face_of(w, v);
-          if(m.face_chart[f] != c || m.face_chart[g] != c)
+          if(v == target) {
+            found = true;
+            break;
+          }
+          if(v != src && !free_in(v, c))
             continue;
-          const double nd = dv + dist(m.points[v], m.points[w]);
-          auto it = d.find(w);
-          if(it == d.end() || nd < it->second) {
-            d[w] = nd;
-            from[w] = v;
-            pq.push({nd, w});
+          for(std::size_t w : neighbors_[v]) {
+            if(w != target && !free_in(w, c))
+              continue;
+            if(v == src && w == target && !on_cut_[target] && vertex_charts_[target].size() > 1)
+              continue; // a chord along the boundary
+            // The edge must lie in the chart.
+            const std::size_t f = m.face_of(v, w), g = m.face_of(w, v);
+            if(m.face_chart[f] != c || m.face_chart[g] != c)
+              continue;
+            const double nd = dv + dist(m.points[v], m.points[w]);
+            auto it = d.find(w);
+            if(it == d.end() || nd < it->second) {
+              d[w] = nd;
+              from[w] = v;
+              pq.push({nd, w});
+            }
           }
         }
       }
@@ -882,6 +1051,10 @@ private:
       std::reverse(cut.vertices.begin(), cut.vertices.end());
       for(std::size_t k = 1; k + 1 < cut.vertices.size(); ++k)
         on_cut_[cut.vertices[k]] = true;
+      for(std::size_t k = 0; k + 1 < cut.vertices.size(); ++k) {
+        cut_edge_set_.insert(edge_key(cut.vertices[k], cut.vertices[k + 1]));
+        cut_edge_set_.insert(edge_key(cut.vertices[k + 1], cut.vertices[k]));
+      }
       cut.axis = (poly[i][0] != best->point[0]) ? fa[0] : fa[1];
       cut.pins[0] = image[src];
       cut.pins[cut.vertices.size() - 1] = H3;
@@ -890,6 +1063,241 @@ private:
       elems.push_back(Element{poly[i], best->point, id, npos, npos});
       resolved[i] = true;
       ++out.cuts;
+    }
+  }
+
+  // Splits every edge inside chart c joining two vertices that are not free (and not a cut edge).
+  void split_blocking_edges(std::size_t c)
+  {
+    std::vector<std::pair<std::size_t, std::size_t>> edges;
+    for(std::size_t f = 0; f < m.faces.size(); ++f) {
+      if(m.face_chart[f] != c)
+        continue;
+      for(int k = 0; k < 3; ++k) {
+        const std::size_t a = m.faces[f][std::size_t(k)], b = m.faces[f][std::size_t((k + 1) % 3)];
+        if(a < b && !free_in(a, c) && !free_in(b, c) && m.face_chart[m.face_of(b, a)] == c &&
+           !cut_edge_set_.count(edge_key(a, b)))
+          edges.emplace_back(a, b);
+      }
+    }
+    for(const auto& e : edges)
+      split_edge(e.first, e.second);
+    neighbors_.assign(m.points.size(), {});
+    for(const auto& t : m.faces)
+      for(int k = 0; k < 3; ++k)
+        neighbors_[t[std::size_t(k)]].push_back(t[std::size_t((k + 1) % 3)]);
+    on_cut_.resize(m.points.size(), false);
+  }
+
+  void relax_chart(std::size_t c, const std::vector<std::size_t>& faces, double scale, int iterations)
+  {
+    // Free vertices: all their faces in this chart.
+    std::unordered_map<std::size_t, std::size_t> index;
+    std::vector<std::size_t> free;
+    for(std::size_t f : faces)
+      for(std::size_t v : m.faces[f])
+        if(vertex_charts_[v].size() == 1 && index.emplace(v, free.size()).second)
+          free.push_back(v);
+    if(free.empty())
+      return;
+    const std::size_t nf = faces.size();
+    // Rest shapes (scaled to the polycube's area) and cotangent weights.
+    std::vector<std::array<P2, 3>> rest(nf);
+    std::vector<std::array<double, 3>> cot(nf); // cot of the angle at corner k (opposite edge k+1,k+2)
+    std::vector<double> rest_area(nf);
+    for(std::size_t i = 0; i < nf; ++i) {
+      const auto& t = m.faces[faces[i]];
+      const P3 e1 = sub(m.points[t[1]], m.points[t[0]]), e2 = sub(m.points[t[2]], m.points[t[0]]);
+      const double l1 = norm(e1);
+      const double x2 = l1 > 0 ? dot(e1, e2) / l1 : 0;
+      const double y2 = l1 > 0 ? norm(cross(e1, e2)) / l1 : 0;
+      rest[i] = {{P2{{0, 0}}, P2{{scale * l1, 0}}, P2{{scale * x2, scale * y2}}}};
+      rest_area[i] = 0.5 * scale * l1 * scale * y2;
+      for(int k = 0; k < 3; ++k) {
+        const P2& a = rest[i][std::size_t(k)];
+        const P2& b = rest[i][std::size_t((k + 1) % 3)];
+        const P2& d = rest[i][std::size_t((k + 2) % 3)];
+        const double ux = b[0] - a[0], uy = b[1] - a[1], vx = d[0] - a[0], vy = d[1] - a[1];
+        const double cr = ux * vy - uy * vx;
+        double ct = cr > 0 ? (ux * vx + uy * vy) / cr : 1e4;
+        cot[i][std::size_t(k)] = (std::max)(-1e4, (std::min)(1e4, ct));
+      }
+    }
+    auto pos = [&](std::size_t v) { return frame(c, image[v]); };
+    // The current positions of the free vertices.
+    std::vector<P2> X(free.size());
+    for(std::size_t i = 0; i < free.size(); ++i)
+      X[i] = pos(free[i]);
+    const std::vector<P2> X0 = X;
+    auto at = [&](std::size_t v, const std::vector<P2>& Y) {
+      auto it = index.find(v);
+      return it == index.end() ? pos(v) : Y[it->second];
+    };
+    auto area2 = [](const P2& a, const P2& b, const P2& d) {
+      return (b[0] - a[0]) * (d[1] - a[1]) - (b[1] - a[1]) * (d[0] - a[0]);
+    };
+    // Jacobian of face i for positions Y: J = [x1-x0, x2-x0] * inverse([r1-r0, r2-r0]).
+    auto jacobian = [&](std::size_t i, const std::vector<P2>& Y, std::array<double, 4>& J) {
+      const auto& t = m.faces[faces[i]];
+      const P2 q0 = at(t[0], Y), q1 = at(t[1], Y), q2 = at(t[2], Y);
+      const auto& r = rest[i];
+      const double a = r[1][0] - r[0][0], b = r[2][0] - r[0][0], cc = r[1][1] - r[0][1], d = r[2][1] - r[0][1];
+      const double det = a * d - b * cc;
+      if(!(std::abs(det) > 0))
+        return false;
+      const double ia = d / det, ib = -b / det, ic = -cc / det, id = a / det;
+      const double x1 = q1[0] - q0[0], x2 = q2[0] - q0[0], y1 = q1[1] - q0[1], y2 = q2[1] - q0[1];
+      J = {{x1 * ia + x2 * ic, x1 * ib + x2 * id, y1 * ia + y2 * ic, y1 * ib + y2 * id}};
+      return true;
+    };
+    auto energy = [&](const std::vector<P2>& Y) {
+      double e = 0;
+      for(std::size_t i = 0; i < nf; ++i) {
+        const auto& t = m.faces[faces[i]];
+        if(!(area2(at(t[0], Y), at(t[1], Y), at(t[2], Y)) > 0))
+          return std::numeric_limits<double>::infinity();
+        std::array<double, 4> J;
+        if(!jacobian(i, Y, J) || !(rest_area[i] > 0))
+          continue;
+        const double det = J[0] * J[3] - J[1] * J[2];
+        const double fro = J[0] * J[0] + J[1] * J[1] + J[2] * J[2] + J[3] * J[3];
+        e += rest_area[i] * fro * (1 + 1 / (det * det));
+      }
+      return e;
+    };
+    // The ARAP system (cotangent Laplacian of the rest shapes), factored once.
+    std::vector<Eigen::Triplet<double>> trip;
+    for(std::size_t i = 0; i < nf; ++i) {
+      const auto& t = m.faces[faces[i]];
+      for(int k = 0; k < 3; ++k) {
+        const std::size_t a = t[std::size_t((k + 1) % 3)], b = t[std::size_t((k + 2) % 3)];
+        const double w = 0.5 * cot[i][std::size_t(k)];
+        auto ia = index.find(a), ib = index.find(b);
+        if(ia != index.end()) {
+          trip.emplace_back(Eigen::Index(ia->second), Eigen::Index(ia->second), w);
+          if(ib != index.end())
+            trip.emplace_back(Eigen::Index(ia->second), Eigen::Index(ib->second), -w);
+        }
+        if(ib != index.end()) {
+          trip.emplace_back(Eigen::Index(ib->second), Eigen::Index(ib->second), w);
+          if(ia != index.end())
+            trip.emplace_back(Eigen::Index(ib->second), Eigen::Index(ia->second), -w);
+        }
+      }
+    }
+    const Eigen::Index size = static_cast<Eigen::Index>(free.size());
+    Eigen::SparseMatrix<double> L(size, size);
+    L.setFromTriplets(trip.begin(), trip.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
+    if(solver.info() != Eigen::Success)
+      return;
+    double E = energy(X);
+    if(!std::isfinite(E))
+      return;
+    for(int it = 0; it < iterations; ++it) {
+      Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(size, 2);
+      for(std::size_t i = 0; i < nf; ++i) {
+        std::array<double, 4> J;
+        if(!jacobian(i, X, J))
+          continue;
+        const double th = std::atan2(J[2] - J[1], J[0] + J[3]);
+        const double cs = std::cos(th), sn = std::sin(th);
+        const auto& t = m.faces[faces[i]];
+        for(int k = 0; k < 3; ++k) {
+          const std::size_t ka = std::size_t((k + 1) % 3), kb = std::size_t((k + 2) % 3);
+          const std::size_t a = t[ka], b = t[kb];
+          const double w = 0.5 * cot[i][std::size_t(k)];
+          const double dx = rest[i][ka][0] - rest[i][kb][0], dy = rest[i][ka][1] - rest[i][kb][1];
+          const double rx = cs * dx - sn * dy, ry = sn * dx + cs * dy; // R (r_a - r_b)
+          auto ia = index.find(a), ib = index.find(b);
+          if(ia != index.end()) {
+            rhs(Eigen::Index(ia->second), 0) += w * rx;
+            rhs(Eigen::Index(ia->second), 1) += w * ry;
+            if(ib == index.end()) {
+              const P2 q = pos(b);
+              rhs(Eigen::Index(ia->second), 0) += w * q[0];
+              rhs(Eigen::Index(ia->second), 1) += w * q[1];
+            }
+          }
+          if(ib != index.end()) {
+            rhs(Eigen::Index(ib->second), 0) -= w * rx;
+            rhs(Eigen::Index(ib->second), 1) -= w * ry;
+            if(ia == index.end()) {
+              const P2 q = pos(a);
+              rhs(Eigen::Index(ib->second), 0) += w * q[0];
+              rhs(Eigen::Index(ib->second), 1) += w * q[1];
+            }
+          }
+        }
+      }
+      const Eigen::MatrixXd P = solver.solve(rhs);
+      if(!P.allFinite())
+        break;
+      std::vector<P2> D(free.size());
+      for(std::size_t i = 0; i < free.size(); ++i)
+        D[i] = {{P(Eigen::Index(i), 0) - X[i][0], P(Eigen::Index(i), 1) - X[i][1]}};
+      // Largest step before a triangle reaches zero area.
+      double amax = 1.0;
+      for(std::size_t i = 0; i < nf; ++i) {
+        const auto& t = m.faces[faces[i]];
+        P2 q[3], d[3];
+        for(int k = 0; k < 3; ++k) {
+          q[k] = at(t[std::size_t(k)], X);
+          auto iv = index.find(t[std::size_t(k)]);
+          d[k] = iv == index.end() ? P2{{0, 0}} : D[iv->second];
+        }
+        const double ux = q[1][0] - q[0][0], uy = q[1][1] - q[0][1], vx = q[2][0] - q[0][0], vy = q[2][1] - q[0][1];
+        const double dux = d[1][0] - d[0][0], duy = d[1][1] - d[0][1], dvx = d[2][0] - d[0][0], dvy = d[2][1] - d[0][1];
+        const double c0 = ux * vy - uy * vx;
+        const double c1 = ux * dvy + dux * vy - uy * dvx - duy * vx;
+        const double c2 = dux * dvy - duy * dvx;
+        // Smallest positive root of c2 a^2 + c1 a + c0.
+        double root = std::numeric_limits<double>::infinity();
+        if(std::abs(c2) < 1e-300) {
+          if(c1 < 0)
+            root = -c0 / c1;
+        } else {
+          const double disc = c1 * c1 - 4 * c2 * c0;
+          if(disc >= 0) {
+            const double sq = std::sqrt(disc);
+            for(double r : {(-c1 - sq) / (2 * c2), (-c1 + sq) / (2 * c2)})
+              if(r > 0)
+                root = (std::min)(root, r);
+          }
+        }
+        amax = (std::min)(amax, 0.8 * root);
+      }
+      double alpha = amax;
+      bool accepted = false;
+      for(int ls = 0; ls < 20 && alpha > 1e-8; ++ls, alpha *= 0.5) {
+        std::vector<P2> Y = X;
+        for(std::size_t i = 0; i < free.size(); ++i) {
+          Y[i][0] += alpha * D[i][0];
+          Y[i][1] += alpha * D[i][1];
+        }
+        const double En = energy(Y);
+        if(En < E) {
+          X = std::move(Y);
+          E = En;
+          accepted = true;
+          break;
+        }
+      }
+      if(!accepted)
+        break;
+    }
+    // Keep the result only if every triangle is exactly positively oriented.
+    for(std::size_t i = 0; i < nf; ++i) {
+      const auto& t = m.faces[faces[i]];
+      if(orient(at(t[0], X), at(t[1], X), at(t[2], X)) <= 0) {
+        X = X0;
+        break;
+      }
+    }
+    const auto fa = chart_frame_axes(out.charts[c].axis, out.charts[c].sign);
+    for(std::size_t i = 0; i < free.size(); ++i) {
+      image[free[i]][std::size_t(fa[0])] = X[i][0];
+      image[free[i]][std::size_t(fa[1])] = X[i][1];
     }
   }
 

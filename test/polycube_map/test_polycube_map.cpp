@@ -1,0 +1,418 @@
+// The polycube map (issue 5 items 2, 3): certified bijective maps on the shipped labelings, on
+// synthetic cubes and on the generated shapes with the automatic labeling; the certificate
+// rejects tampered maps; inverse evaluation; robustness (slivers, zero-area faces, wrong sizes,
+// invalid labelings, open meshes, rotated meshes).
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Polycube_cross_param/Polycube_labeling.h>
+#include <CGAL/Polycube_cross_param/Polycube_map.h>
+
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+
+#include "test_support.h"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <random>
+
+namespace pcp = CGAL::Polycube_cross_param;
+using Mesh = pcp::Polycube_map::Mesh;
+using Point = pcp::Polycube_map::Point_3;
+
+namespace {
+
+// The surface of [0,n]^3 (scaled by 1/n), two triangles per unit square, oriented outward, with
+// an optional deterministic in-plane jitter of the vertices that are not on a cube edge.
+Mesh cube_mesh(int n, double jitter = 0)
+{
+  Mesh m;
+  std::map<std::array<int, 3>, Mesh::Vertex_index> id;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  auto vertex = [&](std::array<int, 3> c) {
+    auto it = id.find(c);
+    if(it != id.end())
+      return it->second;
+    double p[3];
+    int on_border = 0;
+    for(int a = 0; a < 3; ++a)
+      on_border += (c[a] == 0 || c[a] == n);
+    for(int a = 0; a < 3; ++a) {
+      p[a] = c[a];
+      if(on_border == 1 && c[a] != 0 && c[a] != n)
+        p[a] += u(rng);
+      p[a] /= n;
+    }
+    const auto v = m.add_vertex(Point(p[0], p[1], p[2]));
+    id[c] = v;
+    return v;
+  };
+  for(int a = 0; a < 3; ++a)
+    for(int side = 0; side <= n; side += n) {
+      const int b = (a + 1) % 3, c = (a + 2) % 3;
+      for(int i = 0; i < n; ++i)
+        for(int j = 0; j < n; ++j) {
+          std::array<int, 3> q[4];
+          const int di[4] = {0, 1, 1, 0}, dj[4] = {0, 0, 1, 1};
+          for(int k = 0; k < 4; ++k) {
+            q[k][a] = side;
+            q[k][b] = i + di[k];
+            q[k][c] = j + dj[k];
+          }
+          // (b, c) counterclockwise seen from +a; reverse on the low side.
+          Mesh::Vertex_index v[4];
+          for(int k = 0; k < 4; ++k)
+            v[k] = vertex(q[side == 0 ? 3 - k : k]);
+          m.add_face(v[0], v[1], v[2]);
+          m.add_face(v[0], v[2], v[3]);
+        }
+    }
+  return m;
+}
+
+std::vector<int> normal_labels(const Mesh& m)
+{
+  std::vector<int> labels;
+  for(auto f : faces(m)) {
+    const auto n = CGAL::Polygon_mesh_processing::compute_face_normal(f, m);
+    const double c[3] = {n.x(), n.y(), n.z()};
+    int best = 0;
+    double best_v = -2;
+    for(int l = 0; l < 6; ++l) {
+      const double v = (l % 2 == 0 ? 1 : -1) * c[l / 2];
+      if(v > best_v) {
+        best_v = v;
+        best = l;
+      }
+    }
+    labels.push_back(best);
+  }
+  return labels;
+}
+
+// Every check the tests make on a map: certified, no flip, distortion finite, inverse evaluation.
+void expect_certified(const pcp::Polycube_map& map, const std::string& name, double max_e_angle, double max_e_area)
+{
+  const pcp::Polycube_map_certificate& c = map.certificate();
+  EXPECT_TRUE(c.bijective) << name << ": " << c.message;
+  EXPECT_EQ(c.flipped, 0u) << name;
+  EXPECT_EQ(c.degenerate, 0u) << name;
+  EXPECT_NEAR(c.degree, 1.0, 1e-6) << name;
+  // Independent re-check of the orientations through the distortion metrics (exact signs).
+  const pcp::Distortion_result d = map.distortion();
+  EXPECT_EQ(d.flipped, 0u) << name;
+  EXPECT_EQ(d.degenerate, 0u) << name;
+  std::cout << name << ": " << num_faces(map.refined_mesh()) << " refined faces, " << map.number_of_charts()
+            << " charts, " << map.number_of_corners() << " corners, " << map.number_of_cuts() << " cuts, "
+            << map.number_of_split_edges() << " splits; E_angle " << d.e_angle << ", E_area " << d.e_area << ", L2 "
+            << d.l2_stretch << ", Linf " << d.linf_stretch << ", SD " << d.symmetric_dirichlet << "\n";
+  EXPECT_LE(d.e_angle, max_e_angle) << name;
+  EXPECT_LE(d.e_area, max_e_area) << name;
+  EXPECT_GE(d.e_angle, 1.0) << name;
+  // Every corner of every chart polygon is the image of a vertex.
+  EXPECT_EQ(c.missing_corners, 0u) << name;
+  // Inverse evaluation: the centroid of every 97th image triangle maps back to that triangle.
+  const auto& im = map.image();
+  const auto images = map.vertex_image_map();
+  for(std::size_t f = 0; f < im.triangles.size(); f += 97) {
+    const auto& t = im.triangles[f];
+    auto P = [&](std::size_t v) { return images[Mesh::Vertex_index(static_cast<Mesh::size_type>(v))].point; };
+    const Point q = CGAL::centroid(P(t[0]), P(t[1]), P(t[2]));
+    const pcp::Polycube_map_location loc = map.locate(q);
+    EXPECT_LT(loc.distance, 1e-9) << name;
+    EXPECT_EQ(loc.face, f) << name;
+    for(double b : loc.barycentric)
+      EXPECT_NEAR(b, 1.0 / 3, 1e-6) << name;
+    // The preimage on the input mesh is the centroid of the refined triangle.
+    const Mesh::Face_index rf(static_cast<Mesh::size_type>(f));
+    EXPECT_EQ(loc.original_face, map.original_face(rf)) << name;
+    double s = 0;
+    for(double b : loc.original_barycentric) {
+      EXPECT_GE(b, -1e-9) << name;
+      s += b;
+    }
+    EXPECT_NEAR(s, 1.0, 1e-9) << name;
+  }
+}
+
+} // namespace
+
+TEST(PolycubeMap, CubeWithNormalLabelingIsCertified)
+{
+  for(double jitter : {0.0, 0.3}) {
+    const Mesh m = cube_mesh(6, jitter);
+    const pcp::Polycube_map map(m, normal_labels(m));
+    expect_certified(map, "cube jitter " + std::to_string(jitter), 1.3, 1.3);
+    EXPECT_EQ(map.number_of_charts(), 6u);
+    EXPECT_EQ(map.number_of_corners(), 8u);
+    EXPECT_EQ(map.number_of_cuts(), 0u);
+    EXPECT_EQ(map.genus(), 0);
+    ASSERT_TRUE(map.polycube().has_value());
+    EXPECT_EQ(map.polycube()->number_of_voxels(), 1u);
+    // The 8 cube corners map exactly to the polycube corners.
+    for(auto v : vertices(m)) {
+      const Point p = m.point(v);
+      const bool corner = (p.x() == 0 || p.x() == 1) && (p.y() == 0 || p.y() == 1) && (p.z() == 0 || p.z() == 1);
+      if(!corner)
+        continue;
+      const Point q = map.image_of_original_vertex(std::size_t(v)).point;
+      const auto& pc = *map.polycube();
+      for(int a = 0; a < 3; ++a) {
+        const double x = q[a];
+        EXPECT_TRUE(x == pc.grid_line(a, 0) || x == pc.grid_line(a, 1)) << "corner coordinate " << x;
+      }
+    }
+  }
+}
+
+TEST(PolycubeMap, ShippedLabelings)
+{
+  PCP_REQUIRE_MESH_DIR();
+  struct Case { const char* mesh; const char* labels; std::size_t charts, corners; };
+  for(const Case& k : {Case{"B0_surface_mambo.obj", "B0_polycube_labeling.txt", 10, 16},
+                       Case{"bone003_polycube_layout.obj", "bone003_polycube_layout.flag", 18, 32}}) {
+    Mesh m;
+    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(pcp_test::shared_mesh(k.mesh), m)) << k.mesh;
+    const std::vector<int> labels = pcp::read_labeling(pcp_test::shared_mesh(k.labels), num_faces(m));
+    const pcp::Polycube_map map = pcp::compute_polycube_map(m, labels);
+    expect_certified(map, k.mesh, 1.3, 1.3);
+    EXPECT_EQ(map.number_of_charts(), k.charts);
+    EXPECT_EQ(map.number_of_corners(), k.corners);
+    EXPECT_EQ(map.genus(), 0);
+    EXPECT_TRUE(map.polycube().has_value()) << map.polycube_problem();
+    EXPECT_GT(map.number_of_cuts(), 0u) << "both shipped labelings have non-rectangular charts";
+    for(const auto& s : map.stage_seconds())
+      std::cout << "  " << s.first << " " << s.second << " s\n";
+  }
+}
+
+TEST(PolycubeMap, CertificateRejectsTamperedMaps)
+{
+  const Mesh m = cube_mesh(5, 0.2);
+  const pcp::Polycube_map map(m, normal_labels(m));
+  ASSERT_TRUE(map.certificate().bijective);
+  const pcp::Polycube_map_image& good = map.image();
+  // Find a vertex inside a chart (all its triangles in one chart, not on the polygon border).
+  std::size_t tri = 0;
+  int corner = -1;
+  for(std::size_t t = 0; t < good.triangles.size() && corner < 0; ++t)
+    for(int k = 0; k < 3; ++k) {
+      const auto& q = good.triangle_coordinates[t][std::size_t(k)];
+      const auto& poly = good.charts[good.triangle_chart[t]].polygon;
+      double umin = 1e9, umax = -1e9, vmin = 1e9, vmax = -1e9;
+      for(const auto& p : poly) {
+        umin = std::min(umin, p[0]); umax = std::max(umax, p[0]);
+        vmin = std::min(vmin, p[1]); vmax = std::max(vmax, p[1]);
+      }
+      if(q[0] > umin && q[0] < umax && q[1] > vmin && q[1] < vmax) {
+        tri = t;
+        corner = k;
+        break;
+      }
+    }
+  ASSERT_GE(corner, 0);
+  // 1. Moving an interior vertex far (consistently in all its triangles) folds the map.
+  {
+    pcp::Polycube_map_image bad = good;
+    const std::size_t v = bad.triangles[tri][std::size_t(corner)];
+    const auto old = bad.triangle_coordinates[tri][std::size_t(corner)];
+    for(std::size_t t = 0; t < bad.triangles.size(); ++t)
+      for(int k = 0; k < 3; ++k)
+        if(bad.triangles[t][std::size_t(k)] == v)
+          bad.triangle_coordinates[t][std::size_t(k)] = {{old[0] + 0.5, old[1] + 0.4}};
+    const auto c = pcp::certify_polycube_map(bad);
+    EXPECT_FALSE(c.bijective);
+    EXPECT_GT(c.flipped + c.charts_not_covered + c.bad_boundary_edges, 0u);
+  }
+  // 2. Moving it in one triangle only breaks the consistency of its images.
+  {
+    pcp::Polycube_map_image bad = good;
+    bad.triangle_coordinates[tri][std::size_t(corner)][0] += 1e-9;
+    const auto c = pcp::certify_polycube_map(bad);
+    EXPECT_FALSE(c.bijective);
+    EXPECT_GT(c.inconsistent_vertices, 0u);
+  }
+  // 3. Every triangle twice: degree 2 and duplicated edges.
+  {
+    pcp::Polycube_map_image bad = good;
+    const std::size_t n = bad.triangles.size();
+    for(std::size_t t = 0; t < n; ++t) {
+      bad.triangles.push_back(bad.triangles[t]);
+      bad.triangle_chart.push_back(bad.triangle_chart[t]);
+      bad.triangle_coordinates.push_back(bad.triangle_coordinates[t]);
+    }
+    const auto c = pcp::certify_polycube_map(bad);
+    EXPECT_FALSE(c.bijective);
+    EXPECT_NEAR(c.degree, 2.0, 1e-9);
+  }
+  // 4. A chart polygon moved: its boundary no longer covers it.
+  {
+    pcp::Polycube_map_image bad = good;
+    for(auto& p : bad.charts[0].polygon)
+      p[0] += 0.01;
+    EXPECT_FALSE(pcp::certify_polycube_map(bad).bijective);
+  }
+  // 5. A plane coordinate changed: the positions in space of the shared vertices disagree.
+  {
+    pcp::Polycube_map_image bad = good;
+    bad.charts[1].coordinate += 1e-12;
+    const auto c = pcp::certify_polycube_map(bad);
+    EXPECT_FALSE(c.bijective);
+    EXPECT_GT(c.inconsistent_vertices + c.bad_transitions, 0u);
+  }
+  // 6. A mirrored chart frame (sign flipped): transitions and orientations fail.
+  {
+    pcp::Polycube_map_image bad = good;
+    bad.charts[2].sign = -bad.charts[2].sign;
+    EXPECT_FALSE(pcp::certify_polycube_map(bad).bijective);
+  }
+  // 7. An empty image is not bijective.
+  EXPECT_FALSE(pcp::certify_polycube_map(pcp::Polycube_map_image()).bijective);
+}
+
+TEST(PolycubeMap, BadInputsGiveClearErrors)
+{
+  const Mesh m = cube_mesh(4);
+  std::vector<int> labels = normal_labels(m);
+  // Wrong size.
+  {
+    std::vector<int> shorter(labels.begin(), labels.end() - 1);
+    try {
+      pcp::Polycube_map map(m, shorter);
+      ADD_FAILURE() << "a labeling of the wrong size was accepted";
+    } catch(const pcp::Polycube_map_error& e) {
+      EXPECT_EQ(e.code(), pcp::Polycube_map_error_code::bad_labeling);
+      EXPECT_EQ(e.exit_status(), 2);
+      EXPECT_NE(std::string(e.what()).find("labels for"), std::string::npos) << e.what();
+    }
+  }
+  // Out of range.
+  {
+    std::vector<int> l = labels;
+    l[3] = 6;
+    EXPECT_THROW(pcp::Polycube_map(m, l), pcp::Polycube_map_error);
+  }
+  // Invalid labelings: one face with the opposite label; everything +X.
+  for(int variant = 0; variant < 2; ++variant) {
+    std::vector<int> l = labels;
+    if(variant == 0)
+      l[5] = l[5] ^ 1;
+    else
+      std::fill(l.begin(), l.end(), 0);
+    try {
+      pcp::Polycube_map map(m, l);
+      ADD_FAILURE() << "an invalid labeling was accepted";
+    } catch(const pcp::Polycube_map_error& e) {
+      EXPECT_EQ(e.code(), pcp::Polycube_map_error_code::invalid_labeling) << e.what();
+      EXPECT_EQ(e.exit_status(), 2);
+    }
+  }
+  // An open mesh.
+  {
+    Mesh open = m;
+    CGAL::Euler::remove_face(halfedge(*faces(open).begin(), open), open);
+    open.collect_garbage();
+    std::vector<int> l = normal_labels(open);
+    EXPECT_THROW(pcp::Polycube_map(open, l), pcp::Error);
+  }
+}
+
+TEST(PolycubeMap, SliversAndZeroAreaFaces)
+{
+  // Move an interior vertex of the +Z side onto the segment joining two of its neighbours
+  // (a zero-area face), or almost (a sliver): each gives a certified map or a clear error.
+  for(double eps : {0.0, 1e-9, 1e-4}) {
+    Mesh m = cube_mesh(5);
+    // The labeling of the unmodified cube (a zero-area face has no normal).
+    const std::vector<int> labels = normal_labels(m);
+    Mesh::Vertex_index target;
+    bool found = false;
+    for(auto v : vertices(m)) {
+      const Point p = m.point(v);
+      if(p.z() == 1 && std::abs(p.x() - 0.4) < 1e-12 && std::abs(p.y() - 0.4) < 1e-12) {
+        target = v;
+        found = true;
+      }
+    }
+    ASSERT_TRUE(found);
+    // Its neighbours (0.2, 0.4) and (0.4, 0.6)... put it on the segment between two neighbours.
+    std::vector<Point> nb;
+    for(auto h : CGAL::halfedges_around_target(halfedge(target, m), m))
+      nb.push_back(m.point(source(h, m)));
+    ASSERT_GE(nb.size(), 3u);
+    const Point a = nb[0], b = nb[1];
+    m.point(target) = Point(0.5 * (a.x() + b.x()) + eps, 0.5 * (a.y() + b.y()) + eps, 1.0);
+    try {
+      const pcp::Polycube_map map(m, labels);
+      const auto& c = map.certificate();
+      std::cout << "sliver eps " << eps << ": bijective " << c.bijective << " flipped " << c.flipped << "\n";
+      EXPECT_TRUE(c.bijective) << c.message;
+      // Whatever the verdict, it is consistent with an independent exact count.
+      const pcp::Distortion_result d = map.distortion();
+      if(c.bijective) {
+        EXPECT_EQ(d.flipped + d.degenerate, 0u);
+      }
+    } catch(const pcp::Error& e) {
+      std::cout << "sliver eps " << eps << ": error " << e.what() << "\n";
+      SUCCEED();
+    }
+  }
+}
+
+TEST(PolycubeMap, RotatedCubeGivesCertifiedMapOrClearError)
+{
+  // A cube rotated 45 degrees about Z: its normals are halfway between two directions.
+  Mesh m = cube_mesh(6, 0.2);
+  const double c = std::cos(CGAL_PI / 4), s = std::sin(CGAL_PI / 4);
+  for(auto v : vertices(m)) {
+    const Point p = m.point(v);
+    m.point(v) = Point(c * p.x() - s * p.y(), s * p.x() + c * p.y(), p.z());
+  }
+  const pcp::Labeling_result lr = pcp::compute_polycube_labeling(m);
+  std::cout << "rotated cube: automatic labeling " << lr.check.summary() << "\n";
+  try {
+    const pcp::Polycube_map map(m, lr.labels);
+    EXPECT_TRUE(lr.check.valid());
+    expect_certified(map, "rotated cube", 3.0, 3.0);
+  } catch(const pcp::Polycube_map_error& e) {
+    std::cout << "rotated cube: " << e.what() << "\n";
+    if(lr.check.valid()) {
+      EXPECT_FALSE(pcp::polycube_map_error_is_bad_input(e.code())) << e.what();
+    } else {
+      EXPECT_EQ(e.code(), pcp::Polycube_map_error_code::invalid_labeling);
+    }
+  }
+}
+
+TEST(PolycubeMap, GeneratedShapesWithAutomaticLabeling)
+{
+  const std::filesystem::path dir = pcp_test::generated_dir();
+  if(!std::filesystem::is_directory(dir))
+    GTEST_SKIP() << "no generated meshes in " << dir;
+  std::size_t certified = 0, total = 0;
+  for(const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if(entry.path().extension() != ".off")
+      continue;
+    Mesh m;
+    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(entry.path().string(), m));
+    ++total;
+    const pcp::Labeling_result lr = pcp::compute_polycube_labeling(m);
+    const std::string name = entry.path().filename().string();
+    try {
+      const pcp::Polycube_map map(m, lr.labels);
+      // Never a map reported valid from an invalid labeling; a valid one is certified.
+      EXPECT_TRUE(lr.check.valid()) << name;
+      expect_certified(map, name, 1e9, 1e9);
+      certified += map.certificate().bijective;
+    } catch(const pcp::Polycube_map_error& e) {
+      std::cout << name << ": " << lr.check.summary() << ": " << e.what() << "\n";
+      if(!lr.check.valid()) {
+        EXPECT_EQ(e.code(), pcp::Polycube_map_error_code::invalid_labeling) << name;
+      }
+    }
+  }
+  std::cout << "generated shapes: " << certified << " of " << total << " certified bijective\n";
+}
