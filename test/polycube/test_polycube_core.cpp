@@ -6,6 +6,8 @@
 #include "polycube/polycube_corpus.h"
 #include "test_support.h"
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -341,4 +343,51 @@ TEST(Polycube, EveryConfigurationAroundAVertex)
   EXPECT_GT(vertex_cases, 0);
   std::cout << "around a vertex: " << edge_cases << " configurations with an edge contact, " << vertex_cases
             << " with only a vertex contact\n";
+}
+
+// Every prefix of a valid file and random one-token mutations: either a valid polycube or a
+// Polycube_error whose line is in the file; never another exception.
+TEST(PolycubeIo, TruncationAndMutationFuzzing)
+{
+  std::stringstream full;
+  pcp::write_polycube(full, pcp_test::polycube_corpus()[7].polycube); // the fitted ring
+  const std::string text = full.str();
+  const int lines_in_text = static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+  auto check = [&](const std::string& t, const std::string& what) {
+    std::istringstream in(t);
+    try {
+      const pcp::Polycube p = pcp::read_polycube(in, what);
+      EXPECT_TRUE(p.is_valid()) << what;
+    } catch(const pcp::Polycube_error& e) {
+      EXPECT_GE(e.line(), 1) << what << ": " << e.what();
+      EXPECT_LE(e.line(), lines_in_text + 1) << what << ": " << e.what();
+    } catch(const std::exception& e) {
+      ADD_FAILURE() << what << ": unexpected exception " << e.what();
+    }
+  };
+  int errors = 0;
+  for(std::size_t n = 0; n < text.size(); ++n) {
+    std::istringstream in(text.substr(0, n));
+    try {
+      pcp::read_polycube(in);
+    } catch(const pcp::Polycube_error&) {
+      ++errors;
+    }
+    check(text.substr(0, n), "prefix " + std::to_string(n));
+  }
+  EXPECT_GT(errors, static_cast<int>(text.size()) / 2);
+  std::mt19937 rng(3);
+  const char* replacements[] = {"", "x", "-1", "0", "1e308", "nan", "2147483648", "1.5", "#", "voxels", "7"};
+  for(int k = 0; k < 400; ++k) {
+    std::string t = text;
+    std::uniform_int_distribution<std::size_t> at(0, t.size() - 1);
+    std::size_t b = at(rng);
+    while(b > 0 && !std::isspace(static_cast<unsigned char>(t[b - 1])))
+      --b;
+    std::size_t e = b;
+    while(e < t.size() && !std::isspace(static_cast<unsigned char>(t[e])))
+      ++e;
+    t.replace(b, e - b, replacements[rng() % (sizeof replacements / sizeof *replacements)]);
+    check(t, "mutation " + std::to_string(k));
+  }
 }
