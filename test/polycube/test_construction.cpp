@@ -173,7 +173,7 @@ TEST(PolycubeConstruction, TorusKeepsItsHandle)
   pcp::Polycube_construction_report rep;
   const pcp::Polycube p = pcp::construct_polycube(torus, pcp::Polycube_construction_options(), &rep);
   check_polycube(p, 1);
-  EXPECT_LE(p.number_of_voxels(), 200u);
+  EXPECT_LE(p.number_of_voxels(), 250u);
   EXPECT_LT(rep.chosen.symmetric_difference, 0.3);
   EXPECT_EQ(rep.mesh_genus, 1);
 }
@@ -308,7 +308,7 @@ TEST(PolycubeConstruction, GeneratedMeshes)
     pcp::Polycube_construction_report rep;
     const pcp::Polycube p = pcp::construct_polycube(m, pcp::Polycube_construction_options(), &rep);
     check_polycube(p, g);
-    EXPECT_LE(p.number_of_voxels(), 200u);
+    EXPECT_LE(p.number_of_voxels(), 200u + 50u * unsigned(g)); // the default limits
     if(name == "animal_a.off") {
       EXPECT_EQ(components_in_layer(p, 1, 0), 4); // four separate feet
     }
