@@ -219,10 +219,11 @@ TEST(LabelingAutomatic, CubeGetsItsSixSides)
 TEST(LabelingAutomatic, GeneratedShapesAndRealMeshesBecomeValid)
 {
   std::vector<std::string> files;
-  for(const char* g : {"blob.off", "torus.off", "animal_a.off", "animal_b.off"})
+  for(const char* g : {"blob.off", "torus.off", "genus2.off", "animal_a.off", "animal_b.off"})
     files.push_back(pcp_test::generated_mesh(g));
   if(pcp_test::has_mesh_dir())
-    for(const char* s : {"torus_cinolib.obj", "spot.obj", "horse_closed_vhacd.off", "cow_libigl.off"})
+    for(const char* s : {"torus_cinolib.obj", "spot.obj", "horse_closed_vhacd.off", "camel_closed_cgal.off",
+                         "cow_libigl.off"})
       files.push_back(pcp_test::shared_mesh(s));
   for(const std::string& file : files) {
     if(!std::filesystem::exists(file)) {
@@ -244,12 +245,11 @@ TEST(LabelingAutomatic, GeneratedShapesAndRealMeshesBecomeValid)
 
 TEST(LabelingAutomatic, HardMeshesAreReportedHonestly)
 {
-  // genus2.off, camel and bunny keep one turning-number violation with the greedy repair (see
-  // doc): whatever the outcome, the reported check must be the independent checker's.
-  std::vector<std::string> files = {pcp_test::generated_mesh("genus2.off")};
+  // bunny_libigl.off keeps one turning-number violation with the greedy repair (see the manual):
+  // whatever the outcome, the reported check must be the independent checker's.
+  std::vector<std::string> files;
   if(pcp_test::has_mesh_dir())
-    for(const char* s : {"camel_closed_cgal.off", "bunny_libigl.off"})
-      files.push_back(pcp_test::shared_mesh(s));
+    files.push_back(pcp_test::shared_mesh("bunny_libigl.off"));
   for(const std::string& file : files) {
     if(!std::filesystem::exists(file))
       continue;

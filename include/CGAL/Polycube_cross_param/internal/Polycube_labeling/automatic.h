@@ -215,6 +215,11 @@ inline void dissolve_edit(const Face_graph& g, const Chart_structure& s, std::si
   out.push_back(std::move(e));
 }
 
+// Move the boundary between chart c and each neighbour: the band of c's faces along the
+// neighbour takes the neighbour's label (shrink), or the band of the neighbour's faces along c
+// takes c's label (grow).
+inline void boundary_move_edits(const Face_graph& g, const Chart_structure& s, std::size_t c, std::vector<Edit>& out);
+
 // Faces of chart c within `rings` face-rings of the given seed faces (seeds included).
 inline std::vector<std::size_t> grow(const Face_graph& g, const Chart_structure& s, std::size_t c,
                                      const std::vector<std::size_t>& seeds, int rings)
@@ -243,6 +248,31 @@ inline std::vector<std::size_t> grow(const Face_graph& g, const Chart_structure&
     frontier.swap(next);
   }
   return out;
+}
+
+inline void boundary_move_edits(const Face_graph& g, const Chart_structure& s, std::size_t c, std::vector<Edit>& out)
+{
+  const Chart& chart = s.charts[c];
+  for(std::size_t n : chart.neighbors) {
+    std::vector<std::size_t> inner, outer;
+    for(std::size_t f : chart.faces)
+      for(int i = 0; i < 3; ++i) {
+        const std::size_t x = g.neighbor[f][std::size_t(i)];
+        if(x != no_index && s.chart_of_face[x] == n) {
+          inner.push_back(f);
+          outer.push_back(x);
+        }
+      }
+    for(int rings : {0, 1}) {
+      Edit shrink, grow_edit;
+      for(std::size_t f : grow(g, s, c, inner, rings))
+        shrink.emplace_back(f, s.charts[n].label);
+      for(std::size_t f : grow(g, s, n, outer, rings))
+        grow_edit.emplace_back(f, chart.label);
+      out.push_back(std::move(shrink));
+      out.push_back(std::move(grow_edit));
+    }
+  }
 }
 
 // Labels orthogonal to `label`, best aligned with the faces first.
@@ -518,6 +548,7 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
           continue;
         absorb_edits(g, s, c, edits);
         dissolve_edit(g, s, c, edits);
+        boundary_move_edits(g, s, c, edits);
         // Or absorb a neighbour that is not much larger (large merges wreck the fidelity).
         for(std::size_t n : chart.neighbors) {
           if(s.charts[n].area > max_absorbed_ratio * chart.area)
