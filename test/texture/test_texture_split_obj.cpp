@@ -164,6 +164,14 @@ TEST(SquareletSplit, CoarseTriangulationsOfUnitPolycubes)
     const Coarse coarse = coarse_triangulation(s);
     const pcp::Squarelet_split split = pcp::split_along_squarelets(s, coarse.soup);
     check_split_vertices(s, coarse.soup, split, &coarse.positions);
+    // The class with precomputed frames gives the same split.
+    const pcp::Squarelet_unfolder<> unfolder(s);
+    const pcp::Squarelet_split again = unfolder.split(coarse.soup);
+    ASSERT_EQ(again.triangles.size(), split.triangles.size());
+    for(std::size_t k = 0; k < split.triangles.size(); ++k) {
+      EXPECT_EQ(again.triangles[k].vertices, split.triangles[k].vertices);
+      EXPECT_EQ(again.triangles[k].squarelet, split.triangles[k].squarelet);
+    }
     // The pieces tile every squarelet exactly once, with the outward orientation.
     std::vector<double> area(s.number_of_squarelets(), 0);
     for(const pcp::Split_triangle& t : split.triangles) {
@@ -326,6 +334,13 @@ TEST(SquareletSplit, UnfoldPointAndTriangle)
     }
   const pcp::Unfolded_triangle t =
     pcp::unfold_triangle(s, {{0, 1, 2}}, {{{f0, 0.2, 0.2}, {f1, 0.7, 0.3}, {f0, 0.5, 0.9}}});
+  const pcp::Squarelet_unfolder<> unfolder(s);
+  const pcp::Unfolded_triangle t2 = unfolder.unfold_triangle({{0, 1, 2}}, {{{f0, 0.2, 0.2}, {f1, 0.7, 0.3}, {f0, 0.5, 0.9}}});
+  EXPECT_EQ(t2.reference, t.reference);
+  for(std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(t2.corners[k], t.corners[k]);
+    EXPECT_EQ(unfolder.unfold_point(t.reference, {f1, 0.7, 0.3}), pcp::unfold_point(s, t.reference, {f1, 0.7, 0.3}));
+  }
   const std::vector<pcp::Unfolded_triangle> soup{t};
   const pcp::Squarelet_split split = pcp::split_along_squarelets(s, soup);
   check_split_vertices(s, soup, split, nullptr);

@@ -195,39 +195,14 @@ inline double overlap_on_line(const std::array<Vec2, 3>& tri, int axis, double v
 
 } // namespace internal
 
-/*!
-\brief splits a triangle soup on the polycube along the squarelet edges, so that each resulting
-triangle lies in one squarelet (and has its texture coordinates in one tile of a
-`Polycube_texture_atlas`).
+namespace internal {
 
-Each triangle is clipped against the unit grid of its unfolded frame; each piece (a convex
-polygon in one grid cell, fan-triangulated) is assigned the squarelet reached from the reference
-squarelet by crossing, cell by cell, the squarelet edges the triangle itself crosses, and its
-corners are expressed in that squarelet's own frame. When the triangle does not cover the
-reference squarelet, the walk starts from the covered cell nearest to it (at most two squarelet
-edges away). Vertices are shared: original vertices by
-their soup id, new vertices on an original edge by the edge (its two soup vertex ids) and their
-position along it, so a soup without T-junctions gives a split soup without T-junctions; new
-vertices inside a triangle (squarelet corners it covers) belong to that triangle only. Pieces
-keep the orientation of their triangle, and pieces of area below 1e-12 times their triangle's
-are dropped.
-
-\tparam GeomTraits the kernel of the polycube surface
-\param surface the polycube surface
-\param triangles the soup (`Unfolded_triangle::reference` a squarelet of `surface`)
-\return the split soup; the 3D position of a split vertex on the mesh the soup comes from is the
-        barycentric combination of its triangle's vertices
-\throws Texture_error `invalid_triangle` for an unknown squarelet or non-finite coordinates,
-        `not_unfoldable` when the unfolded triangle covers a polycube corner (a cone vertex: the
-        cells around it cannot be assigned consistently) or lies too far from its reference
-*/
 template <class GeomTraits>
-Squarelet_split split_along_squarelets(const Polycube_surface<GeomTraits>& surface,
-                                       const std::vector<Unfolded_triangle>& triangles)
+Squarelet_split split_with_frames(const Squarelet_frames<GeomTraits>& frames,
+                                  const std::vector<Unfolded_triangle>& triangles)
 {
-  using namespace internal;
   using face_descriptor = typename Polycube_surface<GeomTraits>::face_descriptor;
-  const Squarelet_frames<GeomTraits> frames(surface);
+  const Polycube_surface<GeomTraits>& surface = frames.surface();
   Squarelet_split out;
   const std::size_t none = (std::numeric_limits<std::size_t>::max)();
   std::unordered_map<std::size_t, std::size_t> of_source;
@@ -448,25 +423,10 @@ Squarelet_split split_along_squarelets(const Polycube_surface<GeomTraits>& surfa
   return out;
 }
 
-/*!
-\brief expresses a point on the polycube in the unfolded frame of a squarelet (see
-`Unfolded_triangle`).
-\tparam GeomTraits the kernel of the polycube surface
-\param surface the polycube surface
-\param reference the squarelet whose extended frame is wanted
-\param q a point on the same squarelet, on a squarelet sharing an edge with it, or on one
-       reached through two squarelet edges when all the ways to do so agree (a squarelet across a
-       flat vertex, or two squarelets further in a straight line)
-\return its `(s, t)` coordinates in the extended frame of `reference`
-\throws Texture_error `not_unfoldable` when `q` is farther, or the ways disagree (around a
-        polycube corner)
-*/
 template <class GeomTraits>
-std::array<double, 2> unfold_point(const Polycube_surface<GeomTraits>& surface, SM_Face_index reference,
-                                   const Polycube_point& q)
+std::array<double, 2> unfold_point_with_frames(const Squarelet_frames<GeomTraits>& frames, SM_Face_index reference,
+                                               const Polycube_point& q)
 {
-  using namespace internal;
-  const Squarelet_frames<GeomTraits> frames(surface);
   if(q.squarelet == reference)
     return {{q.s, q.t}};
   const Vec2 p{{q.s, q.t}};
@@ -498,6 +458,156 @@ std::array<double, 2> unfold_point(const Polycube_surface<GeomTraits>& surface, 
   return *found;
 }
 
+template <class GeomTraits>
+Unfolded_triangle unfold_triangle_with_frames(const Squarelet_frames<GeomTraits>& frames,
+                                              const std::array<std::size_t, 3>& vertices,
+                                              const std::array<Polycube_point, 3>& points)
+{
+  std::optional<Unfolded_triangle> best;
+  double best_perimeter = std::numeric_limits<double>::infinity();
+  for(std::size_t r = 0; r < 3; ++r) {
+    Unfolded_triangle t;
+    t.vertices = vertices;
+    t.reference = points[r].squarelet;
+    try {
+      for(std::size_t k = 0; k < 3; ++k)
+        t.corners[k] = unfold_point_with_frames(frames, t.reference, points[k]);
+    } catch(const Texture_error&) {
+      continue;
+    }
+    double per = 0;
+    for(std::size_t k = 0; k < 3; ++k)
+      per += std::hypot(t.corners[k][0] - t.corners[(k + 1) % 3][0], t.corners[k][1] - t.corners[(k + 1) % 3][1]);
+    if(per < best_perimeter - 1e-12) {
+      best_perimeter = per;
+      best = t;
+    }
+  }
+  if(!best)
+    throw Texture_error(Texture_error_code::not_unfoldable, "the three points are not within two squarelet edges of one another");
+  return *best;
+}
+
+} // namespace internal
+
+/*!
+\brief Unfolds points and triangles into squarelet frames and splits triangle soups along the
+squarelet edges, with the squarelets' frames and adjacency computed once: use it when calling
+`unfold_point()`, `unfold_triangle()` or `split_along_squarelets()` many times (the free
+functions compute them at each call, in time linear in the number of squarelets).
+
+It keeps a pointer to the surface, which must outlive it.
+\tparam GeomTraits the kernel of the polycube surface
+*/
+template <class GeomTraits = Exact_predicates_inexact_constructions_kernel>
+class Squarelet_unfolder
+{
+public:
+  /// The polycube surface type.
+  using Surface = Polycube_surface<GeomTraits>;
+
+  /*!
+  \brief precomputes the frames and adjacency of the squarelets of a surface.
+  \param surface the polycube surface
+  */
+  explicit Squarelet_unfolder(const Surface& surface) : frames_(surface) {}
+
+  /// \return the polycube surface.
+  const Surface& surface() const { return frames_.surface(); }
+
+  /*!
+  \brief does what the free function `unfold_point()` does.
+  \param reference the squarelet whose extended frame is wanted
+  \param q a point on the polycube near `reference`
+  \return its coordinates in the extended frame of `reference`
+  \throws Texture_error `not_unfoldable`
+  */
+  std::array<double, 2> unfold_point(SM_Face_index reference, const Polycube_point& q) const
+  {
+    return internal::unfold_point_with_frames(frames_, reference, q);
+  }
+
+  /*!
+  \brief does what the free function `unfold_triangle()` does.
+  \param vertices the soup ids of the three vertices
+  \param points their points on the polycube
+  \return the triangle
+  \throws Texture_error `not_unfoldable`
+  */
+  Unfolded_triangle unfold_triangle(const std::array<std::size_t, 3>& vertices,
+                                    const std::array<Polycube_point, 3>& points) const
+  {
+    return internal::unfold_triangle_with_frames(frames_, vertices, points);
+  }
+
+  /*!
+  \brief does what the free function `split_along_squarelets()` does.
+  \param triangles the soup
+  \return the split soup
+  \throws Texture_error `invalid_triangle`, `not_unfoldable`
+  */
+  Squarelet_split split(const std::vector<Unfolded_triangle>& triangles) const
+  {
+    return internal::split_with_frames(frames_, triangles);
+  }
+
+private:
+  internal::Squarelet_frames<GeomTraits> frames_;
+};
+
+/*!
+\brief splits a triangle soup on the polycube along the squarelet edges, so that each resulting
+triangle lies in one squarelet (and has its texture coordinates in one tile of a
+`Polycube_texture_atlas`).
+
+Each triangle is clipped against the unit grid of its unfolded frame; each piece (a convex
+polygon in one grid cell, fan-triangulated) is assigned the squarelet reached from the reference
+squarelet by crossing, cell by cell, the squarelet edges the triangle itself crosses, and its
+corners are expressed in that squarelet's own frame. When the triangle does not cover the
+reference squarelet, the walk starts from the covered cell nearest to it (at most two squarelet
+edges away). Vertices are shared: original vertices by
+their soup id, new vertices on an original edge by the edge (its two soup vertex ids) and their
+position along it, so a soup without T-junctions gives a split soup without T-junctions; new
+vertices inside a triangle (squarelet corners it covers) belong to that triangle only. Pieces
+keep the orientation of their triangle, and pieces of area below 1e-12 times their triangle's
+are dropped.
+
+\tparam GeomTraits the kernel of the polycube surface
+\param surface the polycube surface
+\param triangles the soup (`Unfolded_triangle::reference` a squarelet of `surface`)
+\return the split soup; the 3D position of a split vertex on the mesh the soup comes from is the
+        barycentric combination of its triangle's vertices
+\throws Texture_error `invalid_triangle` for an unknown squarelet or non-finite coordinates,
+        `not_unfoldable` when the unfolded triangle covers a polycube corner (a cone vertex: the
+        cells around it cannot be assigned consistently) or lies too far from its reference
+*/
+template <class GeomTraits>
+Squarelet_split split_along_squarelets(const Polycube_surface<GeomTraits>& surface,
+                                       const std::vector<Unfolded_triangle>& triangles)
+{
+  return internal::split_with_frames(internal::Squarelet_frames<GeomTraits>(surface), triangles);
+}
+
+/*!
+\brief expresses a point on the polycube in the unfolded frame of a squarelet (see
+`Unfolded_triangle`).
+\tparam GeomTraits the kernel of the polycube surface
+\param surface the polycube surface
+\param reference the squarelet whose extended frame is wanted
+\param q a point on the same squarelet, on a squarelet sharing an edge with it, or on one
+       reached through two squarelet edges when all the ways to do so agree (a squarelet across a
+       flat vertex, or two squarelets further in a straight line)
+\return its `(s, t)` coordinates in the extended frame of `reference`
+\throws Texture_error `not_unfoldable` when `q` is farther, or the ways disagree (around a
+        polycube corner)
+*/
+template <class GeomTraits>
+std::array<double, 2> unfold_point(const Polycube_surface<GeomTraits>& surface, SM_Face_index reference,
+                                   const Polycube_point& q)
+{
+  return internal::unfold_point_with_frames(internal::Squarelet_frames<GeomTraits>(surface), reference, q);
+}
+
 /*!
 \brief makes an `Unfolded_triangle` from three points on the polycube, in the frame of one of
 their squarelets (the first for which `unfold_point()` succeeds for the other two, preferring
@@ -513,29 +623,7 @@ template <class GeomTraits>
 Unfolded_triangle unfold_triangle(const Polycube_surface<GeomTraits>& surface, const std::array<std::size_t, 3>& vertices,
                                   const std::array<Polycube_point, 3>& points)
 {
-  std::optional<Unfolded_triangle> best;
-  double best_perimeter = std::numeric_limits<double>::infinity();
-  for(std::size_t r = 0; r < 3; ++r) {
-    Unfolded_triangle t;
-    t.vertices = vertices;
-    t.reference = points[r].squarelet;
-    try {
-      for(std::size_t k = 0; k < 3; ++k)
-        t.corners[k] = unfold_point(surface, t.reference, points[k]);
-    } catch(const Texture_error&) {
-      continue;
-    }
-    double per = 0;
-    for(std::size_t k = 0; k < 3; ++k)
-      per += std::hypot(t.corners[k][0] - t.corners[(k + 1) % 3][0], t.corners[k][1] - t.corners[(k + 1) % 3][1]);
-    if(per < best_perimeter - 1e-12) {
-      best_perimeter = per;
-      best = t;
-    }
-  }
-  if(!best)
-    throw Texture_error(Texture_error_code::not_unfoldable, "the three points are not within two squarelet edges of one another");
-  return *best;
+  return internal::unfold_triangle_with_frames(internal::Squarelet_frames<GeomTraits>(surface), vertices, points);
 }
 
 /*!
