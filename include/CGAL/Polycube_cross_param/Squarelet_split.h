@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstddef>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
@@ -206,7 +207,14 @@ Squarelet_split split_with_frames(const Squarelet_frames<GeomTraits>& frames,
   Squarelet_split out;
   const std::size_t none = (std::numeric_limits<std::size_t>::max)();
   std::unordered_map<std::size_t, std::size_t> of_source;
-  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<double, std::size_t>>> on_edge;
+  struct Pair_hash
+  {
+    std::size_t operator()(const std::pair<std::size_t, std::size_t>& p) const
+    {
+      return std::hash<std::size_t>()(p.first) ^ (std::hash<std::size_t>()(p.second) * 0x9E3779B97F4A7C15ull);
+    }
+  };
+  std::unordered_map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<double, std::size_t>>, Pair_hash> on_edge;
 
   for(std::size_t ti = 0; ti < triangles.size(); ++ti) {
     const Unfolded_triangle& T = triangles[ti];

@@ -6,6 +6,7 @@
 #include <CGAL/Polycube_cross_param/Texture_error.h>
 
 #include <array>
+#include <charconv>
 #include <cstddef>
 #include <cstdlib>
 #include <filesystem>
@@ -69,24 +70,56 @@ inline void write_textured_obj(const std::string& obj_path, const Textured_mesh&
     if(!out)
       throw Texture_error(Texture_error_code::cannot_write_mesh, mtl.string());
   }
-  std::ofstream out(obj);
+  std::ofstream out(obj, std::ios::binary);
   if(!out)
     throw Texture_error(Texture_error_code::cannot_write_mesh, obj.string());
-  out.precision(17);
-  out << "# written by Polycube_cross_param: " << mesh.positions.size() << " vertices, " << mesh.triangles.size()
-      << " triangles\nmtllib " << mtl.filename().string() << '\n';
-  for(const std::array<double, 3>& p : mesh.positions)
-    out << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
-  for(const std::array<double, 2>& t : mesh.uvs)
-    out << "vt " << t[0] << ' ' << t[1] << '\n';
-  out << "usemtl " << mesh.material << '\n';
-  for(std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-    out << 'f';
-    for(int c = 0; c < 3; ++c)
-      out << ' ' << mesh.triangles[f][static_cast<std::size_t>(c)] + 1 << '/'
-          << mesh.uv_triangles[f][static_cast<std::size_t>(c)] + 1;
-    out << '\n';
+  // Numbers are formatted with std::to_chars (shortest form that reads back exactly), in a buffer.
+  std::string buf;
+  buf.reserve(1 << 20);
+  auto num = [&buf](auto x) {
+    char tmp[32];
+    const std::to_chars_result r = std::to_chars(tmp, tmp + sizeof(tmp), x);
+    buf.append(tmp, r.ptr);
+  };
+  auto flush = [&](bool force) {
+    if(force || buf.size() > (1u << 20) - 256) {
+      out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+      buf.clear();
+    }
+  };
+  buf += "# written by Polycube_cross_param: " + std::to_string(mesh.positions.size()) + " vertices, " +
+         std::to_string(mesh.triangles.size()) + " triangles\nmtllib " + mtl.filename().string() + '\n';
+  for(const std::array<double, 3>& p : mesh.positions) {
+    buf += "v ";
+    num(p[0]);
+    buf += ' ';
+    num(p[1]);
+    buf += ' ';
+    num(p[2]);
+    buf += '\n';
+    flush(false);
   }
+  for(const std::array<double, 2>& t : mesh.uvs) {
+    buf += "vt ";
+    num(t[0]);
+    buf += ' ';
+    num(t[1]);
+    buf += '\n';
+    flush(false);
+  }
+  buf += "usemtl " + mesh.material + '\n';
+  for(std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    buf += 'f';
+    for(std::size_t c = 0; c < 3; ++c) {
+      buf += ' ';
+      num(mesh.triangles[f][c] + 1);
+      buf += '/';
+      num(mesh.uv_triangles[f][c] + 1);
+    }
+    buf += '\n';
+    flush(false);
+  }
+  flush(true);
   if(!out)
     throw Texture_error(Texture_error_code::cannot_write_mesh, obj.string());
 }
