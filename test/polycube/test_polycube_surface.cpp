@@ -187,13 +187,14 @@ TEST(PolycubeSurface, KnownCounts)
   struct Expect { const char* name; std::size_t squarelets, planes, rectangles, corners; };
   // Cube: 8 convex corners. L: 8 planes (2 L-shaped, split into 2 rectangles each), 12 corners
   // (10 convex, 2 saddles of 5). Ring: top and bottom with a hole, 4 rectangles each (a full row,
-  // two columns, one cell); 16 corners. Genus 2: top and bottom in 6 rectangles each.
+  // two columns, one cell); 16 corners. Genus 2: top and bottom in 5 rectangles each (the
+  // column-first scan: two full rows and three cells between the holes).
   const Expect ex[] = {{"unit_cube", 6, 6, 6, 8},
                        {"two_by_one", 10, 6, 6, 8},
                        {"L_shape", 14, 8, 10, 12},
                        {"ring_8", 32, 10, 16, 16},
                        {"ring_8_fitted", 32, 10, 16, 16},
-                       {"genus_2", 50, 14, 24, 24}};
+                       {"genus_2", 50, 14, 22, 24}};
   for(const Expect& e : ex) {
     SCOPED_TRACE(e.name);
     const Surface s(find(e.name));

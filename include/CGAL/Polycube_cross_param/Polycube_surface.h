@@ -89,8 +89,10 @@ the squarelet, `Cell`), `"f:normal_axis"` (0, 1, 2), `"f:normal_sign"` (+1, -1),
 <b>Planes</b> are the maximal sets of coplanar squarelets with the same normal that are connected
 through squarelet edges within the plane. <b>Rectangles</b> partition each plane by a greedy
 scan of its cells: the first uncovered cell in (t, s) order starts a run extended along `s` as
-far as uncovered cells of the plane go, then along `t` while the whole run is available; every
-plane (with holes or not) is covered exactly, but the partition is not always minimal.
+far as uncovered cells of the plane go, then along `t` while the whole run is available; the
+same scan with `s` and `t` exchanged is run too, and the partition with fewer rectangles is
+kept (the first on a tie). Every plane (with holes or not) is covered exactly, but the partition
+is not always minimal.
 <b>Corners</b> are the surface vertices whose cone angle (pi/2 times the number of incident
 squarelets) is not 2 pi: 3 pi/2 at a convex corner, 5 pi/2 or more at a saddle.
 
@@ -683,6 +685,46 @@ private:
     plane_adjacency_.assign(adj.begin(), adj.end());
   }
 
+  // Greedy partition of the cells of a w x h bitmap into rectangles {i0, j0, i1, j1} (inclusive):
+  // the first free cell in scan order starts a run along the fast axis, extended along the slow
+  // axis while the whole run is free. `transposed` makes s the slow axis instead of t.
+  static std::vector<std::array<int, 4>> greedy_rectangles(const std::vector<char>& in, int w, int h, bool transposed)
+  {
+    std::vector<char> covered(in.size(), 0);
+    auto free_cell = [&](int i, int j) {
+      const std::size_t k = static_cast<std::size_t>(j) * w + i;
+      return in[k] && !covered[k];
+    };
+    const int nf = transposed ? h : w, ns = transposed ? w : h; // fast and slow extents
+    auto free_fs = [&](int f, int sl) { return transposed ? free_cell(sl, f) : free_cell(f, sl); };
+    std::vector<std::array<int, 4>> out;
+    for(int sl = 0; sl < ns; ++sl)
+      for(int f = 0; f < nf; ++f) {
+        if(!free_fs(f, sl))
+          continue;
+        int f1 = f;
+        while(f1 + 1 < nf && free_fs(f1 + 1, sl))
+          ++f1;
+        int s1 = sl;
+        for(;;) {
+          if(s1 + 1 >= ns)
+            break;
+          bool full = true;
+          for(int x = f; x <= f1 && full; ++x)
+            full = free_fs(x, s1 + 1);
+          if(!full)
+            break;
+          ++s1;
+        }
+        const std::array<int, 4> r = transposed ? std::array<int, 4>{{sl, f, s1, f1}} : std::array<int, 4>{{f, sl, f1, s1}};
+        for(int j = r[1]; j <= r[3]; ++j)
+          for(int i = r[0]; i <= r[2]; ++i)
+            covered[static_cast<std::size_t>(j) * w + i] = 1;
+        out.push_back(r);
+      }
+    return out;
+  }
+
   void build_rectangles()
   {
     for(std::size_t id = 0; id < planes_.size(); ++id) {
@@ -696,49 +738,34 @@ private:
       }
       const int w = hi[0] - lo[0] + 1, h = hi[1] - lo[1] + 1;
       std::vector<face_descriptor> cell(static_cast<std::size_t>(w) * h, Mesh::null_face());
-      std::vector<char> covered(cell.size(), 0);
+      std::vector<char> in(cell.size(), 0);
       for(face_descriptor f : pl.squarelets) {
         const Cell g = lower_grid_vertex(f);
-        cell[static_cast<std::size_t>(g[v] - lo[1]) * w + (g[u] - lo[0])] = f;
+        const std::size_t k = static_cast<std::size_t>(g[v] - lo[1]) * w + (g[u] - lo[0]);
+        cell[k] = f;
+        in[k] = 1;
       }
-      auto free_cell = [&](int i, int j) {
-        const std::size_t k = static_cast<std::size_t>(j) * w + i;
-        return cell[k] != Mesh::null_face() && !covered[k];
-      };
-      for(int j = 0; j < h; ++j)
-        for(int i = 0; i < w; ++i) {
-          if(!free_cell(i, j))
-            continue;
-          int i1 = i;
-          while(i1 + 1 < w && free_cell(i1 + 1, j))
-            ++i1;
-          int j1 = j;
-          for(;;) {
-            if(j1 + 1 >= h)
-              break;
-            bool full = true;
-            for(int x = i; x <= i1 && full; ++x)
-              full = free_cell(x, j1 + 1);
-            if(!full)
-              break;
-            ++j1;
+      // Both scan orders; keep the one with fewer rectangles (rows first on a tie).
+      std::vector<std::array<int, 4>> rects = greedy_rectangles(in, w, h, false);
+      std::vector<std::array<int, 4>> other = greedy_rectangles(in, w, h, true);
+      if(other.size() < rects.size())
+        rects.swap(other);
+      for(const std::array<int, 4>& q : rects) {
+        Rectangle r;
+        r.plane = id;
+        r.lo = {{lo[0] + q[0], lo[1] + q[1]}};
+        r.hi = {{lo[0] + q[2] + 1, lo[1] + q[3] + 1}};
+        const std::size_t rid = rectangles_.size();
+        for(int y = q[1]; y <= q[3]; ++y)
+          for(int x = q[0]; x <= q[2]; ++x) {
+            const std::size_t k = static_cast<std::size_t>(y) * w + x;
+            face_[cell[k]] = rid;
+            r.squarelets.push_back(cell[k]);
           }
-          Rectangle r;
-          r.plane = id;
-          r.lo = {{lo[0] + i, lo[1] + j}};
-          r.hi = {{lo[0] + i1 + 1, lo[1] + j1 + 1}};
-          const std::size_t rid = rectangles_.size();
-          for(int y = j; y <= j1; ++y)
-            for(int x = i; x <= i1; ++x) {
-              const std::size_t k = static_cast<std::size_t>(y) * w + x;
-              covered[k] = 1;
-              face_[cell[k]] = rid;
-              r.squarelets.push_back(cell[k]);
-            }
-          std::sort(r.squarelets.begin(), r.squarelets.end());
-          pl.rectangles.push_back(rid);
-          rectangles_.push_back(std::move(r));
-        }
+        std::sort(r.squarelets.begin(), r.squarelets.end());
+        pl.rectangles.push_back(rid);
+        rectangles_.push_back(std::move(r));
+      }
     }
   }
 
