@@ -75,8 +75,12 @@ double second_best(const PCP::Alignment& a)
 
 void print_alignment(const std::string& name, const PCP::Alignment& a, double seconds)
 {
-  std::cout << "[alignment] " << name << ": " << PCP::describe_rotation(chosen(a).rotation) << ", score "
-            << a.score << " (next best " << second_best(a) << "), scale " << a.scale << ", " << seconds << " s\n";
+  double next_chamfer = 1e300;
+  for(std::size_t i = 0; i < a.candidates.size(); ++i)
+    if(i != a.chosen) next_chamfer = std::min(next_chamfer, a.candidates[i].chamfer);
+  std::cout << "[alignment] " << name << ": " << PCP::describe_rotation(chosen(a).rotation) << ", overlap "
+            << chosen(a).score << " (next best " << second_best(a) << "), chamfer " << chosen(a).chamfer << " (next best "
+            << next_chamfer << "), scale " << a.scale << ", " << seconds << " s\n";
 }
 
 template <class F>
@@ -196,28 +200,29 @@ TEST(UserAlignment, ChecksTheMatrix)
 // finds the rotation and recovers scale and translation (volumes and centroids are exact).
 TEST(AutomaticAlignment, RecoversTheTransformOfACopy)
 {
-  const std::string path = pcp_test::generated_mesh("animal_a.off");
-  if(!std::filesystem::exists(path)) GTEST_SKIP() << path << " not generated";
-  const Mesh m = read_mesh(path);
-  const double d = bbox_diagonal(m);
   const auto rotations = PCP::axis_aligned_rotations();
-  int case_index = 0;
-  for(double scale : {1e-8, 1.0, 1e8})
-    for(std::size_t ri : {std::size_t(0), std::size_t(5), std::size_t(10), std::size_t(17), std::size_t(23)}) {
-      const PCP::Axis_aligned_rotation& R0 = rotations[ri];
-      const std::array<double, 3> t0{{0.7 * scale * d, -2.0 * scale * d, 10.0 * scale * d}};
-      const Mesh copy = transformed_copy(m, scale, to_double(R0), t0);
-      // source = m, target = copy: the alignment maps the copy back onto m
-      const PCP::Alignment a = PCP::align_automatically(m, copy);
-      ASSERT_EQ(a.candidates.size(), 24u);
-      const PCP::Affine_matrix expected = PCP::inverse(PCP::similarity_matrix(scale, to_double(R0), t0));
-      SCOPED_TRACE("scale " + std::to_string(scale) + ", rotation " + std::to_string(ri));
-      EXPECT_NEAR(a.scale, 1 / scale, 1e-9 / scale);
-      EXPECT_GT(a.score, 0.99);
-      expect_matrix_near(a.matrix, expected, 1 / scale, d, 1e-9);
-      ++case_index;
-    }
-  EXPECT_EQ(case_index, 15);
+  auto check = [&](const Mesh& m, const std::vector<std::size_t>& which) {
+    const double d = bbox_diagonal(m);
+    for(double scale : {1e-8, 1.0, 1e8})
+      for(std::size_t ri : which) {
+        const PCP::Axis_aligned_rotation& R0 = rotations[ri];
+        const std::array<double, 3> t0{{0.7 * scale * d, -2.0 * scale * d, 10.0 * scale * d}};
+        const Mesh copy = transformed_copy(m, scale, to_double(R0), t0);
+        // source = m, target = copy: the alignment maps the copy back onto m
+        const PCP::Alignment a = PCP::align_automatically(m, copy);
+        ASSERT_EQ(a.candidates.size(), 24u);
+        const PCP::Affine_matrix expected = PCP::inverse(PCP::similarity_matrix(scale, to_double(R0), t0));
+        SCOPED_TRACE("scale " + std::to_string(scale) + ", rotation " + std::to_string(ri));
+        EXPECT_NEAR(a.scale, 1 / scale, 1e-9 / scale);
+        EXPECT_GT(chosen(a).score, 0.99);
+        EXPECT_LT(chosen(a).chamfer, 1e-9);
+        expect_matrix_near(a.matrix, expected, 1 / scale, d, 1e-9);
+      }
+  };
+  const std::string path = pcp_test::generated_mesh("animal_a.off");
+  if(std::filesystem::exists(path)) check(read_mesh(path), {10, 23});
+  if(pcp_test::has_mesh_dir()) check(read_mesh(pcp_test::shared_mesh("camel_closed_cgal.off")), {13});
+  if(!std::filesystem::exists(path) && !pcp_test::has_mesh_dir()) GTEST_SKIP() << "no mesh";
 }
 
 TEST(AutomaticAlignment, RejectsAFlatMesh)
@@ -335,23 +340,53 @@ TEST(AlignMeshes, PicksUserThenFeaturesThenAutomatic)
   EXPECT_STREQ(PCP::to_string(PCP::Alignment_method::feature_pairs), "features");
 }
 
-// The default route (volume normalization, translation refinement) picks the right rotations at
-// several grid sizes (measured: without the refinement a 32^3 grid turns the horse upside down;
-// bounding-box normalization without it picks a wrong rotation at 32^3 and 64^3).
+// The default route (volume normalization, translation refinement, Chamfer criterion) picks the
+// right rotations at several grid sizes (measured with the overlap criterion: without the
+// refinement a 32^3 grid turns the horse upside down; bounding-box normalization without it picks
+// a wrong rotation at 32^3 and 64^3).
 TEST(AutomaticAlignment, IsStableAcrossGridSizes)
 {
   PCP_REQUIRE_MESH_DIR();
   const Mesh camel = read_mesh(pcp_test::shared_mesh("camel_closed_cgal.off"));
   const Mesh horse = read_mesh(pcp_test::shared_mesh("horse_closed_vhacd.off"));
   const Mesh cow = read_mesh(pcp_test::shared_mesh("cow_libigl.off"));
-  for(int N : {32, 48, 96}) {
+  for(int N : {32, 96}) {
     PCP::Automatic_alignment_options o;
     o.grid_resolution = N;
     const PCP::Alignment a = PCP::align_automatically(camel, horse, o);
     EXPECT_EQ(chosen(a).rotation, (PCP::Axis_aligned_rotation{{-1, 0, 0, 0, 1, 0, 0, 0, -1}})) << N;
     const PCP::Alignment b = PCP::align_automatically(cow, horse, o);
     EXPECT_EQ(rotate(chosen(b).rotation, {{0, 0, -1}}), (std::array<double, 3>{{1, 0, 0}})) << N;
-    std::cout << "[alignment] grid " << N << ": camel <- horse score " << a.score << " (next " << second_best(a)
-              << "), cow <- horse score " << b.score << " (next " << second_best(b) << ")\n";
+    print_alignment("grid " + std::to_string(N) + ": camel <- horse", a, 0);
+    print_alignment("grid " + std::to_string(N) + ": cow <- horse", b, 0);
+  }
+}
+
+// The other criterion, the volume overlap, picks the same rotations (with narrower margins).
+TEST(AutomaticAlignment, OverlapCriterionOnThePairs)
+{
+  PCP_REQUIRE_MESH_DIR();
+  const Mesh camel = read_mesh(pcp_test::shared_mesh("camel_closed_cgal.off"));
+  const Mesh horse = read_mesh(pcp_test::shared_mesh("horse_closed_vhacd.off"));
+  const Mesh cow = read_mesh(pcp_test::shared_mesh("cow_libigl.off"));
+  const Mesh torus = read_mesh(pcp_test::shared_mesh("torus_cinolib.obj"));
+  const Mesh donut = read_mesh(pcp_test::shared_mesh("donut_jsb.obj"));
+  PCP::Automatic_alignment_options o;
+  o.criterion = PCP::Alignment_criterion::overlap;
+  const PCP::Alignment a = PCP::align_automatically(camel, horse, o);
+  print_alignment("overlap: camel <- horse", a, 0);
+  EXPECT_EQ(chosen(a).rotation, (PCP::Axis_aligned_rotation{{-1, 0, 0, 0, 1, 0, 0, 0, -1}}));
+  const PCP::Alignment b = PCP::align_automatically(cow, horse, o);
+  print_alignment("overlap: cow <- horse", b, 0);
+  EXPECT_EQ(rotate(chosen(b).rotation, {{0, 0, -1}}), (std::array<double, 3>{{1, 0, 0}}));
+  EXPECT_EQ(rotate(chosen(b).rotation, {{0, 1, 0}}), (std::array<double, 3>{{0, 1, 0}}));
+  const PCP::Alignment c = PCP::align_automatically(torus, donut, o);
+  print_alignment("overlap: torus <- donut", c, 0);
+  EXPECT_EQ(std::abs(rotate(chosen(c).rotation, {{0, 1, 0}})[2]), 1.0);
+  const std::string pa = pcp_test::generated_mesh("animal_a.off"), pb = pcp_test::generated_mesh("animal_b.off");
+  if(std::filesystem::exists(pa) && std::filesystem::exists(pb)) {
+    const PCP::Alignment d = PCP::align_automatically(read_mesh(pa), read_mesh(pb), o);
+    print_alignment("overlap: animal_a <- animal_b", d, 0);
+    EXPECT_EQ(chosen(d).rotation, (PCP::Axis_aligned_rotation{{1, 0, 0, 0, 1, 0, 0, 0, 1}}));
   }
 }

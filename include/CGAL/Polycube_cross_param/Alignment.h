@@ -17,6 +17,7 @@ be a finite invertible affine matrix.
 
 #include <CGAL/Polycube_cross_param/Cross_parameterization_error.h>
 #include <CGAL/Polycube_cross_param/Feature_pairs.h>
+#include <CGAL/Polycube_cross_param/internal/Alignment/chamfer.h>
 #include <CGAL/Polycube_cross_param/internal/Alignment/overlap.h>
 #include <CGAL/Polycube_cross_param/internal/Indexed_triangles.h>
 
@@ -72,6 +73,9 @@ struct Alignment_candidate
   Axis_aligned_rotation rotation{{1, 0, 0, 0, 1, 0, 0, 0, 1}}; ///< the rotation tried (target to source axes)
   Affine_matrix matrix{};  ///< the full similarity, target to source
   double score = 0;        ///< the shape overlap: volume of intersection over union in [0, 1]
+  /// the symmetric Chamfer-like distance: the area-weighted mean distance of each surface to the
+  /// other, the two directions averaged, divided by the source's bounding-box diagonal
+  double chamfer = 0;
 };
 
 /// The result of an alignment.
@@ -81,7 +85,8 @@ struct Alignment
   /// the transform, target to source, row-major
   Affine_matrix matrix{{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}};
   double scale = 1; ///< the uniform scale `s` of the transform (cube root of |det| for a user matrix)
-  /// `automatic`: the overlap of the chosen candidate; `feature_pairs`: the root mean square
+  /// `automatic`: the criterion value of the chosen candidate (its overlap, or its Chamfer
+  /// distance with `Alignment_criterion::chamfer`); `feature_pairs`: the root mean square
   /// distance of the aligned pairs divided by the source's bounding-box diagonal; otherwise 0
   double score = 0;
   /// `automatic`: the 24 candidates, in the order of `axis_aligned_rotations()`; otherwise empty
@@ -97,9 +102,22 @@ enum class Alignment_normalization {
   bounding_box
 };
 
+/// Which measure picks the automatic alignment's rotation (both are computed for every candidate).
+enum class Alignment_criterion {
+  overlap, ///< the largest volume of intersection over union
+  chamfer  ///< the smallest symmetric Chamfer-like surface distance
+};
+
 /// Options of the automatic alignment.
 struct Automatic_alignment_options
 {
+  /// the measure that picks the rotation (default `Alignment_criterion::chamfer`: both pick the
+  /// right rotation on camel/horse, cow/horse, torus/donut and the generated animals, the Chamfer
+  /// distance with a wider margin, e.g. 0.032 against 0.052 for the next candidate on camel/horse,
+  /// where the overlap gives 0.50 against 0.48)
+  Alignment_criterion criterion = Alignment_criterion::chamfer;
+  /// at most this many face centroids per surface are used for the Chamfer distance (default 4000)
+  std::size_t chamfer_samples = 4000;
   /// how scale and translation are fitted (default `Alignment_normalization::volume_centroid`;
   /// bounding boxes are moved by one extreme limb, e.g. the horse's turned head, and without
   /// `refine_translation` pick a wrong rotation on camel/horse)
@@ -310,7 +328,7 @@ Alignment align_with_feature_pairs(const std::vector<Located_feature_pair<Triang
 
 /*!
 \brief aligns a target mesh onto a source mesh automatically: the best of the 24 axis-aligned
-rotations, scored by shape overlap.
+rotations, scored by shape overlap and surface distance.
 
 For every proper rotation `R` of the cube group the target is mapped by `p -> s R (p - c_t) + c_s`,
 where `c_s`, `c_t` are the volume centroids and `s = (V_s / V_t)^(1/3)` the ratio of the
@@ -324,7 +342,11 @@ inside test uses winding numbers (a vote over the three axis directions), so loc
 self-intersections do not matter. Principal axes are deliberately not used: they are unstable on
 these shapes (the camel's lie at 45 degrees in its y-z plane). The scale and the inside tests are
 relative to each mesh's own size: the result does not depend on the units (tested at 1e-8 and 1e8).
-The scores of all 24 candidates are returned; ties keep the first candidate.
+The symmetric Chamfer-like distance of the two surfaces (area-weighted mean distance of face
+centroids to the other surface, both ways, each candidate with its refined translation) is
+computed for every candidate too; by default it picks the rotation (the smallest distance),
+`Alignment_criterion::overlap` picks the largest overlap instead. The scores of all 24 candidates are
+returned; ties keep the first candidate.
 \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map, closed
 \param source the source mesh
 \param target the target mesh
@@ -377,7 +399,12 @@ Alignment align_automatically(const TriangleMesh& source, const TriangleMesh& ta
   a.scale = rs / rt;
   const double sum_s = internal::total(os), sum_t = internal::total(ot);
   const double cell = 2 * L / N * rs; // one grid cell in source units
-  double best = -1;
+  const internal::Chamfer_surface chs(ms, options.chamfer_samples), cht(mt, options.chamfer_samples);
+  const std::array<double, 6> bs = ms.bbox();
+  const double source_diagonal =
+      std::sqrt((bs[3] - bs[0]) * (bs[3] - bs[0]) + (bs[4] - bs[1]) * (bs[4] - bs[1]) + (bs[5] - bs[2]) * (bs[5] - bs[2]));
+  const bool by_overlap = options.criterion == Alignment_criterion::overlap;
+  double best = 0;
   for(const Axis_aligned_rotation& R : axis_aligned_rotations()) {
     Alignment_candidate c;
     c.rotation = R;
@@ -391,8 +418,13 @@ Alignment align_automatically(const TriangleMesh& source, const TriangleMesh& ta
     for(int r = 0; r < 3; ++r)
       t[r] = cs[r] + shift[r] * cell - a.scale * (Rd[3 * r] * ct[0] + Rd[3 * r + 1] * ct[1] + Rd[3 * r + 2] * ct[2]);
     c.matrix = similarity_matrix(a.scale, Rd, t);
-    if(c.score > best) {
-      best = c.score;
+    // target samples mapped into the source frame, source samples mapped into the target frame
+    // (distances there scaled back to source units)
+    c.chamfer = 0.5 * (cht.mean_distance_to(chs, c.matrix) + a.scale * chs.mean_distance_to(cht, inverse(c.matrix))) /
+                source_diagonal;
+    const double value = by_overlap ? c.score : c.chamfer;
+    if(a.candidates.empty() || (by_overlap ? value > best : value < best)) {
+      best = value;
       a.chosen = a.candidates.size();
     }
     a.candidates.push_back(c);
