@@ -1,0 +1,124 @@
+// Measures the shared polycube structure and the cross map on pairs of meshes (issue 6 item 3):
+// one table row per pair (charts, corners, certificates, cross-map distortion, seconds per step).
+// usage: pair_cross_map_table [--out DIR] [SOURCE TARGET ...]
+//   With no pair, runs the generated pairs and the real pairs of PCP_MESH_DIR. With --out, writes
+//   per pair DIR/<name>_source_charts.txt, DIR/<name>_target_aligned.off and
+//   DIR/<name>_target_charts.txt (one colour value per face, equal for corresponding charts).
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Polycube_cross_param/Alignment.h>
+#include <CGAL/Polycube_cross_param/Cross_map.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pcp = CGAL::Polycube_cross_param;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+
+namespace {
+
+// A colour value per chart id that separates neighbouring ids (a fixed permutation).
+double colour(std::size_t id, std::size_t n) { return double((id * 7919u) % (n > 0 ? n : 1)); }
+
+void write_colours(const std::string& file, const std::vector<std::size_t>& id, std::size_t n)
+{
+  std::ofstream out(file);
+  for(std::size_t c : id)
+    out << colour(c, n) << '\n';
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string out_dir;
+  std::vector<std::pair<std::string, std::string>> pairs;
+  std::vector<std::string> files;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if(a == "--out" && i + 1 < argc)
+      out_dir = argv[++i];
+    else
+      files.push_back(a);
+  }
+  for(std::size_t i = 0; i + 1 < files.size(); i += 2)
+    pairs.emplace_back(files[i], files[i + 1]);
+  if(pairs.empty()) {
+    const std::string g = PCP_GENERATED_DIR;
+    const char* env = std::getenv("PCP_MESH_DIR");
+    const std::string m = (env && *env) ? env : PCP_MESH_DIR_DEFAULT;
+    pairs = {{g + "/animal_a.off", g + "/animal_b.off"},
+             {g + "/torus.off", m + "/torus_cinolib.obj"},
+             {m + "/camel_closed_cgal.off", m + "/horse_closed_vhacd.off"},
+             {m + "/torus_cinolib.obj", m + "/donut_jsb.obj"},
+             {m + "/eight_cgal.off", m + "/eight_766v_cfwen.off"},
+             {m + "/spot.obj", m + "/blub_cinolib.obj"}};
+  }
+  std::printf("%-44s %7s %7s %6s %6s %5s %5s %5s %8s %8s %6s  %s\n", "pair", "charts", "corners", "shared", "route",
+              "F_S", "F_T", "phi", "E_angle", "E_area", "proj", "seconds (align, source label, source map, target label, target map, compose)");
+  for(const auto& p : pairs) {
+    Mesh s, t;
+    const std::string name = std::filesystem::path(p.first).stem().string() + "__" +
+                             std::filesystem::path(p.second).stem().string();
+    if(!CGAL::IO::read_polygon_mesh(p.first, s) || !CGAL::IO::read_polygon_mesh(p.second, t)) {
+      std::printf("%-44s cannot read\n", name.c_str());
+      continue;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    pcp::Alignment al;
+    try {
+      al = pcp::align_meshes(s, t, {}, pcp::Alignment_options());
+    } catch(const std::exception& e) {
+      std::printf("%-44s alignment failed: %s\n", name.c_str(), e.what());
+      continue;
+    }
+    const double t_align = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    pcp::Cross_map_result r;
+    try {
+      r = pcp::compute_cross_map(s, t, al.matrix);
+    } catch(const std::exception& e) {
+      std::printf("%-44s failed: %s\n", name.c_str(), e.what());
+      continue;
+    }
+    std::string secs = std::to_string(t_align).substr(0, 5);
+    for(const auto& st : r.seconds)
+      secs += " " + std::to_string(st.second).substr(0, 5);
+    const bool composed = r.failure.empty();
+    std::printf("%-44s %7zu %7zu %6s %6s %5s %5s %5s %8.3f %8.3f %6.1e  %s\n", name.c_str(), r.charts, r.corners,
+                r.pairing.shared ? "yes" : "no", r.pairing.route.substr(0, 6).c_str(),
+                r.source_map ? (r.source_certified ? "ok" : "NO") : "-",
+                r.target_map ? (r.target_certified ? "ok" : "NO") : "-",
+                composed ? (r.charts_not_one_to_one == 0 ? "1-1" : std::to_string(r.charts_not_one_to_one).c_str()) : "-",
+                composed ? r.distortion.e_angle : 0.0, composed ? r.distortion.e_area : 0.0, r.max_projection,
+                secs.c_str());
+    if(!composed)
+      std::printf("    failure: %s\n", r.failure.c_str());
+    else
+      std::printf("    inverse: E_angle %.3f E_area %.3f; source %s; target %s\n", r.inverse_distortion.e_angle,
+                  r.inverse_distortion.e_area, r.pairing.source_check.summary().c_str(),
+                  r.pairing.target_check.summary().c_str());
+    std::fflush(stdout);
+    if(!out_dir.empty() && !r.pairing.source_chart_of_face.empty()) {
+      std::filesystem::create_directories(out_dir);
+      Mesh aligned = t;
+      pcp::transform_mesh(aligned, al.matrix);
+      CGAL::IO::write_polygon_mesh(out_dir + "/" + name + "_target_aligned.off", aligned,
+                                   CGAL::parameters::stream_precision(12));
+      const std::size_t n = r.pairing.structure.source_charts;
+      write_colours(out_dir + "/" + name + "_source_charts.txt", r.pairing.source_chart_of_face, n);
+      write_colours(out_dir + "/" + name + "_target_charts.txt", r.pairing.target_chart_of_face, n);
+    }
+  }
+  return 0;
+}

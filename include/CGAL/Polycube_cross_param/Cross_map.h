@@ -1,0 +1,320 @@
+// Copyright (c) 2026 The Polycube_cross_param authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The cross map C = F_T^-1 o Phi o F_S between two meshes with one polycube structure
+// (ALGORITHM.md sections 2 and 5, issue 6 item 3): two polycube maps from paired labelings and the
+// chart-by-chart map Phi between the two polycubes.
+#ifndef CGAL_POLYCUBE_CROSS_PARAM_CROSS_MAP_H
+#define CGAL_POLYCUBE_CROSS_PARAM_CROSS_MAP_H
+
+#include <CGAL/Polycube_cross_param/Alignment.h>
+#include <CGAL/Polycube_cross_param/Distortion_metrics.h>
+#include <CGAL/Polycube_cross_param/Pair_polycube.h>
+#include <CGAL/Polycube_cross_param/Polycube_map.h>
+#include <CGAL/Polycube_cross_param/internal/Pair_polycube/chart_map.h>
+
+#include <boost/property_map/function_property_map.hpp>
+
+#include <array>
+#include <chrono>
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Polycube_cross_param {
+
+/*!
+\brief A point of a mesh given by a face and barycentric coordinates.
+*/
+struct Surface_location
+{
+  std::size_t face = 0; ///< the face index in the mesh as given (the order of `faces(tm)`)
+  /// barycentric coordinates, in the order of the face's vertices from `halfedge(f)`
+  std::array<double, 3> barycentric{{0, 0, 0}};
+  /// the position (in the mesh's own coordinates, before any alignment)
+  Exact_predicates_inexact_constructions_kernel::Point_3 point;
+};
+
+/*!
+\brief Options of the cross map, with their defaults.
+*/
+struct Cross_map_options
+{
+  /// Options of the paired labeling (including the source's automatic labeling).
+  Pair_polycube_options pairing;
+  /// Options of both polycube maps.
+  Polycube_map_options map;
+};
+
+/*!
+\brief The cross map between two meshes with one polycube structure, and what each step did.
+
+The map between the polycubes, \f$\Phi: P_S \to P_T\f$, is defined chart by chart (same chart ids
+on both). A chart of both polycubes is a rectilinear polygon in its plane frame
+(`chart_frame_axes()`), with the same sequence of side directions on both (same structure); its
+corners are matched by that sequence (the rotation that matches the side directions, the closest
+one in normalized coordinates when several do). Then \f$\Phi(u, v) = (\phi_u(u), \phi_v(v))\f$
+with \f$\phi_u\f$ the piecewise-linear function through the pairs (corner u on \f$P_S\f$, matched
+corner u on \f$P_T\f$), likewise \f$\phi_v\f$. When both functions are strictly increasing (the
+corners of the chart have the same order along each axis on both polycubes), \f$\Phi\f$ maps the
+source polygon one-to-one onto the target polygon, sides onto sides and corners onto corners; it is
+then the identity for two equal polycubes and the canonical square-by-square map for the same voxel
+set on other grid lines. Otherwise the chart is counted in `charts_not_one_to_one` and mapped by the
+affine map of the polygons' bounding boxes (the image is projected onto \f$P_T\f$ by the inverse
+evaluation). Along a polycube edge the maps of its two charts agree at the corners but may differ
+between them (each chart's functions have breakpoints at all its own corners); a vertex on an edge
+uses the chart `Polycube_map_point::chart` of its image.
+*/
+struct Cross_map_result
+{
+  Pair_labelings pairing;                  ///< the two labelings with one structure
+  std::shared_ptr<Polycube_map> source_map; ///< the polycube map of the source (null if not computed)
+  std::shared_ptr<Polycube_map> target_map; ///< the polycube map of the aligned target (null if not computed)
+  /// For every source vertex (vertex index order) its image on the target.
+  std::vector<Surface_location> source_to_target;
+  /// For every target vertex its image on the source.
+  std::vector<Surface_location> target_to_source;
+  /// For every chart of the source map, the corresponding chart of the target map.
+  std::vector<std::size_t> source_to_target_chart;
+  std::size_t charts = 0;               ///< charts of the shared structure
+  std::size_t corners = 0;              ///< corners of the shared structure
+  std::size_t charts_not_one_to_one = 0; ///< charts where \f$\Phi\f$ is not certified one-to-one (see above)
+  bool source_certified = false;        ///< the source polycube map is certified bijective
+  bool target_certified = false;        ///< the target polycube map is certified bijective
+  /// Both maps certified, the structures equal and every chart map one-to-one.
+  bool bijective = false;
+  /// The map of the source connectivity carried onto the target (target scaled to the source's area).
+  Distortion_result distortion;
+  /// The distortion of the inverse (target connectivity carried onto the source).
+  Distortion_result inverse_distortion;
+  /// Largest distance from an image point of \f$\Phi\f$ to the target polycube, over the diagonal.
+  double max_projection = 0;
+  /// What stopped the computation ("" when the cross map was computed).
+  std::string failure;
+  /// Wall-clock seconds per step: source_labeling, source_map, target_labeling, target_map, composition.
+  std::vector<std::pair<std::string, double>> seconds;
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+namespace pair_polycube {
+
+// Phi from the polycube of `from` to the polycube of `to`, and the images of the vertices of
+// `from` on the mesh `to_mesh` (original coordinates).
+template <class TriangleMesh>
+std::vector<Surface_location> compose(const Polycube_map& from, const Polycube_map& to,
+                                      const std::vector<std::size_t>& chart_to, std::size_t n_vertices,
+                                      const TriangleMesh& to_mesh, std::size_t& not_one_to_one, double& max_projection)
+{
+  using Point_3 = Exact_predicates_inexact_constructions_kernel::Point_3;
+  const auto& cf = from.image().charts;
+  const auto& ct = to.image().charts;
+  double diag = 0;
+  {
+    const auto bb = CGAL::bbox_3(to.refined_mesh().points().begin(), to.refined_mesh().points().end());
+    diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
+                     CGAL::square(bb.zmax() - bb.zmin()));
+  }
+  std::vector<Chart_polygon_map> phi(cf.size());
+  not_one_to_one = 0;
+  for(std::size_t c = 0; c < cf.size(); ++c) {
+    if(chart_to[c] >= ct.size()) {
+      ++not_one_to_one;
+      continue;
+    }
+    phi[c].build(cf[c].polygon, ct[chart_to[c]].polygon, 1e-9 * diag);
+    if(!phi[c].one_to_one)
+      ++not_one_to_one;
+  }
+  std::vector<std::array<Point_3, 3>> face_points;
+  const auto vpm = get(CGAL::vertex_point, to_mesh);
+  for(auto f : faces(to_mesh)) {
+    const auto h = halfedge(f, to_mesh);
+    const auto& a = get(vpm, source(h, to_mesh));
+    const auto& b = get(vpm, target(h, to_mesh));
+    const auto& d = get(vpm, target(next(h, to_mesh), to_mesh));
+    face_points.push_back({{Point_3(to_double(a.x()), to_double(a.y()), to_double(a.z())),
+                            Point_3(to_double(b.x()), to_double(b.y()), to_double(b.z())),
+                            Point_3(to_double(d.x()), to_double(d.y()), to_double(d.z()))}});
+  }
+  std::vector<Surface_location> out(n_vertices);
+  max_projection = 0;
+  for(std::size_t v = 0; v < n_vertices; ++v) {
+    const Polycube_map_point& p = from.image_of_original_vertex(v);
+    const std::size_t c = p.chart;
+    Point_3 q = p.point;
+    if(c < cf.size() && chart_to[c] < ct.size()) {
+      const P2 uv = phi[c]({{p.chart_point.x(), p.chart_point.y()}});
+      const auto s = internal::polycube_map::to_space(ct[chart_to[c]], uv);
+      q = Point_3(s[0], s[1], s[2]);
+    }
+    const Polycube_map_location loc = to.locate(q);
+    max_projection = std::max(max_projection, diag > 0 ? loc.distance / diag : loc.distance);
+    Surface_location& s = out[v];
+    s.face = loc.original_face;
+    s.barycentric = loc.original_barycentric;
+    const auto& t = face_points[loc.original_face];
+    s.point = Point_3(s.barycentric[0] * t[0].x() + s.barycentric[1] * t[1].x() + s.barycentric[2] * t[2].x(),
+                      s.barycentric[0] * t[0].y() + s.barycentric[1] * t[1].y() + s.barycentric[2] * t[2].y(),
+                      s.barycentric[0] * t[0].z() + s.barycentric[1] * t[1].z() + s.barycentric[2] * t[2].z());
+  }
+  return out;
+}
+
+// Chart ids of a labeling that a map changed by boundary smoothing: each new chart takes the
+// most frequent old id of its faces.
+inline std::vector<std::size_t> carry_chart_ids(const std::vector<std::size_t>& chart_of_face,
+                                                std::size_t charts, const std::vector<std::size_t>& old_id)
+{
+  std::vector<std::map<std::size_t, std::size_t>> votes(charts);
+  for(std::size_t f = 0; f < chart_of_face.size(); ++f)
+    ++votes[chart_of_face[f]][old_id[f]];
+  std::vector<std::size_t> id(chart_of_face.size());
+  std::vector<std::size_t> chart_id(charts, 0);
+  for(std::size_t c = 0; c < charts; ++c) {
+    std::size_t best = 0;
+    for(const auto& kv : votes[c])
+      if(kv.second > best) {
+        best = kv.second;
+        chart_id[c] = kv.first;
+      }
+  }
+  for(std::size_t f = 0; f < id.size(); ++f)
+    id[f] = chart_id[chart_of_face[f]];
+  return id;
+}
+
+} // namespace pair_polycube
+} // namespace internal
+/// \endcond
+
+/*!
+\brief computes the cross map \f$C = F_T^{-1} \circ \Phi \circ F_S\f$ between two closed triangle
+meshes of the same genus, and its inverse.
+
+Steps: the target is copied and aligned with `target_to_source` (`transform_mesh()`); the source
+is labelled automatically and its polycube map \f$F_S\f$ computed (`compute_polycube_map()`, whose
+boundary smoothing may change the labeling: the map's labeling is the one paired); the aligned
+target gets a labeling with the same structure (`pair_target_labeling()`), its map \f$F_T\f$; when
+the target map's smoothing changes the structure, the target map is recomputed without smoothing.
+\f$\Phi\f$ is the chart-by-chart map of `Cross_map_result`; every source vertex's image on
+\f$P_T\f$ is located on the target by the inverse evaluation of \f$F_T\f$ (`Polycube_map::locate()`),
+and likewise for the target vertices through \f$\Phi^{-1}\f$ and \f$F_S\f$.
+\tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map (e.g.
+`Surface_mesh`), copyable
+\param source the source mesh
+\param target the target mesh, in its own frame
+\param target_to_source the alignment matrix (row-major, target to source), e.g. from `align_meshes()`
+\param options the options
+\return the cross map; `failure` tells which step stopped it (then the vertex images are empty)
+\throws Polycube_map_error only for invalid input meshes (a failing map is reported in `failure`)
+*/
+template <class TriangleMesh>
+Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMesh& target,
+                                   const Affine_matrix& target_to_source,
+                                   const Cross_map_options& options = Cross_map_options())
+{
+  namespace ipp = internal::pair_polycube;
+  using Clock = std::chrono::steady_clock;
+  Cross_map_result r;
+  auto t0 = Clock::now();
+  auto lap = [&](const char* name) {
+    const auto t1 = Clock::now();
+    r.seconds.emplace_back(name, std::chrono::duration<double>(t1 - t0).count());
+    t0 = t1;
+  };
+  TriangleMesh aligned = target;
+  transform_mesh(aligned, target_to_source);
+
+  const Labeling_result ls = compute_polycube_labeling(source, options.pairing.source_labeling);
+  lap("source_labeling");
+  if(!ls.check.valid()) {
+    r.failure = "source labeling: " + ls.check.summary();
+    return r;
+  }
+  try {
+    r.source_map = std::make_shared<Polycube_map>(source, ls.labels, options.map);
+  } catch(const Error& e) {
+    r.failure = std::string("source map: ") + e.what();
+    return r;
+  }
+  lap("source_map");
+  r.source_certified = r.source_map->certificate().bijective;
+
+  r.pairing = pair_target_labeling(source, r.source_map->labels(), aligned, options.pairing);
+  r.pairing.seconds_source = r.seconds.front().second;
+  lap("target_labeling");
+  r.charts = r.pairing.structure.source_charts;
+  r.corners = r.pairing.structure.source_corners;
+  if(!r.pairing.shared) {
+    r.failure = "no shared structure: " + (r.pairing.structure.message.empty() ? r.pairing.target_check.summary()
+                                                                             : r.pairing.structure.message);
+    return r;
+  }
+  std::vector<std::size_t> target_chart_id;
+  for(int attempt = 0; attempt < 2; ++attempt) {
+    Polycube_map_options mo = options.map;
+    if(attempt == 1)
+      mo.boundary_smoothing_passes = 0;
+    try {
+      r.target_map = std::make_shared<Polycube_map>(aligned, r.pairing.target_labels, mo);
+    } catch(const Error& e) {
+      r.target_map.reset();
+      r.failure = std::string("target map: ") + e.what();
+      if(attempt == 0)
+        continue;
+      return r;
+    }
+    const Labeling_check& tc = r.target_map->labeling_check();
+    target_chart_id = ipp::carry_chart_ids(tc.chart_of_face, tc.charts, r.pairing.target_chart_of_face);
+    const Chart_structure_comparison cmp =
+        compare_chart_structures(source, r.source_map->labels(), aligned, r.target_map->labels(), target_chart_id);
+    if(cmp.same) {
+      r.pairing.structure = cmp;
+      r.failure.clear();
+      break;
+    }
+    r.failure = "target map changed the structure: " + cmp.message;
+    if(attempt == 1)
+      return r;
+  }
+  lap("target_map");
+  r.target_certified = r.target_map->certificate().bijective;
+
+  const std::vector<std::size_t>& t2s = r.pairing.structure.target_to_source_chart;
+  r.source_to_target_chart.assign(r.source_map->number_of_charts(), std::size_t(-1));
+  for(std::size_t k = 0; k < t2s.size(); ++k)
+    if(t2s[k] < r.source_to_target_chart.size())
+      r.source_to_target_chart[t2s[k]] = k;
+  std::size_t bad_forward = 0, bad_backward = 0;
+  double proj_forward = 0, proj_backward = 0;
+  r.source_to_target = ipp::compose(*r.source_map, *r.target_map, r.source_to_target_chart, num_vertices(source),
+                                    target, bad_forward, proj_forward);
+  r.target_to_source =
+      ipp::compose(*r.target_map, *r.source_map, t2s, num_vertices(target), source, bad_backward, proj_backward);
+  r.charts_not_one_to_one = std::max(bad_forward, bad_backward);
+  r.max_projection = std::max(proj_forward, proj_backward);
+  r.bijective = r.source_certified && r.target_certified && r.charts_not_one_to_one == 0;
+
+  using Point_3 = Exact_predicates_inexact_constructions_kernel::Point_3;
+  const auto svim = get(CGAL::vertex_index, source);
+  const auto tvim = get(CGAL::vertex_index, target);
+  using SV = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  auto forward = boost::make_function_property_map<SV, Point_3>(
+      [&](SV v) { return r.source_to_target[std::size_t(get(svim, v))].point; });
+  auto backward = boost::make_function_property_map<SV, Point_3>(
+      [&](SV v) { return r.target_to_source[std::size_t(get(tvim, v))].point; });
+  r.distortion = distortion_of_map(source, forward);
+  r.inverse_distortion = distortion_of_map(target, backward);
+  lap("composition");
+  return r;
+}
+
+} // namespace Polycube_cross_param
+} // namespace CGAL
+
+#endif // CGAL_POLYCUBE_CROSS_PARAM_CROSS_MAP_H

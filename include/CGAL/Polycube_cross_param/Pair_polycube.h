@@ -1,0 +1,211 @@
+// Copyright (c) 2026 The Polycube_cross_param authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// One polycube structure for the two meshes of a pair (ALGORITHM.md section 2, issue 6 item 3):
+// two valid six-direction labelings whose charts correspond one to one, with the same directions,
+// the same adjacency and the same cyclic order of neighbours around every chart (hence the same
+// corners), each mesh keeping its own plane coordinates.
+#ifndef CGAL_POLYCUBE_CROSS_PARAM_PAIR_POLYCUBE_H
+#define CGAL_POLYCUBE_CROSS_PARAM_PAIR_POLYCUBE_H
+
+#include <CGAL/Polycube_cross_param/Polycube_labeling.h>
+#include <CGAL/Polycube_cross_param/internal/Pair_polycube/pairing.h>
+
+#include <chrono>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Polycube_cross_param {
+
+/*!
+\brief The result of comparing the chart structures of two labelings under a chart correspondence.
+*/
+struct Chart_structure_comparison
+{
+  bool same = false;               ///< whether the two structures are equal
+  std::size_t source_charts = 0;   ///< charts of the source labeling
+  std::size_t target_charts = 0;   ///< charts of the target labeling
+  std::size_t source_corners = 0;  ///< corners (vertices where three or more charts meet) of the source
+  std::size_t target_corners = 0;  ///< corners of the target
+  /// For every target chart (index of `check_polycube_labeling()` on the target), its source chart.
+  std::vector<std::size_t> target_to_source_chart;
+  /// The first difference found, in words ("" when `same`).
+  std::string message;
+};
+
+/*!
+\brief compares the chart structures of two labelings: same number of charts, every target chart
+made of faces of one source chart id and each source chart hit once, same directions, and around
+every chart the same cyclic sequence of neighbouring charts (this fixes the adjacency graph, the
+arcs and the corners).
+\tparam TriangleMesh a model of `FaceListGraph`
+\param source the source mesh
+\param source_labels a labeling of `source` (0..5 per face)
+\param target the target mesh
+\param target_labels a labeling of `target`
+\param target_chart_id for every target face, the source chart (index of
+`check_polycube_labeling(source, source_labels).chart_of_face`) it is meant to belong to
+\return the comparison, with the chart correspondence when the structures agree
+*/
+template <class TriangleMesh>
+Chart_structure_comparison compare_chart_structures(const TriangleMesh& source, const std::vector<int>& source_labels,
+                                                    const TriangleMesh& target, const std::vector<int>& target_labels,
+                                                    const std::vector<std::size_t>& target_chart_id)
+{
+  namespace il = internal::labeling;
+  const il::Face_graph gs = il::make_face_graph(source, parameters::default_values());
+  const il::Face_graph gt = il::make_face_graph(target, parameters::default_values());
+  const il::Chart_structure ss = il::analyse_charts(gs, source_labels);
+  const il::Chart_structure st = il::analyse_charts(gt, target_labels);
+  const internal::pair_polycube::Comparison c = internal::pair_polycube::compare(ss, st, target_chart_id);
+  Chart_structure_comparison r;
+  r.same = c.same;
+  r.message = c.message;
+  r.source_charts = ss.charts.size();
+  r.target_charts = st.charts.size();
+  r.source_corners = ss.corners.size();
+  r.target_corners = st.corners.size();
+  r.target_to_source_chart = c.target_to_source;
+  return r;
+}
+
+/*!
+\brief Options of the paired labeling, with their defaults. All lengths are relative to the
+target's bounding-box diagonal (scale-free).
+*/
+struct Pair_polycube_options
+{
+  /// Options of the automatic labeling of the source (when no source labeling is given).
+  Labeling_options source_labeling;
+  /// Length scale of the distance term of the data cost: a target face at this fraction of the
+  /// diagonal from a chart's region costs 1 for that chart (linear in the distance).
+  double distance_scale = 0.02;
+  /// Weight of the normal term \f$1 - n\cdot d\f$ (face normal against the chart's direction).
+  double normal_weight = 0.5;
+  /// Number of nearest source samples examined per target face (their charts are the candidates).
+  std::size_t neighbours = 48;
+  /// Potts weights (edge length over mean edge length) tried in order after the nearest-chart
+  /// transfer; 0 entries are skipped. The first attempt that gives a valid labeling with the
+  /// source's structure is returned.
+  std::vector<double> smoothness = {1.0, 3.0, 0.3};
+  /// Maximum number of rounds of the contact repair (relabel a face on a contact between charts
+  /// that are not adjacent on the source).
+  std::size_t max_repair_rounds = 60;
+};
+
+/*!
+\brief Two labelings with one polycube structure.
+*/
+struct Pair_labelings
+{
+  std::vector<int> source_labels;                ///< the source labeling (0..5 per face)
+  std::vector<int> target_labels;                ///< the target labeling
+  std::vector<std::size_t> source_chart_of_face; ///< the chart of every source face (its id)
+  std::vector<std::size_t> target_chart_of_face; ///< the source chart id given to every target face
+  Labeling_check source_check;                   ///< `check_polycube_labeling()` of the source labels
+  Labeling_check target_check;                   ///< `check_polycube_labeling()` of the target labels
+  Chart_structure_comparison structure;          ///< the structure comparison of the returned labelings
+  /// Whether both labelings are valid and have the same structure.
+  bool shared = false;
+  /// How the target labeling was obtained ("nearest", "graph cut w=...", or of the best failure).
+  std::string route;
+  std::size_t attempts = 0;          ///< target attempts made
+  double seconds_source = 0;         ///< time of the source labeling (0 when given)
+  double seconds_target = 0;         ///< time of the target labeling (all attempts, repair and checks)
+};
+
+/*!
+\brief computes a target labeling with the chart structure of a given valid source labeling.
+
+The target must be aligned with the source (e.g. `transform_mesh()` with the matrix of
+`align_meshes()`). The source's face centroids are mapped affinely, axis by axis, from the
+source's bounding box onto the target's, and every target face gets, for every source chart among
+those of its `Pair_polycube_options::neighbours` nearest samples, the data cost
+\f$d/(\delta L) + w_n (1 - n\cdot d_c)\f$ (\f$d\f$ the distance to the chart's samples, \f$L\f$
+the diagonal, \f$\delta\f$ `distance_scale`, \f$d_c\f$ the chart's direction; other charts cost
+much more). The labels are the chart ids, not directions. Attempts, in order: the nearest chart
+(argmin of the data cost without the normal term: exact for a mesh paired with itself), then a
+Potts multi-label graph cut (`CGAL::alpha_expansion_graphcut` with
+`CGAL::Alpha_expansion_MaxFlow_tag`) per `smoothness` weight. After every attempt a chart-aware
+repair keeps each chart id's largest connected region, regrows the freed faces from the kept
+regions by increasing cost (so every region stays connected), and relabels faces on contacts
+between charts that are not adjacent on the source while this lowers the number of such contacts.
+The direction labeling (chart id to its direction) is then checked with
+`check_polycube_labeling()` and `compare_chart_structures()`; the first attempt passing both is
+returned, otherwise the attempt with the fewest problems (`shared` false).
+\tparam TriangleMesh a model of `FaceListGraph`
+\param source the source mesh
+\param source_labels a valid labeling of the source
+\param aligned_target the target, aligned with the source
+\param options the options
+\return the two labelings and their comparison
+*/
+template <class TriangleMesh>
+Pair_labelings pair_target_labeling(const TriangleMesh& source, const std::vector<int>& source_labels,
+                                    const TriangleMesh& aligned_target,
+                                    const Pair_polycube_options& options = Pair_polycube_options())
+{
+  namespace il = internal::labeling;
+  namespace ipp = internal::pair_polycube;
+  const auto t0 = std::chrono::steady_clock::now();
+  Pair_labelings r;
+  r.source_labels = source_labels;
+  const il::Face_graph gs = il::make_face_graph(source, parameters::default_values());
+  const il::Face_graph gt = il::make_face_graph(aligned_target, parameters::default_values());
+  const il::Chart_structure ss = il::analyse_charts(gs, source_labels);
+  r.source_check = il::check(gs, source_labels);
+  r.source_chart_of_face = ss.chart_of_face;
+  ipp::Pairing_parameters pp;
+  pp.distance_scale = options.distance_scale;
+  pp.normal_weight = options.normal_weight;
+  pp.neighbours = options.neighbours;
+  pp.smoothness = options.smoothness;
+  pp.max_repair_rounds = options.max_repair_rounds;
+  ipp::Pairing_result pr = ipp::pair_labeling(gs, ss, gt, pp);
+  r.target_chart_of_face = std::move(pr.chart_id);
+  r.target_labels = std::move(pr.labels);
+  r.route = pr.route;
+  r.attempts = pr.attempts;
+  r.target_check = il::check(gt, r.target_labels);
+  const il::Chart_structure st = il::analyse_charts(gt, r.target_labels);
+  const ipp::Comparison c = ipp::compare(ss, st, r.target_chart_of_face);
+  r.structure.same = c.same;
+  r.structure.message = c.message;
+  r.structure.source_charts = ss.charts.size();
+  r.structure.target_charts = st.charts.size();
+  r.structure.source_corners = ss.corners.size();
+  r.structure.target_corners = st.corners.size();
+  r.structure.target_to_source_chart = c.target_to_source;
+  r.shared = c.same && r.source_check.valid() && r.target_check.valid();
+  r.seconds_target = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+/*!
+\brief computes two labelings with one polycube structure: the source labelled automatically
+(`compute_polycube_labeling()`), the target by `pair_target_labeling()`.
+\tparam TriangleMesh a model of `FaceListGraph`
+\param source the source mesh
+\param aligned_target the target, aligned with the source
+\param options the options
+\return the two labelings and their comparison (`shared` false when the source labeling is not
+valid or the target could not be given its structure)
+*/
+template <class TriangleMesh>
+Pair_labelings compute_paired_labelings(const TriangleMesh& source, const TriangleMesh& aligned_target,
+                                        const Pair_polycube_options& options = Pair_polycube_options())
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  const Labeling_result ls = compute_polycube_labeling(source, options.source_labeling);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  Pair_labelings r = pair_target_labeling(source, ls.labels, aligned_target, options);
+  r.seconds_source = s;
+  return r;
+}
+
+} // namespace Polycube_cross_param
+} // namespace CGAL
+
+#endif // CGAL_POLYCUBE_CROSS_PARAM_PAIR_POLYCUBE_H

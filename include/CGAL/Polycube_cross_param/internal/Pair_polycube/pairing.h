@@ -1,0 +1,510 @@
+// Copyright (c) 2026 The Polycube_cross_param authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Machinery of Pair_polycube.h: labeling a target by the chart ids of a source labeling (nearest
+// charts, Potts graph cut on chart ids), a chart-aware repair, and the structure comparison.
+#ifndef CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_PAIR_POLYCUBE_PAIRING_H
+#define CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_PAIR_POLYCUBE_PAIRING_H
+
+#include <CGAL/Polycube_cross_param/Polycube_labeling.h>
+#include <CGAL/Polycube_cross_param/internal/Polycube_labeling/charts.h>
+#include <CGAL/Polycube_cross_param/internal/Polycube_labeling/face_graph.h>
+
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/boost/graph/alpha_expansion_graphcut.h>
+#include <CGAL/boost/graph/Alpha_expansion_MaxFlow_tag.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Polycube_cross_param {
+namespace internal {
+namespace pair_polycube {
+
+namespace il = ::CGAL::Polycube_cross_param::internal::labeling;
+constexpr std::size_t none = il::no_index;
+
+struct Comparison
+{
+  bool same = false;
+  std::string message;
+  std::vector<std::size_t> target_to_source;
+};
+
+// The cyclic sequence of neighbouring charts of a disk chart (runs merged), mapped by `map`.
+inline std::vector<std::size_t> neighbour_cycle(const il::Chart& c, const std::vector<std::size_t>* map)
+{
+  std::vector<std::size_t> s;
+  for(const il::Chart_arc& a : c.arcs) {
+    const std::size_t n = map ? (a.neighbor_chart < map->size() ? (*map)[a.neighbor_chart] : none) : a.neighbor_chart;
+    if(s.empty() || s.back() != n)
+      s.push_back(n);
+  }
+  while(s.size() > 1 && s.front() == s.back())
+    s.pop_back();
+  return s;
+}
+
+inline bool cyclic_equal(const std::vector<std::size_t>& a, const std::vector<std::size_t>& b)
+{
+  if(a.size() != b.size())
+    return false;
+  if(a.empty())
+    return true;
+  for(std::size_t r = 0; r < a.size(); ++r) {
+    bool ok = true;
+    for(std::size_t i = 0; i < a.size() && ok; ++i)
+      ok = a[i] == b[(i + r) % b.size()];
+    if(ok)
+      return true;
+  }
+  return false;
+}
+
+inline Comparison compare(const il::Chart_structure& ss, const il::Chart_structure& st,
+                          const std::vector<std::size_t>& chart_id)
+{
+  Comparison r;
+  const std::size_t n = ss.charts.size();
+  r.target_to_source.assign(st.charts.size(), none);
+  auto fail = [&](const std::string& m) {
+    if(r.message.empty())
+      r.message = m;
+  };
+  if(st.charts.size() != n)
+    fail(std::to_string(st.charts.size()) + " target charts for " + std::to_string(n) + " source charts");
+  std::vector<std::size_t> hit(n, none);
+  for(std::size_t k = 0; k < st.charts.size(); ++k) {
+    const il::Chart& c = st.charts[k];
+    const std::size_t id = chart_id[c.faces.front()];
+    for(std::size_t f : c.faces)
+      if(chart_id[f] != id) {
+        fail("target chart " + std::to_string(k) + " joins the source charts " + std::to_string(id) + " and " +
+             std::to_string(chart_id[f]));
+        break;
+      }
+    r.target_to_source[k] = id;
+    if(id >= n)
+      continue;
+    if(hit[id] != none)
+      fail("source chart " + std::to_string(id) + " is split into target charts " + std::to_string(hit[id]) + " and " +
+           std::to_string(k));
+    hit[id] = k;
+    if(ss.charts[id].label != c.label)
+      fail("target chart " + std::to_string(k) + " has another direction than source chart " + std::to_string(id));
+  }
+  for(std::size_t id = 0; id < n; ++id)
+    if(hit[id] == none)
+      fail("source chart " + std::to_string(id) + " is missing on the target");
+  if(ss.corners.size() != st.corners.size())
+    fail(std::to_string(st.corners.size()) + " target corners for " + std::to_string(ss.corners.size()) + " source corners");
+  if(r.message.empty())
+    for(std::size_t k = 0; k < st.charts.size(); ++k) {
+      const il::Chart& c = st.charts[k];
+      const il::Chart& s = ss.charts[r.target_to_source[k]];
+      if(!c.disk() || !s.disk()) {
+        fail("chart " + std::to_string(r.target_to_source[k]) + " is not a disk on both meshes");
+        break;
+      }
+      if(!cyclic_equal(neighbour_cycle(s, nullptr), neighbour_cycle(c, &r.target_to_source))) {
+        fail("the neighbours around chart " + std::to_string(r.target_to_source[k]) + " differ (" +
+             std::to_string(neighbour_cycle(s, nullptr).size()) + " arcs on the source, " +
+             std::to_string(neighbour_cycle(c, &r.target_to_source).size()) + " on the target)");
+        break;
+      }
+    }
+  r.same = r.message.empty();
+  return r;
+}
+
+struct Pairing_parameters
+{
+  double distance_scale = 0.02;
+  double normal_weight = 0.5;
+  std::size_t neighbours = 48;
+  std::vector<double> smoothness;
+  std::size_t max_repair_rounds = 60;
+};
+
+struct Pairing_result
+{
+  std::vector<std::size_t> chart_id;
+  std::vector<int> labels;
+  std::string route;
+  std::size_t attempts = 0;
+};
+
+class Pairing
+{
+public:
+  Pairing(const il::Face_graph& gs, const il::Chart_structure& ss, const il::Face_graph& gt, const Pairing_parameters& p)
+      : gs_(gs), ss_(ss), gt_(gt), p_(p)
+  {
+    nc_ = ss.charts.size();
+    adjacent_.assign(nc_, std::vector<bool>(nc_, false));
+    for(std::size_t c = 0; c < nc_; ++c)
+      for(std::size_t n : ss.charts[c].neighbors)
+        if(n < nc_)
+          adjacent_[c][n] = adjacent_[n][c] = true;
+    candidates();
+  }
+
+  // Nearest chart of every target face (by distance only).
+  std::vector<std::size_t> nearest() const
+  {
+    std::vector<std::size_t> id(gt_.num_faces());
+    for(std::size_t f = 0; f < id.size(); ++f)
+      id[f] = cand_[f].front().first;
+    return id;
+  }
+
+  double cost(std::size_t f, std::size_t c) const
+  {
+    double d = far_[f];
+    for(const auto& cd : cand_[f])
+      if(cd.first == c) {
+        d = cd.second;
+        break;
+      }
+    const int l = ss_.charts[c].label;
+    const double dot = gt_.normals[f][std::size_t(il::axis_of(l))] * il::sign_of(l);
+    return d / (p_.distance_scale * diag_) + p_.normal_weight * (1.0 - dot);
+  }
+
+  std::vector<std::size_t> graph_cut(double smoothness) const
+  {
+    const std::size_t nf = gt_.num_faces();
+    const double mean_area = gt_.total_area / double(std::max<std::size_t>(nf, 1));
+    const double mean_len = gt_.mean_edge_length > 0 ? gt_.mean_edge_length : 1.0;
+    std::vector<std::pair<std::size_t, std::size_t>> edges;
+    std::vector<double> w;
+    for(std::size_t f = 0; f < nf; ++f)
+      for(int i = 0; i < 3; ++i) {
+        const std::size_t n = gt_.neighbor[f][std::size_t(i)];
+        if(n == none || n < f)
+          continue;
+        edges.emplace_back(f, n);
+        w.push_back(smoothness * gt_.edge_length(f, i) / mean_len);
+      }
+    std::vector<std::vector<double>> cost_matrix(nc_, std::vector<double>(nf));
+    for(std::size_t f = 0; f < nf; ++f) {
+      const double a = mean_area > 0 ? gt_.areas[f] / mean_area : 1.0;
+      for(std::size_t c = 0; c < nc_; ++c)
+        cost_matrix[c][f] = a * cost(f, c);
+    }
+    std::vector<std::size_t> lab = nearest();
+    CGAL::alpha_expansion_graphcut(edges, w, cost_matrix, lab, CGAL::Alpha_expansion_MaxFlow_tag());
+    return lab;
+  }
+
+  // Chart-aware repair: one connected region per chart id, contacts only between source neighbours.
+  void repair(std::vector<std::size_t>& id) const
+  {
+    seed_missing(id);
+    for(int pass = 0; pass < 3; ++pass) {
+      connect(id);
+      if(!fix_contacts(id))
+        break;
+    }
+    connect(id);
+  }
+
+  std::vector<int> directions(const std::vector<std::size_t>& id) const
+  {
+    std::vector<int> l(id.size());
+    for(std::size_t f = 0; f < id.size(); ++f)
+      l[f] = ss_.charts[id[f]].label;
+    return l;
+  }
+
+private:
+  void candidates()
+  {
+    using K = CGAL::Simple_cartesian<double>;
+    using P = K::Point_3;
+    using Pmap = CGAL::Pointer_property_map<P>::type;
+    using Traits = CGAL::Search_traits_adapter<std::size_t, Pmap, CGAL::Search_traits_3<K>>;
+    using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
+    using Tree = Search::Tree;
+    std::array<double, 3> smin, smax, tmin, tmax;
+    bbox(gs_, smin, smax);
+    bbox(gt_, tmin, tmax);
+    diag_ = 0;
+    for(int a = 0; a < 3; ++a)
+      diag_ += (tmax[a] - tmin[a]) * (tmax[a] - tmin[a]);
+    diag_ = std::sqrt(diag_);
+    if(!(diag_ > 0))
+      diag_ = 1;
+    std::vector<P> pts(gs_.num_faces());
+    for(std::size_t f = 0; f < pts.size(); ++f) {
+      const auto c = centroid(gs_, f);
+      std::array<double, 3> q;
+      for(int a = 0; a < 3; ++a) {
+        const double se = smax[a] - smin[a];
+        q[a] = se > 0 ? tmin[a] + (c[a] - smin[a]) * (tmax[a] - tmin[a]) / se : c[a];
+      }
+      pts[f] = P(q[0], q[1], q[2]);
+    }
+    std::vector<std::size_t> idx(pts.size());
+    for(std::size_t i = 0; i < idx.size(); ++i)
+      idx[i] = i;
+    const Pmap pmap = CGAL::make_property_map(pts);
+    Tree tree(idx.begin(), idx.end(), Tree::Splitter(), Traits(pmap));
+    Search::Distance dist(pmap);
+    cand_.assign(gt_.num_faces(), {});
+    far_.assign(gt_.num_faces(), 0);
+    const unsigned k = unsigned(std::max<std::size_t>(1, std::min(p_.neighbours, pts.size())));
+    for(std::size_t f = 0; f < gt_.num_faces(); ++f) {
+      const auto c = centroid(gt_, f);
+      Search search(tree, P(c[0], c[1], c[2]), k, 0, true, dist);
+      double dmax = 0;
+      for(const auto& it : search) {
+        const std::size_t ch = ss_.chart_of_face[it.first];
+        const double d = std::sqrt(it.second);
+        dmax = std::max(dmax, d);
+        bool found = false;
+        for(auto& cd : cand_[f])
+          if(cd.first == ch) {
+            found = true;
+            break;
+          }
+        if(!found)
+          cand_[f].emplace_back(ch, d);
+      }
+      far_[f] = dmax + 2 * p_.distance_scale * diag_;
+    }
+  }
+
+  static void bbox(const il::Face_graph& g, std::array<double, 3>& lo, std::array<double, 3>& hi)
+  {
+    lo.fill(std::numeric_limits<double>::infinity());
+    hi.fill(-std::numeric_limits<double>::infinity());
+    for(const auto& p : g.points)
+      for(int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], p[a]);
+        hi[a] = std::max(hi[a], p[a]);
+      }
+  }
+
+  static std::array<double, 3> centroid(const il::Face_graph& g, std::size_t f)
+  {
+    std::array<double, 3> c{{0, 0, 0}};
+    for(int k = 0; k < 3; ++k)
+      for(int a = 0; a < 3; ++a)
+        c[a] += g.points[g.vertices[f][std::size_t(k)]][a] / 3.0;
+    return c;
+  }
+
+  bool bad(std::size_t a, std::size_t b) const { return a != b && !adjacent_[a][b]; }
+
+  // Every chart id gets at least one face: the face of least cost for it.
+  void seed_missing(std::vector<std::size_t>& id) const
+  {
+    std::vector<std::size_t> count(nc_, 0);
+    for(std::size_t c : id)
+      ++count[c];
+    for(std::size_t c = 0; c < nc_; ++c) {
+      if(count[c] > 0)
+        continue;
+      std::size_t best = none;
+      double bc = std::numeric_limits<double>::infinity();
+      for(std::size_t f = 0; f < id.size(); ++f) {
+        if(count[id[f]] <= 1)
+          continue;
+        const double v = cost(f, c);
+        if(v < bc) {
+          bc = v;
+          best = f;
+        }
+      }
+      if(best != none) {
+        --count[id[best]];
+        id[best] = c;
+        ++count[c];
+      }
+    }
+  }
+
+  // Keep the largest connected region of every id; regrow the other faces from the kept regions
+  // by increasing cost (a face joins a region across an edge, so every region stays connected).
+  void connect(std::vector<std::size_t>& id) const
+  {
+    const std::size_t nf = id.size();
+    std::vector<std::size_t> comp(nf, none);
+    std::vector<double> comp_area;
+    std::vector<std::size_t> comp_id;
+    for(std::size_t f = 0; f < nf; ++f) {
+      if(comp[f] != none)
+        continue;
+      const std::size_t k = comp_area.size();
+      comp_area.push_back(0);
+      comp_id.push_back(id[f]);
+      std::vector<std::size_t> stack{f};
+      comp[f] = k;
+      while(!stack.empty()) {
+        const std::size_t g = stack.back();
+        stack.pop_back();
+        comp_area[k] += gt_.areas[g] + 1e-300;
+        for(std::size_t n : gt_.neighbor[g])
+          if(n != none && comp[n] == none && id[n] == id[g]) {
+            comp[n] = k;
+            stack.push_back(n);
+          }
+      }
+    }
+    std::vector<std::size_t> keep(nc_, none);
+    for(std::size_t k = 0; k < comp_area.size(); ++k) {
+      std::size_t& kk = keep[comp_id[k]];
+      if(kk == none || comp_area[k] > comp_area[kk])
+        kk = k;
+    }
+    std::vector<bool> assigned(nf, false);
+    for(std::size_t f = 0; f < nf; ++f)
+      assigned[f] = keep[id[f]] == comp[f];
+    using Item = std::pair<double, std::pair<std::size_t, std::size_t>>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+    auto push_neighbours = [&](std::size_t f) {
+      for(std::size_t n : gt_.neighbor[f])
+        if(n != none && !assigned[n])
+          q.push({cost(n, id[f]), {n, id[f]}});
+    };
+    for(std::size_t f = 0; f < nf; ++f)
+      if(assigned[f])
+        push_neighbours(f);
+    while(!q.empty()) {
+      const Item it = q.top();
+      q.pop();
+      const std::size_t f = it.second.first;
+      if(assigned[f])
+        continue;
+      assigned[f] = true;
+      id[f] = it.second.second;
+      push_neighbours(f);
+    }
+  }
+
+  // Relabel faces on contacts between charts that are not source neighbours, while it helps.
+  bool fix_contacts(std::vector<std::size_t>& id) const
+  {
+    bool changed = false;
+    for(std::size_t round = 0; round < p_.max_repair_rounds; ++round) {
+      std::size_t edits = 0;
+      for(std::size_t f = 0; f < id.size(); ++f) {
+        int b0 = 0;
+        for(std::size_t n : gt_.neighbor[f])
+          if(n != none && bad(id[f], id[n]))
+            ++b0;
+        // Vertex contacts count too (a corner of the target that the source does not have).
+        int v0 = vertex_bad(id, f, id[f]);
+        if(b0 == 0 && v0 == 0)
+          continue;
+        std::size_t best = id[f];
+        int best_score = 4 * b0 + v0;
+        for(std::size_t n : gt_.neighbor[f]) {
+          if(n == none || id[n] == id[f])
+            continue;
+          const std::size_t c = id[n];
+          int b = 0;
+          for(std::size_t m : gt_.neighbor[f])
+            if(m != none && bad(c, id[m]))
+              ++b;
+          const int s = 4 * b + vertex_bad(id, f, c);
+          if(s < best_score) {
+            best_score = s;
+            best = c;
+          }
+        }
+        if(best != id[f]) {
+          id[f] = best;
+          ++edits;
+        }
+      }
+      if(edits == 0)
+        break;
+      changed = true;
+    }
+    return changed;
+  }
+
+  // Number of faces around the vertices of f whose id is a non-neighbour of c.
+  int vertex_bad(const std::vector<std::size_t>& id, std::size_t f, std::size_t c) const
+  {
+    int b = 0;
+    std::vector<std::pair<std::size_t, int>> fan;
+    for(std::size_t v : gt_.vertices[f]) {
+      if(!gt_.fan(v, fan))
+        continue;
+      for(const auto& fi : fan)
+        if(fi.first != f && bad(c, id[fi.first]))
+          ++b;
+    }
+    return b;
+  }
+
+  const il::Face_graph& gs_;
+  const il::Chart_structure& ss_;
+  const il::Face_graph& gt_;
+  Pairing_parameters p_;
+  std::size_t nc_ = 0;
+  double diag_ = 1;
+  std::vector<std::vector<bool>> adjacent_;
+  std::vector<std::vector<std::pair<std::size_t, double>>> cand_;
+  std::vector<double> far_;
+};
+
+inline Pairing_result pair_labeling(const il::Face_graph& gs, const il::Chart_structure& ss, const il::Face_graph& gt,
+                                    const Pairing_parameters& p)
+{
+  Pairing_result best;
+  std::size_t best_problems = std::numeric_limits<std::size_t>::max();
+  if(ss.charts.empty() || gt.num_faces() == 0)
+    return best;
+  const Pairing pairing(gs, ss, gt, p);
+  auto attempt = [&](std::vector<std::size_t> id, const std::string& route) {
+    ++best.attempts;
+    pairing.repair(id);
+    std::vector<int> labels = pairing.directions(id);
+    const Labeling_check chk = il::check(gt, labels);
+    const il::Chart_structure st = il::analyse_charts(gt, labels);
+    const Comparison c = compare(ss, st, id);
+    const std::size_t problems = chk.violations.size() + (c.same ? 0 : 1 + (st.charts.size() > ss.charts.size()
+                                                                                 ? st.charts.size() - ss.charts.size()
+                                                                                 : ss.charts.size() - st.charts.size()));
+    if(problems < best_problems) {
+      const std::size_t attempts = best.attempts;
+      best.chart_id = std::move(id);
+      best.labels = std::move(labels);
+      best.route = route;
+      best.attempts = attempts;
+      best_problems = problems;
+    }
+    return problems == 0;
+  };
+  if(attempt(pairing.nearest(), "nearest"))
+    return best;
+  for(double w : p.smoothness)
+    if(w > 0 && attempt(pairing.graph_cut(w), "graph cut w=" + std::to_string(w)))
+      return best;
+  return best;
+}
+
+} // namespace pair_polycube
+} // namespace internal
+} // namespace Polycube_cross_param
+} // namespace CGAL
+
+#endif // CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_PAIR_POLYCUBE_PAIRING_H

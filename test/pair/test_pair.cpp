@@ -1,0 +1,166 @@
+// Tests of Pair_polycube.h and Cross_map.h: shared structure, identity on a mesh paired with
+// itself, the generated animal pair, and the chart polygon map.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Polycube_cross_param/Alignment.h>
+#include <CGAL/Polycube_cross_param/Cross_map.h>
+#include <CGAL/Polycube_cross_param/Pair_polycube.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include "test_support.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace pcp = CGAL::Polycube_cross_param;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+
+namespace {
+
+Mesh load(const std::string& file)
+{
+  Mesh m;
+  EXPECT_TRUE(CGAL::IO::read_polygon_mesh(file, m)) << file;
+  return m;
+}
+
+double diagonal(const Mesh& m)
+{
+  const auto b = CGAL::bbox_3(m.points().begin(), m.points().end());
+  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                   CGAL::square(b.zmax() - b.zmin()));
+}
+
+void expect_identity(const std::string& name)
+{
+  const Mesh m = load(pcp_test::generated_mesh(name));
+  ASSERT_GT(num_faces(m), 0u);
+  const pcp::Affine_matrix id{{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}};
+  const pcp::Cross_map_result r = pcp::compute_cross_map(m, m, id);
+  ASSERT_TRUE(r.failure.empty()) << name << ": " << r.failure;
+  EXPECT_TRUE(r.pairing.shared) << r.pairing.structure.message;
+  EXPECT_EQ(r.pairing.route, "nearest");
+  EXPECT_EQ(r.pairing.source_labels, r.pairing.target_labels);
+  EXPECT_EQ(r.charts_not_one_to_one, 0u);
+  EXPECT_TRUE(r.source_certified);
+  EXPECT_TRUE(r.target_certified);
+  EXPECT_TRUE(r.bijective);
+  const double tol = 1e-6 * diagonal(m);
+  ASSERT_EQ(r.source_to_target.size(), num_vertices(m));
+  ASSERT_EQ(r.target_to_source.size(), num_vertices(m));
+  double worst = 0, worst_back = 0;
+  for(auto v : m.vertices()) {
+    worst = std::max(worst, std::sqrt(CGAL::squared_distance(m.point(v), r.source_to_target[std::size_t(v)].point)));
+    worst_back =
+        std::max(worst_back, std::sqrt(CGAL::squared_distance(m.point(v), r.target_to_source[std::size_t(v)].point)));
+  }
+  EXPECT_LE(worst, tol) << name;
+  EXPECT_LE(worst_back, tol) << name;
+  EXPECT_NEAR(r.distortion.e_angle, 1.0, 1e-6);
+  EXPECT_NEAR(r.distortion.e_area, 1.0, 1e-6);
+}
+
+} // namespace
+
+TEST(ChartPolygonMap, MonotoneOnMatchingLShapes)
+{
+  namespace ipp = pcp::internal::pair_polycube;
+  // An L shape and the same L with other side lengths, listed from another start vertex.
+  const std::vector<ipp::P2> a{{{0, 0}}, {{2, 0}}, {{2, 1}}, {{1, 1}}, {{1, 2}}, {{0, 2}}};
+  const std::vector<ipp::P2> b{{{3, 0.5}}, {{3, 3}}, {{0, 3}}, {{0, 0}}, {{5, 0}}, {{5, 0.5}}};
+  ipp::Chart_polygon_map phi;
+  phi.build(a, b, 1e-12);
+  EXPECT_TRUE(phi.matched);
+  EXPECT_TRUE(phi.one_to_one);
+  for(std::size_t i = 0; i < a.size(); ++i) {
+    const ipp::P2 q = phi(a[i]);
+    const ipp::P2 e = b[(i + 3) % b.size()];
+    EXPECT_NEAR(q[0], e[0], 1e-12);
+    EXPECT_NEAR(q[1], e[1], 1e-12);
+  }
+  // A point in the interior of a's rectangle [0,1]x[0,2] stays in b's matching rectangle [0,3]x[0,3].
+  const ipp::P2 q = phi({{0.5, 1.5}});
+  EXPECT_NEAR(q[0], 1.5, 1e-12);
+  EXPECT_NEAR(q[1], 1.75, 1e-12);
+}
+
+TEST(ChartPolygonMap, OrderConflictIsNotOneToOne)
+{
+  namespace ipp = pcp::internal::pair_polycube;
+  // A U shape whose two arms swap their height order on the other polygon: no monotone v map.
+  const std::vector<ipp::P2> a{{{0, 0}}, {{3, 0}}, {{3, 2}}, {{2, 2}}, {{2, 1}}, {{1, 1}}, {{1, 3}}, {{0, 3}}};
+  const std::vector<ipp::P2> b{{{0, 0}}, {{3, 0}}, {{3, 3}}, {{2, 3}}, {{2, 1}}, {{1, 1}}, {{1, 2}}, {{0, 2}}};
+  ipp::Chart_polygon_map phi;
+  phi.build(a, b, 1e-12);
+  EXPECT_TRUE(phi.matched);
+  EXPECT_FALSE(phi.one_to_one);
+}
+
+TEST(PairPolycube, IdentityOnAnimal) { expect_identity("animal_a.off"); }
+
+TEST(PairPolycube, IdentityOnTorus) { expect_identity("torus.off"); }
+
+TEST(PairPolycube, AnimalPairSharesOneStructure)
+{
+  const Mesh a = load(pcp_test::generated_mesh("animal_a.off"));
+  const Mesh b = load(pcp_test::generated_mesh("animal_b.off"));
+  ASSERT_GT(num_faces(a), 0u);
+  ASSERT_GT(num_faces(b), 0u);
+  pcp::Alignment_options ao;
+  const pcp::Alignment al = pcp::align_meshes(a, b, {}, ao);
+  const pcp::Cross_map_result r = pcp::compute_cross_map(a, b, al.matrix);
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_TRUE(r.pairing.shared);
+  EXPECT_TRUE(r.pairing.source_check.valid()) << r.pairing.source_check.summary();
+  EXPECT_TRUE(r.pairing.target_check.valid()) << r.pairing.target_check.summary();
+  EXPECT_EQ(r.pairing.structure.source_charts, r.pairing.structure.target_charts);
+  EXPECT_EQ(r.pairing.structure.source_corners, r.pairing.structure.target_corners);
+  EXPECT_TRUE(r.source_certified) << r.source_map->certificate().message;
+  EXPECT_TRUE(r.target_certified) << r.target_map->certificate().message;
+  // Every source vertex lands on the target: a valid face, barycentric coordinates in [0,1] summing
+  // to 1, and the point is that combination of the face's corners.
+  ASSERT_EQ(r.source_to_target.size(), num_vertices(a));
+  const double tol = 1e-9 * diagonal(b);
+  for(const pcp::Surface_location& s : r.source_to_target) {
+    ASSERT_LT(s.face, num_faces(b));
+    const double sum = s.barycentric[0] + s.barycentric[1] + s.barycentric[2];
+    EXPECT_NEAR(sum, 1.0, 1e-9);
+    for(double x : s.barycentric) {
+      EXPECT_GE(x, -1e-9);
+      EXPECT_LE(x, 1 + 1e-9);
+    }
+    const Mesh::Face_index f(static_cast<Mesh::size_type>(s.face));
+    const auto h = b.halfedge(f);
+    const Kernel::Point_3 p[3] = {b.point(b.source(h)), b.point(b.target(h)), b.point(b.target(b.next(h)))};
+    Kernel::Vector_3 q(0, 0, 0);
+    for(int k = 0; k < 3; ++k)
+      q = q + s.barycentric[std::size_t(k)] * (p[k] - CGAL::ORIGIN);
+    EXPECT_LE(std::sqrt(CGAL::squared_distance(CGAL::ORIGIN + q, s.point)), tol);
+  }
+  ASSERT_EQ(r.target_to_source.size(), num_vertices(b));
+  EXPECT_GE(r.distortion.e_angle, 1.0);
+  EXPECT_LT(r.distortion.e_angle, 3.0);
+}
+
+TEST(PairPolycube, StructureComparisonDetectsAMissingChart)
+{
+  const Mesh a = load(pcp_test::generated_mesh("animal_a.off"));
+  ASSERT_GT(num_faces(a), 0u);
+  const pcp::Labeling_result l = pcp::compute_polycube_labeling(a);
+  ASSERT_TRUE(l.check.valid());
+  const pcp::Chart_structure_comparison same =
+      pcp::compare_chart_structures(a, l.labels, a, l.labels, l.check.chart_of_face);
+  EXPECT_TRUE(same.same) << same.message;
+  // Claim that the faces of chart 0 belong to chart 1: chart 0 is missing, chart 1 split or joined.
+  std::vector<std::size_t> ids = l.check.chart_of_face;
+  for(std::size_t& c : ids)
+    if(c == 0)
+      c = 1;
+  const pcp::Chart_structure_comparison other = pcp::compare_chart_structures(a, l.labels, a, l.labels, ids);
+  EXPECT_FALSE(other.same);
+  EXPECT_FALSE(other.message.empty());
+}
