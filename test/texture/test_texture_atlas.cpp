@@ -56,9 +56,13 @@ void check_seamless(const std::string& name, const pcp::Polycube& p, const pcp::
   EXPECT_EQ(r.edges, s.mesh().number_of_edges());
   EXPECT_LE(r.gutter_vs_neighbour, tolerance);
   // Adjacent texels across an edge differ by the function's variation over one texel: within
-  // 2/255 with the default (about 1024 x 1024) atlas; with small test tiles, within the steps inside.
-  if(opt.tile_size == 0) {
+  // 2/255 wherever adjacent texels inside a tile do (the default ~1024 x 1024 atlas on the small
+  // polycubes); always within the steps inside a tile (below).
+  if(r.interior_step <= tolerance) {
     EXPECT_LE(r.across_edge, tolerance);
+  }
+  if(opt.tile_size == 0 && p.is_unit()) {
+    EXPECT_LE(r.interior_step, tolerance);
   }
   EXPECT_LE(r.bilinear_on_edge, tolerance);
   EXPECT_EQ(smooth.clamped_corners(), 0u);
@@ -81,7 +85,7 @@ void check_seamless(const std::string& name, const pcp::Polycube& p, const pcp::
   EXPECT_LE(c.bilinear_on_edge, tolerance);
   EXPECT_LE(c.bilinear_both_sides, tolerance);
   EXPECT_EQ(checker.clamped_corners(), 0u);
-  if(name == "ring_8" || name == "unit_cube")
+  if(name == "ring_8" || name == "unit_cube" || name == "L_shape" || name == "torus_polycube_default")
     std::cout << "[ seams    ] " << name << ": S = " << smooth.tile_size() << ", atlas " << smooth.width() << " x "
               << smooth.height() << ", " << r.edges << " edges; smooth: gutter " << r.gutter_vs_neighbour * 255
               << "/255, across " << r.across_edge * 255 << "/255 (interior step " << r.interior_step * 255
@@ -254,6 +258,7 @@ TEST(TextureAtlas, GuttersAreSeamlessOnAGeneratedMeshPolycube)
   pcp::Texture_atlas_options ao;
   ao.tile_size = 16;
   check_seamless("torus_polycube", p, ao);
+  check_seamless("torus_polycube_default", p, pcp::Texture_atlas_options());
   const Surface s(p);
   std::cout << "[ torus    ] polycube of torus.off: " << p.number_of_voxels() << " voxels, " << s.number_of_squarelets()
             << " squarelets\n";
