@@ -5,6 +5,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/generators.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/IO/OBJ.h>
@@ -157,6 +158,33 @@ TEST(LabelingCheck, CubeAndItsBrokenVariants)
   std::vector<int> out_of_range = labels;
   out_of_range[0] = 7;
   EXPECT_THROW(pcp::check_polycube_labeling(m, out_of_range), pcp::Labeling_error);
+}
+
+TEST(LabelingCheck, OpenAndNonTriangleMeshes)
+{
+  // A cube without its top: the border is reported (and the automatic labeling says so too).
+  Mesh open = cube();
+  std::vector<Mesh::Face_index> top;
+  for(auto f : faces(open))
+    if(CGAL::Polygon_mesh_processing::compute_face_normal(f, open).z() > 0.5)
+      top.push_back(f);
+  for(auto f : top)
+    CGAL::Euler::remove_face(halfedge(f, open), open);
+  open.collect_garbage();
+  const pcp::Labeling_check c = pcp::check_polycube_labeling(open, normal_labels(open));
+  EXPECT_TRUE(has(c, pcp::Labeling_violation_code::mesh_border)) << c.summary();
+  EXPECT_FALSE(pcp::compute_polycube_labeling(open).check.valid());
+  // Quads: an error, not a labeling.
+  Mesh quads;
+  CGAL::make_hexahedron(Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0), Point(0, 1, 1), Point(0, 0, 1),
+                        Point(1, 0, 1), Point(1, 1, 1), quads);
+  try {
+    pcp::check_polycube_labeling(quads, std::vector<int>(6, 0));
+    FAIL() << "no exception";
+  } catch(const pcp::Labeling_error& e) {
+    EXPECT_EQ(e.code(), pcp::Labeling_error_code::not_a_triangle_mesh);
+  }
+  EXPECT_THROW(pcp::compute_polycube_labeling(quads), pcp::Labeling_error);
 }
 
 TEST(LabelingCheck, ShippedValidLabelingsAreValid)
