@@ -36,6 +36,7 @@ int main(int argc, char** argv)
   app.add_option("--polycube", polycube_file, "a polycube file to check against the mesh (genus)");
   app.add_option("--out", out_dir, "output folder");
   app.add_option("--min-edge", options.minimum_edge_length, "minimum polycube edge length / bbox diagonal");
+  app.add_option("--smooth", options.boundary_smoothing_passes, "boundary smoothing passes of the labeling (0: none)");
   app.add_option("--relax", options.relaxation_iterations, "relaxation iterations per chart (0: mean-value map only)");
   try {
     app.parse(argc, argv);

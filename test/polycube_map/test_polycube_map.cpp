@@ -350,10 +350,12 @@ TEST(PolycubeMap, SliversAndZeroAreaFaces)
       const auto& c = map.certificate();
       std::cout << "sliver eps " << eps << ": bijective " << c.bijective << " flipped " << c.flipped << "\n";
       EXPECT_TRUE(c.bijective) << c.message;
-      // Whatever the verdict, it is consistent with an independent exact count.
+      // Whatever the verdict, it is consistent with an independent exact count: no flip, and
+      // the only degenerate face is the zero-area source face (its image is a proper triangle).
       const pcp::Distortion_result d = map.distortion();
       if(c.bijective) {
-        EXPECT_EQ(d.flipped + d.degenerate, 0u);
+        EXPECT_EQ(d.flipped, 0u);
+        EXPECT_EQ(d.degenerate, eps == 0.0 ? 1u : 0u);
       }
     } catch(const pcp::Error& e) {
       std::cout << "sliver eps " << eps << ": error " << e.what() << "\n";

@@ -51,10 +51,16 @@ struct Polycube_map_options
   /// bounding-box diagonal get the same coordinate (their area-weighted mean), before the order
   /// constraints are enforced.
   double snap_tolerance = 1e-6;
-  /// Number of relaxation iterations per chart (as-rigid-as-possible local/global steps with a
-  /// flip-preventing line search, accepted only while the symmetric Dirichlet energy decreases);
-  /// 0 keeps the mean-value map.
-  int relaxation_iterations = 30;
+  /// Maximum number of relaxation sweeps per chart (vertex-by-vertex Newton steps on the symmetric
+  /// Dirichlet energy with a flip-preventing line search; a chart stops when a sweep lowers its
+  /// energy by less than 1e-4 relative); 0 keeps the mean-value map.
+  int relaxation_iterations = 300;
+  /// Passes of boundary smoothing of the labeling: a face with two or three neighbours of one
+  /// other label takes that label, pass after pass; the result is used only if it is still a
+  /// valid labeling (else fewer passes are tried, down to the input labeling). Jagged chart
+  /// boundaries are the main source of distortion (a "tooth" triangle has three vertices on one
+  /// straight polycube edge). 0 keeps the input labeling.
+  int boundary_smoothing_passes = 3;
 };
 
 /*!
@@ -97,8 +103,8 @@ Construction (ALGORITHM.md section 3; the choices are explained in `doc/polycube
    condition), and the interior vertices are placed by mean-value weights (positive), solved
    with a sparse LU factorisation;
 4. every chart is relaxed with its polycube edges fixed and its interior free (cut vertices
-   included): as-rigid-as-possible local/global steps with a flip-preventing line search, kept
-   while the symmetric Dirichlet energy decreases (`Polycube_map_options::relaxation_iterations`);
+   included): Gauss-Seidel sweeps of per-vertex Newton steps on the symmetric Dirichlet energy,
+   each limited by a flip-preventing line search (`Polycube_map_options::relaxation_iterations`);
 5. the result is certified by `certify_polycube_map()`.
 
 The map is defined on `refined_mesh()`, a copy of the input with extra vertices at the midpoints
@@ -178,6 +184,23 @@ public:
     if(!check.valid())
       throw Polycube_map_error(Polycube_map_error_code::invalid_labeling,
                                check.summary() + "; first: " + check.violations.front().message);
+    labels_ = labels;
+    if(options.boundary_smoothing_passes > 0) {
+      // Straighten the chart boundaries: faces with two or three neighbours of one other label
+      // take that label; the smoothed labeling is used only if it is still valid.
+      for(int pass = options.boundary_smoothing_passes; pass > 0; --pass) {
+        std::vector<int> smoothed = ip::smooth_labels(faces, labels, pass);
+        if(smoothed == labels)
+          break;
+        const Labeling_check sc = check_polycube_labeling(tm, smoothed, np);
+        if(sc.valid()) {
+          labels_ = std::move(smoothed);
+          check = sc;
+          break;
+        }
+      }
+    }
+    labeling_check_ = check;
     lap("labeling_check");
 
     ip::Builder b(std::move(points), std::move(faces), check.chart_of_face, check.chart_labels);
@@ -276,7 +299,10 @@ public:
   /// \return the bijectivity certificate of the map.
   const Polycube_map_certificate& certificate() const { return certificate_; }
 
-  /// \return the result of the labeling check.
+  /// \return the labeling the map uses (the input one, or its boundary-smoothed version).
+  const std::vector<int>& labels() const { return labels_; }
+
+  /// \return the result of the labeling check of `labels()`.
   const Labeling_check& labeling_check() const { return labeling_check_; }
 
   /// \return the number of charts of the polycube.
@@ -415,6 +441,7 @@ private:
   Polycube_map_image image_;
   Polycube_map_certificate certificate_;
   Labeling_check labeling_check_;
+  std::vector<int> labels_;
   std::vector<std::pair<std::string, double>> seconds_;
   mutable std::vector<Triangle> triangles_;
   mutable std::unique_ptr<Tree> tree_;

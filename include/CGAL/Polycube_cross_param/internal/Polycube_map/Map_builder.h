@@ -20,6 +20,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -141,6 +143,39 @@ struct Work_mesh
     return m;
   }
 };
+
+// Boundary smoothing of a labeling: in each pass, every face with at least two neighbours of one
+// other label takes that label (decided on the labels of the previous pass).
+inline std::vector<int> smooth_labels(const std::vector<std::array<std::size_t, 3>>& faces, std::vector<int> labels,
+                                      int passes)
+{
+  std::unordered_map<std::uint64_t, std::size_t> he;
+  he.reserve(faces.size() * 3);
+  for(std::size_t f = 0; f < faces.size(); ++f)
+    for(int k = 0; k < 3; ++k)
+      he[edge_key(faces[f][std::size_t(k)], faces[f][std::size_t((k + 1) % 3)])] = f;
+  for(int pass = 0; pass < passes; ++pass) {
+    std::vector<int> next = labels;
+    bool changed = false;
+    for(std::size_t f = 0; f < faces.size(); ++f) {
+      int nl[3];
+      for(int k = 0; k < 3; ++k) {
+        auto it = he.find(edge_key(faces[f][std::size_t((k + 1) % 3)], faces[f][std::size_t(k)]));
+        nl[k] = it == he.end() ? labels[f] : labels[it->second];
+      }
+      for(int k = 0; k < 3; ++k)
+        if(nl[k] != labels[f] && (nl[k] == nl[(k + 1) % 3] || nl[k] == nl[(k + 2) % 3])) {
+          next[f] = nl[k];
+          changed = true;
+          break;
+        }
+    }
+    labels.swap(next);
+    if(!changed)
+      break;
+  }
+  return labels;
+}
 
 // A chain of mesh vertices mapped onto a straight segment: a polycube edge (arc) or a cut. Pinned
 // vertices have exact positions; the others are placed by arc length between pins.
@@ -568,9 +603,9 @@ public:
   }
 
   // Step 4: lower the distortion of every chart with its boundary (polycube edges) fixed and its
-  // interior (cut vertices included) free: as-rigid-as-possible local/global steps, each taken
-  // with a flip-preventing line search (the largest step before a triangle's area reaches zero,
-  // Smith and Schaefer 2015) and accepted only when the symmetric Dirichlet energy decreases.
+  // interior (cut vertices included) free: vertex-by-vertex Newton steps on the symmetric
+  // Dirichlet energy, each with a flip-preventing line search (the largest step before a
+  // triangle's area reaches zero, Smith and Schaefer 2015), accepted only when it decreases.
   // A chart whose result is not exactly positively oriented everywhere keeps its previous map.
   void relax(int iterations)
   {
@@ -1101,9 +1136,8 @@ private:
     if(free.empty())
       return;
     const std::size_t nf = faces.size();
-    // Rest shapes (scaled to the polycube's area) and cotangent weights.
+    // Rest shapes (scaled to the polycube's area).
     std::vector<std::array<P2, 3>> rest(nf);
-    std::vector<std::array<double, 3>> cot(nf); // cot of the angle at corner k (opposite edge k+1,k+2)
     std::vector<double> rest_area(nf);
     for(std::size_t i = 0; i < nf; ++i) {
       const auto& t = m.faces[faces[i]];
@@ -1113,15 +1147,6 @@ private:
       const double y2 = l1 > 0 ? norm(cross(e1, e2)) / l1 : 0;
       rest[i] = {{P2{{0, 0}}, P2{{scale * l1, 0}}, P2{{scale * x2, scale * y2}}}};
       rest_area[i] = 0.5 * scale * l1 * scale * y2;
-      for(int k = 0; k < 3; ++k) {
-        const P2& a = rest[i][std::size_t(k)];
-        const P2& b = rest[i][std::size_t((k + 1) % 3)];
-        const P2& d = rest[i][std::size_t((k + 2) % 3)];
-        const double ux = b[0] - a[0], uy = b[1] - a[1], vx = d[0] - a[0], vy = d[1] - a[1];
-        const double cr = ux * vy - uy * vx;
-        double ct = cr > 0 ? (ux * vx + uy * vy) / cr : 1e4;
-        cot[i][std::size_t(k)] = (std::max)(-1e4, (std::min)(1e4, ct));
-      }
     }
     auto pos = [&](std::size_t v) { return frame(c, image[v]); };
     // The current positions of the free vertices.
@@ -1165,135 +1190,151 @@ private:
       }
       return e;
     };
-    // The ARAP system (cotangent Laplacian of the rest shapes), factored once.
-    std::vector<Eigen::Triplet<double>> trip;
+    // Vertex-by-vertex minimisation of the symmetric Dirichlet energy (Gauss-Seidel sweeps, a
+    // Newton step per vertex with a finite-difference Hessian of the exact gradient), each move
+    // limited to 90% of the largest step before an incident triangle's area reaches zero.
+    double E = energy(X);
+    const double E0 = E;
+    int iterations_done = 0;
+    if(!std::isfinite(E)) {
+      if(std::getenv("PCP_MAP_DEBUG"))
+        std::cerr << "relax chart " << c << ": infinite initial energy\n";
+      return;
+    }
+    std::vector<std::vector<std::pair<std::size_t, int>>> incident(free.size()); // (local face, corner)
+    std::vector<std::array<double, 4>> rinv(nf);
     for(std::size_t i = 0; i < nf; ++i) {
       const auto& t = m.faces[faces[i]];
       for(int k = 0; k < 3; ++k) {
-        const std::size_t a = t[std::size_t((k + 1) % 3)], b = t[std::size_t((k + 2) % 3)];
-        const double w = 0.5 * cot[i][std::size_t(k)];
-        auto ia = index.find(a), ib = index.find(b);
-        if(ia != index.end()) {
-          trip.emplace_back(Eigen::Index(ia->second), Eigen::Index(ia->second), w);
-          if(ib != index.end())
-            trip.emplace_back(Eigen::Index(ia->second), Eigen::Index(ib->second), -w);
-        }
-        if(ib != index.end()) {
-          trip.emplace_back(Eigen::Index(ib->second), Eigen::Index(ib->second), w);
-          if(ia != index.end())
-            trip.emplace_back(Eigen::Index(ib->second), Eigen::Index(ia->second), -w);
-        }
+        auto it = index.find(t[std::size_t(k)]);
+        if(it != index.end())
+          incident[it->second].emplace_back(i, k);
       }
+      const auto& r = rest[i];
+      const double a = r[1][0] - r[0][0], bb = r[2][0] - r[0][0], cc = r[1][1] - r[0][1], d = r[2][1] - r[0][1];
+      const double det = a * d - bb * cc;
+      rinv[i] = std::abs(det) > 0 ? std::array<double, 4>{{d / det, -bb / det, -cc / det, a / det}}
+                                  : std::array<double, 4>{{0, 0, 0, 0}};
     }
-    const Eigen::Index size = static_cast<Eigen::Index>(free.size());
-    Eigen::SparseMatrix<double> L(size, size);
-    L.setFromTriplets(trip.begin(), trip.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
-    if(solver.info() != Eigen::Success)
-      return;
-    double E = energy(X);
-    if(!std::isfinite(E))
-      return;
-    for(int it = 0; it < iterations; ++it) {
-      Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(size, 2);
-      for(std::size_t i = 0; i < nf; ++i) {
-        std::array<double, 4> J;
-        if(!jacobian(i, X, J))
+    // Local energy of vertex j at position x, and its gradient.
+    auto local = [&](std::size_t j, const P2& x, P2* grad) {
+      double e = 0;
+      if(grad)
+        *grad = {{0, 0}};
+      for(const auto& [i, k] : incident[j]) {
+        const auto& t = m.faces[faces[i]];
+        P2 q[3];
+        for(int l = 0; l < 3; ++l)
+          q[l] = (l == k) ? x : at(t[std::size_t(l)], X);
+        if(!(area2(q[0], q[1], q[2]) > 0))
+          return std::numeric_limits<double>::infinity();
+        if(!(rest_area[i] > 0))
           continue;
-        const double th = std::atan2(J[2] - J[1], J[0] + J[3]);
-        const double cs = std::cos(th), sn = std::sin(th);
-        const auto& t = m.faces[faces[i]];
-        for(int k = 0; k < 3; ++k) {
-          const std::size_t ka = std::size_t((k + 1) % 3), kb = std::size_t((k + 2) % 3);
-          const std::size_t a = t[ka], b = t[kb];
-          const double w = 0.5 * cot[i][std::size_t(k)];
-          const double dx = rest[i][ka][0] - rest[i][kb][0], dy = rest[i][ka][1] - rest[i][kb][1];
-          const double rx = cs * dx - sn * dy, ry = sn * dx + cs * dy; // R (r_a - r_b)
-          auto ia = index.find(a), ib = index.find(b);
-          if(ia != index.end()) {
-            rhs(Eigen::Index(ia->second), 0) += w * rx;
-            rhs(Eigen::Index(ia->second), 1) += w * ry;
-            if(ib == index.end()) {
-              const P2 q = pos(b);
-              rhs(Eigen::Index(ia->second), 0) += w * q[0];
-              rhs(Eigen::Index(ia->second), 1) += w * q[1];
+        const auto& R = rinv[i];
+        const double x1 = q[1][0] - q[0][0], x2 = q[2][0] - q[0][0], y1 = q[1][1] - q[0][1], y2 = q[2][1] - q[0][1];
+        const double J0 = x1 * R[0] + x2 * R[2], J1 = x1 * R[1] + x2 * R[3], J2 = y1 * R[0] + y2 * R[2],
+                     J3 = y1 * R[1] + y2 * R[3];
+        const double det = J0 * J3 - J1 * J2;
+        const double fro = J0 * J0 + J1 * J1 + J2 * J2 + J3 * J3;
+        const double id2 = 1 / (det * det);
+        e += rest_area[i] * fro * (1 + id2);
+        if(grad) {
+          // dE/dJ = A (2 J (1 + det^-2) - 2 |J|^2 det^-3 cof(J)); dJ/dq_k = e_. g_k^T.
+          const double s1 = 2 * (1 + id2), s2 = -2 * fro * id2 / det;
+          const double G0 = s1 * J0 + s2 * J3, G1 = s1 * J1 - s2 * J2, G2 = s1 * J2 - s2 * J1, G3 = s1 * J3 + s2 * J0;
+          double g0, g1; // row k of the map from vertex positions to J
+          if(k == 1) {
+            g0 = R[0];
+            g1 = R[1];
+          } else if(k == 2) {
+            g0 = R[2];
+            g1 = R[3];
+          } else {
+            g0 = -(R[0] + R[2]);
+            g1 = -(R[1] + R[3]);
+          }
+          (*grad)[0] += rest_area[i] * (G0 * g0 + G1 * g1);
+          (*grad)[1] += rest_area[i] * (G2 * g0 + G3 * g1);
+        }
+      }
+      return e;
+    };
+    for(int it = 0; it < iterations; ++it, ++iterations_done) {
+      double improvement = 0;
+      for(std::size_t j = 0; j < free.size(); ++j) {
+        P2 g;
+        const double e0 = local(j, X[j], &g);
+        if(!std::isfinite(e0))
+          continue;
+        // Local length scale for the finite differences.
+        double len = std::numeric_limits<double>::infinity();
+        for(const auto& [i, k] : incident[j]) {
+          const auto& t = m.faces[faces[i]];
+          for(int l = 0; l < 3; ++l)
+            if(l != k) {
+              const P2 q = at(t[std::size_t(l)], X);
+              len = (std::min)(len, std::hypot(q[0] - X[j][0], q[1] - X[j][1]));
             }
-          }
-          if(ib != index.end()) {
-            rhs(Eigen::Index(ib->second), 0) -= w * rx;
-            rhs(Eigen::Index(ib->second), 1) -= w * ry;
-            if(ia == index.end()) {
-              const P2 q = pos(a);
-              rhs(Eigen::Index(ib->second), 0) += w * q[0];
-              rhs(Eigen::Index(ib->second), 1) += w * q[1];
-            }
+        }
+        if(!(len > 0) || !std::isfinite(len))
+          continue;
+        const double h = 1e-5 * len;
+        P2 gx, gy;
+        const double ex = local(j, P2{{X[j][0] + h, X[j][1]}}, &gx);
+        const double ey = local(j, P2{{X[j][0], X[j][1] + h}}, &gy);
+        P2 dir{{-g[0], -g[1]}};
+        if(std::isfinite(ex) && std::isfinite(ey)) {
+          double H00 = (gx[0] - g[0]) / h, H01 = 0.5 * ((gx[1] - g[1]) + (gy[0] - g[0])) / h, H11 = (gy[1] - g[1]) / h;
+          const double det = H00 * H11 - H01 * H01;
+          if(H00 > 0 && det > 0)
+            dir = {{-(H11 * g[0] - H01 * g[1]) / det, -(-H01 * g[0] + H00 * g[1]) / det}};
+        }
+        const double dn = std::hypot(dir[0], dir[1]);
+        if(!(dn > 0))
+          continue;
+        if(dn > len)
+          dir = {{dir[0] * len / dn, dir[1] * len / dn}};
+        // Largest step before an incident triangle's area reaches zero (area is linear in the step).
+        double amax = 1.0;
+        for(const auto& [i, k] : incident[j]) {
+          const auto& t = m.faces[faces[i]];
+          const P2 a = at(t[std::size_t((k + 1) % 3)], X), b = at(t[std::size_t((k + 2) % 3)], X);
+          const double A0 = area2(X[j], a, b);
+          // area2(x + s d, a, b) is linear in s.
+          const P2 moved{{X[j][0] + dir[0], X[j][1] + dir[1]}};
+          const double A1d = area2(moved, a, b) - A0;
+          if(A1d < 0)
+            amax = (std::min)(amax, 0.9 * A0 / -A1d);
+        }
+        double alpha = amax;
+        for(int ls = 0; ls < 12; ++ls, alpha *= 0.5) {
+          const P2 y{{X[j][0] + alpha * dir[0], X[j][1] + alpha * dir[1]}};
+          const double e1 = local(j, y, nullptr);
+          if(e1 < e0) {
+            X[j] = y;
+            improvement += e0 - e1;
+            break;
           }
         }
       }
-      const Eigen::MatrixXd P = solver.solve(rhs);
-      if(!P.allFinite())
+      if(improvement <= 1e-4 * E)
         break;
-      std::vector<P2> D(free.size());
-      for(std::size_t i = 0; i < free.size(); ++i)
-        D[i] = {{P(Eigen::Index(i), 0) - X[i][0], P(Eigen::Index(i), 1) - X[i][1]}};
-      // Largest step before a triangle reaches zero area.
-      double amax = 1.0;
-      for(std::size_t i = 0; i < nf; ++i) {
-        const auto& t = m.faces[faces[i]];
-        P2 q[3], d[3];
-        for(int k = 0; k < 3; ++k) {
-          q[k] = at(t[std::size_t(k)], X);
-          auto iv = index.find(t[std::size_t(k)]);
-          d[k] = iv == index.end() ? P2{{0, 0}} : D[iv->second];
-        }
-        const double ux = q[1][0] - q[0][0], uy = q[1][1] - q[0][1], vx = q[2][0] - q[0][0], vy = q[2][1] - q[0][1];
-        const double dux = d[1][0] - d[0][0], duy = d[1][1] - d[0][1], dvx = d[2][0] - d[0][0], dvy = d[2][1] - d[0][1];
-        const double c0 = ux * vy - uy * vx;
-        const double c1 = ux * dvy + dux * vy - uy * dvx - duy * vx;
-        const double c2 = dux * dvy - duy * dvx;
-        // Smallest positive root of c2 a^2 + c1 a + c0.
-        double root = std::numeric_limits<double>::infinity();
-        if(std::abs(c2) < 1e-300) {
-          if(c1 < 0)
-            root = -c0 / c1;
-        } else {
-          const double disc = c1 * c1 - 4 * c2 * c0;
-          if(disc >= 0) {
-            const double sq = std::sqrt(disc);
-            for(double r : {(-c1 - sq) / (2 * c2), (-c1 + sq) / (2 * c2)})
-              if(r > 0)
-                root = (std::min)(root, r);
-          }
-        }
-        amax = (std::min)(amax, 0.8 * root);
-      }
-      double alpha = amax;
-      bool accepted = false;
-      for(int ls = 0; ls < 20 && alpha > 1e-8; ++ls, alpha *= 0.5) {
-        std::vector<P2> Y = X;
-        for(std::size_t i = 0; i < free.size(); ++i) {
-          Y[i][0] += alpha * D[i][0];
-          Y[i][1] += alpha * D[i][1];
-        }
-        const double En = energy(Y);
-        if(En < E) {
-          X = std::move(Y);
-          E = En;
-          accepted = true;
-          break;
-        }
-      }
-      if(!accepted)
-        break;
+      E -= improvement;
     }
+    E = energy(X);
     // Keep the result only if every triangle is exactly positively oriented.
+    bool reverted = false;
     for(std::size_t i = 0; i < nf; ++i) {
       const auto& t = m.faces[faces[i]];
       if(orient(at(t[0], X), at(t[1], X), at(t[2], X)) <= 0) {
         X = X0;
+        reverted = true;
         break;
       }
     }
+    if(std::getenv("PCP_MAP_DEBUG"))
+      std::cerr << "relax chart " << c << ": " << free.size() << " free, energy " << E0 << " -> " << E << " in "
+                << iterations_done << " iterations" << (reverted ? " (reverted)" : "") << "\n";
     const auto fa = chart_frame_axes(out.charts[c].axis, out.charts[c].sign);
     for(std::size_t i = 0; i < free.size(); ++i) {
       image[free[i]][std::size_t(fa[0])] = X[i][0];
