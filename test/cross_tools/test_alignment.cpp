@@ -25,15 +25,16 @@ Mat3 rotation_from_quaternion(double w, double x, double y, double z)
 {
   const double n = std::sqrt(w * w + x * x + y * y + z * z);
   w /= n, x /= n, y /= n, z /= n;
-  return {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
-           2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-           2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
+  return {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y), 2 * (x * y + w * z),
+           1 - 2 * (x * x + z * z), 2 * (y * z - w * x), 2 * (x * z - w * y), 2 * (y * z + w * x),
+           1 - 2 * (x * x + y * y)}};
 }
 
 Mat3 to_double(const PCP::Axis_aligned_rotation& R)
 {
   Mat3 d;
-  for(int i = 0; i < 9; ++i) d[i] = R[i];
+  for(int i = 0; i < 9; ++i)
+    d[i] = R[i];
   return d;
 }
 
@@ -45,17 +46,22 @@ Mesh transformed_copy(const Mesh& m, double s, const Mat3& R, const std::array<d
   return c;
 }
 
-// Max |a - b| over the linear part relative to its scale, and over the translation relative to `length`.
-void expect_matrix_near(const PCP::Affine_matrix& a, const PCP::Affine_matrix& b, double scale, double length,
-                        double tol)
+// Max |a - b| over the linear part relative to its scale, and over the translation relative to
+// `length`.
+void expect_matrix_near(const PCP::Affine_matrix& a, const PCP::Affine_matrix& b, double scale,
+                        double length, double tol)
 {
   for(int r = 0; r < 3; ++r) {
-    for(int c = 0; c < 3; ++c) EXPECT_NEAR(a[4 * r + c] / scale, b[4 * r + c] / scale, tol) << r << "," << c;
+    for(int c = 0; c < 3; ++c)
+      EXPECT_NEAR(a[4 * r + c] / scale, b[4 * r + c] / scale, tol) << r << "," << c;
     EXPECT_NEAR(a[4 * r + 3] / length, b[4 * r + 3] / length, tol) << "translation " << r;
   }
 }
 
-std::array<double, 3> map_point(const PCP::Affine_matrix& m, const Point& p) { return PCP::transform_point(m, to_array(p)); }
+std::array<double, 3> map_point(const PCP::Affine_matrix& m, const Point& p)
+{
+  return PCP::transform_point(m, to_array(p));
+}
 
 std::array<double, 3> rotate(const PCP::Axis_aligned_rotation& R, const std::array<double, 3>& v)
 {
@@ -63,13 +69,17 @@ std::array<double, 3> rotate(const PCP::Axis_aligned_rotation& R, const std::arr
            R[6] * v[0] + R[7] * v[1] + R[8] * v[2]}};
 }
 
-const PCP::Alignment_candidate& chosen(const PCP::Alignment& a) { return a.candidates[a.chosen]; }
+const PCP::Alignment_candidate& chosen(const PCP::Alignment& a)
+{
+  return a.candidates[a.chosen];
+}
 
 double second_best(const PCP::Alignment& a)
 {
   double s = 0;
   for(std::size_t i = 0; i < a.candidates.size(); ++i)
-    if(i != a.chosen) s = std::max(s, a.candidates[i].score);
+    if(i != a.chosen)
+      s = std::max(s, a.candidates[i].score);
   return s;
 }
 
@@ -77,14 +87,15 @@ void print_alignment(const std::string& name, const PCP::Alignment& a, double se
 {
   double next_chamfer = 1e300;
   for(std::size_t i = 0; i < a.candidates.size(); ++i)
-    if(i != a.chosen) next_chamfer = std::min(next_chamfer, a.candidates[i].chamfer);
-  std::cout << "[alignment] " << name << ": " << PCP::describe_rotation(chosen(a).rotation) << ", overlap "
-            << chosen(a).score << " (next best " << second_best(a) << "), chamfer " << chosen(a).chamfer << " (next best "
-            << next_chamfer << "), scale " << a.scale << ", " << seconds << " s\n";
+    if(i != a.chosen)
+      next_chamfer = std::min(next_chamfer, a.candidates[i].chamfer);
+  std::cout << "[alignment] " << name << ": " << PCP::describe_rotation(chosen(a).rotation)
+            << ", overlap " << chosen(a).score << " (next best " << second_best(a) << "), chamfer "
+            << chosen(a).chamfer << " (next best " << next_chamfer << "), scale " << a.scale << ", "
+            << seconds << " s\n";
 }
 
-template <class F>
-double seconds_of(F&& f)
+template <class F> double seconds_of(F&& f)
 {
   const auto t0 = std::chrono::steady_clock::now();
   f();
@@ -105,10 +116,12 @@ TEST(AxisAlignedRotations, AreTheTwentyFourProperRotationsOfTheCube)
       PCP::Axis_aligned_rotation C{};
       for(int r = 0; r < 3; ++r)
         for(int c = 0; c < 3; ++c)
-          for(int k = 0; k < 3; ++k) C[3 * r + c] += A[3 * r + k] * B[3 * k + c];
+          for(int k = 0; k < 3; ++k)
+            C[3 * r + c] += A[3 * r + k] * B[3 * k + c];
       EXPECT_EQ(all.count(C), 1u);
     }
-  EXPECT_EQ(PCP::describe_rotation(PCP::Axis_aligned_rotation{{-1, 0, 0, 0, 1, 0, 0, 0, -1}}), "180 deg about (0, 1, 0)");
+  EXPECT_EQ(PCP::describe_rotation(PCP::Axis_aligned_rotation{{-1, 0, 0, 0, 1, 0, 0, 0, -1}}),
+            "180 deg about (0, 1, 0)");
 }
 
 TEST(PointPairAlignment, RecoversASimilarityAtEveryScale)
@@ -159,7 +172,8 @@ TEST(PointPairAlignment, RejectsTooFewCollinearAndMismatchedPairs)
   EXPECT_EQ(code_of(same, tri), Code::degenerate_pairs);
   // 1e-12-sized but not collinear: fine (scale-free tolerance)
   std::vector<Point> tiny;
-  for(const Point& p : quad) tiny.emplace_back(1e-12 * p.x(), 1e-12 * p.y(), 1e-12 * p.z());
+  for(const Point& p : quad)
+    tiny.emplace_back(1e-12 * p.x(), 1e-12 * p.y(), 1e-12 * p.z());
   EXPECT_NO_THROW(PCP::align_point_pairs(tiny, quad));
   // three non-collinear pairs are enough
   EXPECT_NO_THROW(PCP::align_point_pairs(tri, tri));
@@ -172,7 +186,7 @@ TEST(UserAlignment, ChecksTheMatrix)
   const PCP::Alignment a = PCP::user_alignment(m);
   EXPECT_EQ(a.method, PCP::Alignment_method::user);
   EXPECT_NEAR(a.scale, 2, 1e-12);
-  const PCP::Affine_matrix inv = PCP::inverse(m);
+  const PCP::Affine_matrix inv = PCP::inverse_transform(m);
   const auto p = PCP::transform_point(inv, PCP::transform_point(m, {{0.3, -0.7, 5}}));
   EXPECT_NEAR(p[0], 0.3, 1e-12);
   EXPECT_NEAR(p[1], -0.7, 1e-12);
@@ -211,7 +225,8 @@ TEST(AutomaticAlignment, RecoversTheTransformOfACopy)
         // source = m, target = copy: the alignment maps the copy back onto m
         const PCP::Alignment a = PCP::align_automatically(m, copy);
         ASSERT_EQ(a.candidates.size(), 24u);
-        const PCP::Affine_matrix expected = PCP::inverse(PCP::similarity_matrix(scale, to_double(R0), t0));
+        const PCP::Affine_matrix expected =
+            PCP::inverse_transform(PCP::similarity_matrix(scale, to_double(R0), t0));
         SCOPED_TRACE("scale " + std::to_string(scale) + ", rotation " + std::to_string(ri));
         EXPECT_NEAR(a.scale, 1 / scale, 1e-9 / scale);
         EXPECT_GT(chosen(a).score, 0.99);
@@ -220,9 +235,12 @@ TEST(AutomaticAlignment, RecoversTheTransformOfACopy)
       }
   };
   const std::string path = pcp_test::generated_mesh("animal_a.off");
-  if(std::filesystem::exists(path)) check(read_mesh(path), {10, 23});
-  if(pcp_test::has_mesh_dir()) check(read_mesh(pcp_test::shared_mesh("camel_closed_cgal.off")), {13});
-  if(!std::filesystem::exists(path) && !pcp_test::has_mesh_dir()) GTEST_SKIP() << "no mesh";
+  if(std::filesystem::exists(path))
+    check(read_mesh(path), {10, 23});
+  if(pcp_test::has_mesh_dir())
+    check(read_mesh(pcp_test::shared_mesh("camel_closed_cgal.off")), {13});
+  if(!std::filesystem::exists(path) && !pcp_test::has_mesh_dir())
+    GTEST_SKIP() << "no mesh";
 }
 
 TEST(AutomaticAlignment, RejectsAFlatMesh)
@@ -250,14 +268,20 @@ TEST(AutomaticAlignment, TurnsTheHorseAroundOntoTheCamel)
   const double sec = seconds_of([&] { a = PCP::align_automatically(camel, horse); });
   print_alignment("camel <- horse", a, sec);
   EXPECT_EQ(chosen(a).rotation, (PCP::Axis_aligned_rotation{{-1, 0, 0, 0, 1, 0, 0, 0, -1}}));
-  const auto pairs = PCP::read_feature_pairs(pcp_test::test_data("features/camel_horse_5.txt"), camel, horse);
+  const auto pairs =
+      PCP::read_feature_pairs(pcp_test::test_data("features/camel_horse_5.txt"), camel, horse);
   ASSERT_EQ(pairs.size(), 5u);
   const double diag = a.scale * bbox_diagonal(horse); // the target's diagonal, in the source frame
-  const char* names[5] = {"nose", "front left hoof", "front right hoof", "back left hoof", "back right hoof"};
+  const char* names[5] = {"nose", "front left hoof", "front right hoof", "back left hoof",
+                          "back right hoof"};
   double worst = 0;
   for(std::size_t i = 0; i < pairs.size(); ++i) {
-    const double pct = 100 * distance(map_point(a.matrix, pairs[i].target_point), to_array(pairs[i].source_point)) / diag;
-    std::cout << "[alignment] camel <- horse " << names[i] << ": " << pct << " % of the target's bbox diagonal\n";
+    const double pct =
+        100 *
+        distance(map_point(a.matrix, pairs[i].target_point), to_array(pairs[i].source_point)) /
+        diag;
+    std::cout << "[alignment] camel <- horse " << names[i] << ": " << pct
+              << " % of the target's bbox diagonal\n";
     worst = std::max(worst, pct);
   }
   // The 5 % bar of issue 6 is out of reach of ANY similarity: the horse walks (staggered legs)
@@ -266,25 +290,35 @@ TEST(AutomaticAlignment, TurnsTheHorseAroundOntoTheCamel)
   // this test). So we require the turned-around pose, every hoof within 15 % and the nose within
   // 25 % (measured: 11.2-14.8 % and 19.4 %); the unturned pose leaves the nose beyond 60 %.
   for(std::size_t i = 1; i < pairs.size(); ++i)
-    EXPECT_LT(100 * distance(map_point(a.matrix, pairs[i].target_point), to_array(pairs[i].source_point)) / diag, 15.0)
+    EXPECT_LT(
+        100 *
+            distance(map_point(a.matrix, pairs[i].target_point), to_array(pairs[i].source_point)) /
+            diag,
+        15.0)
         << names[i];
   EXPECT_LT(worst, 25.0);
   const PCP::Alignment lsq = PCP::align_with_feature_pairs(pairs);
   double lsq_worst = 0;
   for(const auto& p : pairs)
-    lsq_worst = std::max(lsq_worst, 100 * distance(map_point(lsq.matrix, p.target_point), to_array(p.source_point)) /
-                                        (lsq.scale * bbox_diagonal(horse)));
-  std::cout << "[alignment] camel <- horse from the 5 feature pairs (least squares): worst " << lsq_worst
-            << " %, rotation " << PCP::describe_rotation(std::array<double, 9>{{
-                   lsq.matrix[0] / lsq.scale, lsq.matrix[1] / lsq.scale, lsq.matrix[2] / lsq.scale,
-                   lsq.matrix[4] / lsq.scale, lsq.matrix[5] / lsq.scale, lsq.matrix[6] / lsq.scale,
-                   lsq.matrix[8] / lsq.scale, lsq.matrix[9] / lsq.scale, lsq.matrix[10] / lsq.scale}})
+    lsq_worst = std::max(
+        lsq_worst, 100 * distance(map_point(lsq.matrix, p.target_point), to_array(p.source_point)) /
+                       (lsq.scale * bbox_diagonal(horse)));
+  std::cout << "[alignment] camel <- horse from the 5 feature pairs (least squares): worst "
+            << lsq_worst << " %, rotation "
+            << PCP::describe_rotation(std::array<double, 9>{
+                   {lsq.matrix[0] / lsq.scale, lsq.matrix[1] / lsq.scale, lsq.matrix[2] / lsq.scale,
+                    lsq.matrix[4] / lsq.scale, lsq.matrix[5] / lsq.scale, lsq.matrix[6] / lsq.scale,
+                    lsq.matrix[8] / lsq.scale, lsq.matrix[9] / lsq.scale,
+                    lsq.matrix[10] / lsq.scale}})
             << "\n";
   EXPECT_GT(lsq_worst, 5.0); // documents that the 5 % bar cannot be met by a similarity
   EXPECT_LT(lsq_worst, 12.0);
-  const double identity_nose =
-      100 * distance(map_point(a.candidates[0].matrix, pairs[0].target_point), to_array(pairs[0].source_point)) / diag;
-  std::cout << "[alignment] camel <- horse unturned (identity candidate) nose: " << identity_nose << " %\n";
+  const double identity_nose = 100 *
+                               distance(map_point(a.candidates[0].matrix, pairs[0].target_point),
+                                        to_array(pairs[0].source_point)) /
+                               diag;
+  std::cout << "[alignment] camel <- horse unturned (identity candidate) nose: " << identity_nose
+            << " %\n";
   EXPECT_GT(identity_nose, 60.0);
 }
 
@@ -315,8 +349,10 @@ TEST(AutomaticAlignment, BringsTheDonutAxisOntoTheTorusAxis)
 
 TEST(AutomaticAlignment, KeepsTheGeneratedAnimalsAsTheyAre)
 {
-  const std::string pa = pcp_test::generated_mesh("animal_a.off"), pb = pcp_test::generated_mesh("animal_b.off");
-  if(!std::filesystem::exists(pa) || !std::filesystem::exists(pb)) GTEST_SKIP() << "animals not generated";
+  const std::string pa = pcp_test::generated_mesh("animal_a.off"),
+                    pb = pcp_test::generated_mesh("animal_b.off");
+  if(!std::filesystem::exists(pa) || !std::filesystem::exists(pb))
+    GTEST_SKIP() << "animals not generated";
   const Mesh A = read_mesh(pa), B = read_mesh(pb);
   PCP::Alignment a;
   const double sec = seconds_of([&] { a = PCP::align_automatically(A, B); });
@@ -329,7 +365,8 @@ TEST(AlignMeshes, PicksUserThenFeaturesThenAutomatic)
   PCP_REQUIRE_MESH_DIR();
   const Mesh camel = read_mesh(pcp_test::shared_mesh("camel_closed_cgal.off"));
   const Mesh horse = read_mesh(pcp_test::shared_mesh("horse_closed_vhacd.off"));
-  const auto pairs = PCP::read_feature_pairs(pcp_test::test_data("features/camel_horse_5.txt"), camel, horse);
+  const auto pairs =
+      PCP::read_feature_pairs(pcp_test::test_data("features/camel_horse_5.txt"), camel, horse);
   PCP::Alignment_options o;
   EXPECT_EQ(PCP::align_meshes(camel, horse, pairs, o).method, PCP::Alignment_method::feature_pairs);
   EXPECT_EQ(PCP::align_meshes(camel, horse, {}, o).method, PCP::Alignment_method::automatic);
@@ -383,7 +420,8 @@ TEST(AutomaticAlignment, OverlapCriterionOnThePairs)
   const PCP::Alignment c = PCP::align_automatically(torus, donut, o);
   print_alignment("overlap: torus <- donut", c, 0);
   EXPECT_EQ(std::abs(rotate(chosen(c).rotation, {{0, 1, 0}})[2]), 1.0);
-  const std::string pa = pcp_test::generated_mesh("animal_a.off"), pb = pcp_test::generated_mesh("animal_b.off");
+  const std::string pa = pcp_test::generated_mesh("animal_a.off"),
+                    pb = pcp_test::generated_mesh("animal_b.off");
   if(std::filesystem::exists(pa) && std::filesystem::exists(pb)) {
     const PCP::Alignment d = PCP::align_automatically(read_mesh(pa), read_mesh(pb), o);
     print_alignment("overlap: animal_a <- animal_b", d, 0);

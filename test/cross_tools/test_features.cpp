@@ -40,8 +40,8 @@ PCP::Cross_parameterization_error parse_error(const std::string& text)
 Mesh unit_cube()
 {
   Mesh m;
-  CGAL::make_hexahedron(Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0), Point(0, 1, 1),
-                        Point(0, 0, 1), Point(1, 0, 1), Point(1, 1, 1), m);
+  CGAL::make_hexahedron(Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0),
+                        Point(0, 1, 1), Point(0, 0, 1), Point(1, 0, 1), Point(1, 1, 1), m);
   CGAL::Polygon_mesh_processing::triangulate_faces(m);
   return m;
 }
@@ -50,7 +50,8 @@ Mesh unit_cube()
 
 TEST(FeatureFile, ParsesIndexPairsWithCommentsAndBlankLines)
 {
-  const PCP::Feature_file f = parse("# header\n\n0 5\n  12\t7   # trailing comment\r\n#only a comment\n3 3\n");
+  const PCP::Feature_file f =
+      parse("# header\n\n0 5\n  12\t7   # trailing comment\r\n#only a comment\n3 3\n");
   EXPECT_EQ(f.form, PCP::Feature_form::vertex_indices);
   ASSERT_EQ(f.pairs.size(), 3u);
   EXPECT_EQ(f.pairs[0].source_index, 0u);
@@ -103,7 +104,8 @@ TEST(FeatureFile, ReportsEveryErrorWithFileAndLine)
     EXPECT_EQ(e.line(), c.line) << c.text;
     EXPECT_EQ(e.file(), "f.txt");
     EXPECT_EQ(e.kind(), PCP::Failure_kind::bad_input);
-    EXPECT_EQ(std::string(e.what()).rfind("f.txt:" + std::to_string(c.line) + ": ", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("f.txt:" + std::to_string(c.line) + ": ", 0), 0u)
+        << e.what();
   }
   try {
     PCP::read_feature_file(pcp_test::test_data("features/no_such_file.txt"));
@@ -117,7 +119,8 @@ TEST(FeatureFile, ReportsEveryErrorWithFileAndLine)
 TEST(FeatureFile, EveryCodeHasItsOwnMessage)
 {
   std::set<std::string> seen;
-  for(int c = static_cast<int>(Code::cannot_open_file); c <= static_cast<int>(Code::write_failed); ++c) {
+  for(int c = static_cast<int>(Code::cannot_open_file); c <= static_cast<int>(Code::write_failed);
+      ++c) {
     const std::string m = PCP::message(static_cast<Code>(c));
     EXPECT_NE(m, "unknown cross-parameterization error");
     EXPECT_TRUE(seen.insert(m).second) << m;
@@ -134,7 +137,8 @@ TEST(FeatureFile, LocatesIndexPairsAndRejectsOutOfRangeIndices)
   const auto vs = std::vector<Mesh::Vertex_index>(vertices(cube).begin(), vertices(cube).end());
   EXPECT_EQ(pairs[0].source_point, cube.point(vs[0]));
   EXPECT_EQ(pairs[0].target_point, cube.point(vs[7]));
-  EXPECT_EQ(CGAL::Polygon_mesh_processing::construct_point(pairs[1].source, cube), cube.point(vs[6]));
+  EXPECT_EQ(CGAL::Polygon_mesh_processing::construct_point(pairs[1].source, cube),
+            cube.point(vs[6]));
   for(const char* text : {"0 0\n8 0\n", "0 0\n0 8\n"}) {
     try {
       PCP::locate_feature_pairs(parse(text), cube, cube);
@@ -151,16 +155,19 @@ TEST(FeatureFile, SnapsPointsToTheNearestSurfacePointNotVertex)
 {
   const Mesh cube = unit_cube();
   // the file has a BOM, CRLF line ends, blank and comment lines
-  const auto pairs = PCP::read_feature_pairs(pcp_test::test_data("features/points_crlf.txt"), cube, cube);
+  const auto pairs =
+      PCP::read_feature_pairs(pcp_test::test_data("features/points_crlf.txt"), cube, cube);
   ASSERT_EQ(pairs.size(), 3u);
   EXPECT_EQ(pairs[0].line, 3);
   EXPECT_EQ(pairs[2].line, 6);
   auto near = [](const Point& p, double x, double y, double z) {
-    return std::abs(p.x() - x) < 1e-12 && std::abs(p.y() - y) < 1e-12 && std::abs(p.z() - z) < 1e-12;
+    return std::abs(p.x() - x) < 1e-12 && std::abs(p.y() - y) < 1e-12 &&
+           std::abs(p.z() - z) < 1e-12;
   };
-  EXPECT_TRUE(near(pairs[0].source_point, 0.5, 0.5, 1.0)) << pairs[0].source_point; // centre of the top face
+  EXPECT_TRUE(near(pairs[0].source_point, 0.5, 0.5, 1.0))
+      << pairs[0].source_point; // centre of the top face
   EXPECT_TRUE(near(pairs[0].target_point, 0.25, 0.5, 0.0)) << pairs[0].target_point; // not a vertex
-  EXPECT_TRUE(near(pairs[1].source_point, 1, 1, 1));  // a corner stays a corner
+  EXPECT_TRUE(near(pairs[1].source_point, 1, 1, 1)); // a corner stays a corner
   EXPECT_TRUE(near(pairs[1].target_point, 0, 0, 0));
   EXPECT_TRUE(near(pairs[2].source_point, 0, 0.5, 0.5));
   EXPECT_TRUE(near(pairs[2].target_point, 1, 0.5, 0.5));
@@ -174,10 +181,12 @@ TEST(FeatureFile, TheCamelHorseFileNamesRealVertices)
   PCP_REQUIRE_MESH_DIR();
   const Mesh camel = read_mesh(pcp_test::shared_mesh("camel_closed_cgal.off"));
   const Mesh horse = read_mesh(pcp_test::shared_mesh("horse_closed_vhacd.off"));
-  const auto pairs = PCP::read_feature_pairs(pcp_test::test_data("features/camel_horse_5.txt"), camel, horse);
+  const auto pairs =
+      PCP::read_feature_pairs(pcp_test::test_data("features/camel_horse_5.txt"), camel, horse);
   ASSERT_EQ(pairs.size(), 5u);
   // the hooves are at the bottom of each animal, the nose at its front
-  const CGAL::Bbox_3 bc = CGAL::Polygon_mesh_processing::bbox(camel), bh = CGAL::Polygon_mesh_processing::bbox(horse);
+  const CGAL::Bbox_3 bc = CGAL::Polygon_mesh_processing::bbox(camel),
+                     bh = CGAL::Polygon_mesh_processing::bbox(horse);
   for(std::size_t i = 1; i < 5; ++i) {
     EXPECT_LT(pairs[i].source_point.y(), bc.ymin() + 0.01 * (bc.ymax() - bc.ymin()));
     EXPECT_LT(pairs[i].target_point.y(), bh.ymin() + 0.02 * (bh.ymax() - bh.ymin()));

@@ -30,7 +30,8 @@ namespace {
 std::vector<Point> points_of(const Mesh& m)
 {
   std::vector<Point> p;
-  for(auto v : vertices(m)) p.push_back(m.point(v));
+  for(auto v : vertices(m))
+    p.push_back(m.point(v));
   return p;
 }
 
@@ -40,13 +41,15 @@ std::vector<PCP::Index_triangle> triangles_of(const Mesh& m)
   for(auto f : faces(m)) {
     PCP::Index_triangle tri;
     int k = 0;
-    for(auto v : CGAL::vertices_around_face(halfedge(f, m), m)) tri[k++] = static_cast<std::size_t>(v);
+    for(auto v : CGAL::vertices_around_face(halfedge(f, m), m))
+      tri[k++] = static_cast<std::size_t>(v);
     t.push_back(tri);
   }
   return t;
 }
 
-// A compatible pair: a mesh and the same connectivity deformed (a twist and a bulge), far from the origin.
+// A compatible pair: a mesh and the same connectivity deformed (a twist and a bulge), far from the
+// origin.
 struct Pair
 {
   std::vector<Point> source, target;
@@ -70,7 +73,8 @@ Pair make_pair_from(const Mesh& m, double offset)
 
 std::string temp_dir(const std::string& name)
 {
-  const std::filesystem::path d = std::filesystem::path(PCP_BINARY_DIR) / "test_output" / "cross_tools" / name;
+  const std::filesystem::path d =
+      std::filesystem::path(PCP_BINARY_DIR) / "test_output" / "cross_tools" / name;
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d.string();
@@ -121,10 +125,12 @@ TEST(MorphFrames, WritesNumberedOffFramesThatReadBack)
     EXPECT_EQ(triangles_of(f), p.triangles);
     const std::vector<Point> expected = lin.positions(times[k]);
     std::size_t i = 0;
-    for(auto v : vertices(f)) EXPECT_EQ(f.point(v), expected[i++]); // 17 digits: exact
+    for(auto v : vertices(f))
+      EXPECT_EQ(f.point(v), expected[i++]); // 17 digits: exact
   }
   // errors: frame count, bad triangle, unwritable folder
-  EXPECT_THROW(PCP::write_morph_frames_off(dir, p.triangles, lin, 1), PCP::Cross_parameterization_error);
+  EXPECT_THROW(PCP::write_morph_frames_off(dir, p.triangles, lin, 1),
+               PCP::Cross_parameterization_error);
   std::vector<PCP::Index_triangle> bad = p.triangles;
   bad[3][1] = p.source.size();
   try {
@@ -155,7 +161,8 @@ std::vector<float> read_floats(const tinygltf::Model& model, int index, int comp
   const std::size_t stride = v.byteStride ? v.byteStride : components * sizeof(float);
   std::vector<float> out(a.count * components);
   for(std::size_t i = 0; i < a.count; ++i)
-    std::memcpy(&out[i * components], data.data() + v.byteOffset + a.byteOffset + i * stride, components * sizeof(float));
+    std::memcpy(&out[i * components], data.data() + v.byteOffset + a.byteOffset + i * stride,
+                components * sizeof(float));
   return out;
 }
 
@@ -168,8 +175,10 @@ TEST(MorphGltf, LoadsBackAndReproducesTheFrames)
 {
   const std::string path = pcp_test::generated_mesh("animal_a.off");
   Mesh m;
-  if(std::filesystem::exists(path)) m = read_mesh(path);
-  else CGAL::make_icosahedron(m, Point(0, 0, 0), 1.0);
+  if(std::filesystem::exists(path))
+    m = read_mesh(path);
+  else
+    CGAL::make_icosahedron(m, Point(0, 0, 0), 1.0);
   for(double offset : {0.0, 1e4}) {
     SCOPED_TRACE("offset " + std::to_string(offset));
     const Pair p = make_pair_from(m, offset);
@@ -186,8 +195,8 @@ TEST(MorphGltf, LoadsBackAndReproducesTheFrames)
     const auto t2 = std::chrono::steady_clock::now();
     std::cout << "[morph] " << p.source.size() << " vertices, " << count << " frames: OFF "
               << std::chrono::duration<double>(t1 - t0).count() << " s, glb "
-              << std::chrono::duration<double>(t2 - t1).count() << " s, " << std::filesystem::file_size(glb)
-              << " bytes\n";
+              << std::chrono::duration<double>(t2 - t1).count() << " s, "
+              << std::filesystem::file_size(glb) << " bytes\n";
 
     tinygltf::Model model;
     tinygltf::TinyGLTF loader;
@@ -204,7 +213,8 @@ TEST(MorphGltf, LoadsBackAndReproducesTheFrames)
     EXPECT_EQ(model.accessors[prim.indices].count, 3 * p.triangles.size());
     ASSERT_EQ(prim.targets.size(), count - 1);
     std::vector<std::vector<float>> targets;
-    for(const auto& t : prim.targets) targets.push_back(read_floats(model, t.at("POSITION"), 3));
+    for(const auto& t : prim.targets)
+      targets.push_back(read_floats(model, t.at("POSITION"), 3));
     ASSERT_EQ(model.nodes.size(), 1u);
     const std::vector<double> tr = model.nodes[0].translation;
     ASSERT_EQ(tr.size(), 3u);
@@ -228,7 +238,8 @@ TEST(MorphGltf, LoadsBackAndReproducesTheFrames)
       for(auto v : vertices(f)) {
         for(int a = 0; a < 3; ++a) {
           double x = base[3 * i + a];
-          for(std::size_t j = 0; j + 1 < count; ++j) x += weights[k * (count - 1) + j] * targets[j][3 * i + a];
+          for(std::size_t j = 0; j + 1 < count; ++j)
+            x += weights[k * (count - 1) + j] * targets[j][3 * i + a];
           worst = std::max(worst, std::abs(x + tr[a] - f.point(v)[a]) / p.diagonal);
         }
         ++i;
@@ -243,8 +254,8 @@ TEST(MorphGltf, LoadsBackAndReproducesTheFrames)
 TEST(HausdorffDistance, IsTwoSidedAndSeesALostPart)
 {
   Mesh a;
-  CGAL::make_hexahedron(Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0), Point(0, 1, 1),
-                        Point(0, 0, 1), Point(1, 0, 1), Point(1, 1, 1), a);
+  CGAL::make_hexahedron(Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0),
+                        Point(0, 1, 1), Point(0, 0, 1), Point(1, 0, 1), Point(1, 1, 1), a);
   CGAL::Polygon_mesh_processing::triangulate_faces(a);
   // b: the same cube with a long spike: b's samples near a are fine, but a misses the spike
   Mesh b = a;
@@ -254,7 +265,8 @@ TEST(HausdorffDistance, IsTwoSidedAndSeesALostPart)
   for(auto v : vertices(b)) {
     const Point& q = b.point(v);
     const double d = std::abs(q.x() - 0.5) + std::abs(q.y() - 0.5) + std::abs(q.z() - 1);
-    if(d < best) best = d, top = v;
+    if(d < best)
+      best = d, top = v;
   }
   b.point(top) = Point(b.point(top).x(), b.point(top).y(), 3.0);
   const PCP::Hausdorff_distance h = PCP::two_sided_Hausdorff_distance(a, b);
@@ -274,12 +286,15 @@ TEST(HausdorffDistance, OfARemeshedCopyIsSmall)
   PCP_REQUIRE_MESH_DIR();
   const Mesh camel = read_mesh(pcp_test::shared_mesh("camel_closed_cgal.off"));
   Mesh copy = camel;
-  CGAL::Polygon_mesh_processing::isotropic_remeshing(faces(copy), 0.02 * bbox_diagonal(camel), copy);
+  CGAL::Polygon_mesh_processing::isotropic_remeshing(faces(copy), 0.02 * bbox_diagonal(camel),
+                                                     copy);
   const auto t0 = std::chrono::steady_clock::now();
   const PCP::Hausdorff_distance h = PCP::two_sided_Hausdorff_distance(copy, camel);
-  std::cout << "[hausdorff] camel remeshed (" << num_faces(copy) << " faces) vs camel: " << h.percent << " % ("
-            << h.mesh_to_reference << " / " << h.reference_to_mesh << "), "
-            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
+  std::cout << "[hausdorff] camel remeshed (" << num_faces(copy)
+            << " faces) vs camel: " << h.percent << " % (" << h.mesh_to_reference << " / "
+            << h.reference_to_mesh << "), "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
+            << " s\n";
   // the remesh loses detail of the thin tail and ears: seen from the original's side only
   EXPECT_GT(h.reference_to_mesh, h.mesh_to_reference);
   EXPECT_DOUBLE_EQ(h.percent, 100 * h.reference_to_mesh / h.diagonal);

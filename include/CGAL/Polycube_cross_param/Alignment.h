@@ -37,7 +37,8 @@ be a finite invertible affine matrix.
 namespace CGAL {
 namespace Polycube_cross_param {
 
-/// A 4x4 affine matrix, row-major: `(m[0] m[1] m[2])` is the first row of the linear part and `m[3]` its translation.
+/// A 4x4 affine matrix, row-major: `(m[0] m[1] m[2])` is the first row of the linear part and
+/// `m[3]` its translation.
 using Affine_matrix = std::array<double, 16>;
 
 /// An axis-aligned rotation: a signed permutation matrix of determinant +1, row-major.
@@ -59,10 +60,14 @@ enum class Alignment_method {
 inline const char* to_string(Alignment_method m)
 {
   switch(m) {
-  case Alignment_method::identity: return "identity";
-  case Alignment_method::user: return "user";
-  case Alignment_method::feature_pairs: return "features";
-  case Alignment_method::automatic: return "automatic";
+  case Alignment_method::identity:
+    return "identity";
+  case Alignment_method::user:
+    return "user";
+  case Alignment_method::feature_pairs:
+    return "features";
+  case Alignment_method::automatic:
+    return "automatic";
   }
   return "unknown";
 }
@@ -70,9 +75,10 @@ inline const char* to_string(Alignment_method m)
 /// One candidate of the automatic alignment.
 struct Alignment_candidate
 {
-  Axis_aligned_rotation rotation{{1, 0, 0, 0, 1, 0, 0, 0, 1}}; ///< the rotation tried (target to source axes)
-  Affine_matrix matrix{};  ///< the full similarity, target to source
-  double score = 0;        ///< the shape overlap: volume of intersection over union in [0, 1]
+  Axis_aligned_rotation rotation{
+      {1, 0, 0, 0, 1, 0, 0, 0, 1}}; ///< the rotation tried (target to source axes)
+  Affine_matrix matrix{};           ///< the full similarity, target to source
+  double score = 0; ///< the shape overlap: volume of intersection over union in [0, 1]
   /// the symmetric Chamfer-like distance: the area-weighted mean distance of each surface to the
   /// other, the two directions averaged, divided by the source's bounding-box diagonal
   double chamfer = 0;
@@ -84,7 +90,8 @@ struct Alignment
   Alignment_method method = Alignment_method::identity; ///< how it was obtained
   /// the transform, target to source, row-major
   Affine_matrix matrix{{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}};
-  double scale = 1; ///< the uniform scale `s` of the transform (cube root of |det| for a user matrix)
+  double scale =
+      1; ///< the uniform scale `s` of the transform (cube root of |det| for a user matrix)
   /// `automatic`: the criterion value of the chosen candidate (its overlap, or its Chamfer
   /// distance with `Alignment_criterion::chamfer`); `feature_pairs`: the root mean square
   /// distance of the aligned pairs divided by the source's bounding-box diagonal; otherwise 0
@@ -116,8 +123,10 @@ struct Automatic_alignment_options
   /// distance with a wider margin, e.g. 0.032 against 0.052 for the next candidate on camel/horse,
   /// where the overlap gives 0.50 against 0.48)
   Alignment_criterion criterion = Alignment_criterion::chamfer;
-  /// at most this many face centroids per surface are used for the Chamfer distance (default 4000)
-  std::size_t chamfer_samples = 4000;
+  /// at most this many face centroids per surface are used for the Chamfer distance (default
+  /// 1000; the distance queries dominate the running time, and 4000 samples change the camel/horse
+  /// distances by less than 1 %)
+  std::size_t chamfer_samples = 1000;
   /// how scale and translation are fitted (default `Alignment_normalization::volume_centroid`;
   /// bounding boxes are moved by one extreme limb, e.g. the horse's turned head, and without
   /// `refine_translation` pick a wrong rotation on camel/horse)
@@ -140,10 +149,12 @@ inline std::vector<Axis_aligned_rotation> axis_aligned_rotations()
   for(const auto& p : perms)
     for(int signs = 0; signs < 8; ++signs) {
       Axis_aligned_rotation R{};
-      for(int r = 0; r < 3; ++r) R[3 * r + p[r]] = (signs >> r & 1) ? -1 : 1;
+      for(int r = 0; r < 3; ++r)
+        R[3 * r + p[r]] = (signs >> r & 1) ? -1 : 1;
       const int det = R[0] * (R[4] * R[8] - R[5] * R[7]) - R[1] * (R[3] * R[8] - R[5] * R[6]) +
                       R[2] * (R[3] * R[7] - R[4] * R[6]);
-      if(det == 1) out.push_back(R);
+      if(det == 1)
+        out.push_back(R);
     }
   return out;
 }
@@ -155,14 +166,17 @@ inline std::vector<Axis_aligned_rotation> axis_aligned_rotations()
 */
 inline std::string describe_rotation(const std::array<double, 9>& R)
 {
-  const Eigen::Matrix3d M = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R.data());
+  const Eigen::Matrix3d M =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R.data());
   const Eigen::AngleAxisd aa(M);
   const double deg = aa.angle() * 180.0 / 3.14159265358979323846;
-  if(std::abs(deg) < 1e-9) return "identity";
+  if(std::abs(deg) < 1e-9)
+    return "identity";
   std::ostringstream s;
   s.precision(4);
   auto clean = [](double x) { return std::abs(x) < 1e-12 ? 0.0 : x; };
-  s << deg << " deg about (" << clean(aa.axis()[0]) << ", " << clean(aa.axis()[1]) << ", " << clean(aa.axis()[2]) << ")";
+  s << deg << " deg about (" << clean(aa.axis()[0]) << ", " << clean(aa.axis()[1]) << ", "
+    << clean(aa.axis()[2]) << ")";
   return s.str();
 }
 
@@ -174,7 +188,8 @@ inline std::string describe_rotation(const std::array<double, 9>& R)
 inline std::string describe_rotation(const Axis_aligned_rotation& R)
 {
   std::array<double, 9> d;
-  for(int i = 0; i < 9; ++i) d[i] = R[i];
+  for(int i = 0; i < 9; ++i)
+    d[i] = R[i];
   return describe_rotation(d);
 }
 
@@ -185,11 +200,13 @@ inline std::string describe_rotation(const Axis_aligned_rotation& R)
 \param t the translation
 \return the matrix
 */
-inline Affine_matrix similarity_matrix(double s, const std::array<double, 9>& R, const std::array<double, 3>& t)
+inline Affine_matrix similarity_matrix(double s, const std::array<double, 9>& R,
+                                       const std::array<double, 3>& t)
 {
   Affine_matrix m{};
   for(int r = 0; r < 3; ++r) {
-    for(int c = 0; c < 3; ++c) m[4 * r + c] = s * R[3 * r + c];
+    for(int c = 0; c < 3; ++c)
+      m[4 * r + c] = s * R[3 * r + c];
     m[4 * r + 3] = t[r];
   }
   m[15] = 1;
@@ -205,7 +222,8 @@ inline Affine_matrix similarity_matrix(double s, const std::array<double, 9>& R,
 inline std::array<double, 3> transform_point(const Affine_matrix& m, const std::array<double, 3>& p)
 {
   std::array<double, 3> q;
-  for(int r = 0; r < 3; ++r) q[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+  for(int r = 0; r < 3; ++r)
+    q[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
   return q;
 }
 
@@ -215,17 +233,19 @@ inline std::array<double, 3> transform_point(const Affine_matrix& m, const std::
 \return the inverse (source to target for an alignment matrix)
 \throws Cross_parameterization_error with code `invalid_transform` when `m` is not invertible
 */
-inline Affine_matrix inverse(const Affine_matrix& m)
+inline Affine_matrix inverse_transform(const Affine_matrix& m)
 {
   Eigen::Matrix4d M = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(m.data());
   const Eigen::Matrix3d A = M.topLeftCorner<3, 3>();
   const double scale = A.norm();
   if(!(std::abs(A.determinant()) > 1e-14 * scale * scale * scale))
-    throw Cross_parameterization_error(Cross_parameterization_error_code::invalid_transform, "singular matrix");
+    throw Cross_parameterization_error(Cross_parameterization_error_code::invalid_transform,
+                                       "singular matrix");
   const Eigen::Matrix4d I = M.inverse();
   Affine_matrix out;
   for(int r = 0; r < 4; ++r)
-    for(int c = 0; c < 4; ++c) out[4 * r + c] = I(r, c);
+    for(int c = 0; c < 4; ++c)
+      out[4 * r + c] = I(r, c);
   out[12] = out[13] = out[14] = 0;
   out[15] = 1;
   return out;
@@ -242,11 +262,12 @@ inline Alignment user_alignment(const Affine_matrix& m)
 {
   for(double x : m)
     if(!std::isfinite(x))
-      throw Cross_parameterization_error(Cross_parameterization_error_code::invalid_transform, "non-finite entry");
+      throw Cross_parameterization_error(Cross_parameterization_error_code::invalid_transform,
+                                         "non-finite entry");
   if(m[12] != 0 || m[13] != 0 || m[14] != 0 || m[15] != 1)
     throw Cross_parameterization_error(Cross_parameterization_error_code::invalid_transform,
                                        "the last row must be 0 0 0 1");
-  inverse(m); // throws when singular
+  inverse_transform(m); // throws when singular
   Alignment a;
   a.method = Alignment_method::user;
   a.matrix = m;
@@ -263,13 +284,14 @@ uniform scale, translation) that maps target points onto source points.
 \param target_points the points on the target
 \param source_points their partners on the source, in the same order
 \return the alignment with method `Alignment_method::feature_pairs`; `score` is the root mean
-        square distance of the aligned pairs divided by the bounding-box diagonal of the source points
-\throws Cross_parameterization_error with code `incompatible_positions` when the sizes differ,
-        `too_few_pairs` for fewer than 3 pairs, `degenerate_pairs` when either point set is
+        square distance of the aligned pairs divided by the bounding-box diagonal of the source
+points \throws Cross_parameterization_error with code `incompatible_positions` when the sizes
+differ, `too_few_pairs` for fewer than 3 pairs, `degenerate_pairs` when either point set is
         collinear or coincident (relative tolerance 1e-9, so the test does not depend on the scale)
 */
 template <class Point>
-Alignment align_point_pairs(const std::vector<Point>& target_points, const std::vector<Point>& source_points)
+Alignment align_point_pairs(const std::vector<Point>& target_points,
+                            const std::vector<Point>& source_points)
 {
   using Code = Cross_parameterization_error_code;
   if(target_points.size() != source_points.size())
@@ -277,7 +299,8 @@ Alignment align_point_pairs(const std::vector<Point>& target_points, const std::
                                        std::to_string(target_points.size()) + " target points, " +
                                            std::to_string(source_points.size()) + " source points");
   const Eigen::Index n = static_cast<Eigen::Index>(target_points.size());
-  if(n < 3) throw Cross_parameterization_error(Code::too_few_pairs, "found " + std::to_string(n));
+  if(n < 3)
+    throw Cross_parameterization_error(Code::too_few_pairs, "found " + std::to_string(n));
   Eigen::Matrix3Xd T(3, n), S(3, n);
   for(Eigen::Index i = 0; i < n; ++i) {
     const Point& p = target_points[static_cast<std::size_t>(i)];
@@ -290,7 +313,8 @@ Alignment align_point_pairs(const std::vector<Point>& target_points, const std::
     const Eigen::JacobiSVD<Eigen::Matrix3Xd> svd(C);
     const Eigen::Vector3d sv = svd.singularValues();
     if(!(sv[0] > 0) || !(sv[1] > 1e-9 * sv[0]))
-      throw Cross_parameterization_error(Code::degenerate_pairs, std::string("the ") + which + " points");
+      throw Cross_parameterization_error(Code::degenerate_pairs,
+                                         std::string("the ") + which + " points");
   };
   spread(T, "target");
   spread(S, "source");
@@ -298,7 +322,8 @@ Alignment align_point_pairs(const std::vector<Point>& target_points, const std::
   Alignment a;
   a.method = Alignment_method::feature_pairs;
   for(int r = 0; r < 4; ++r)
-    for(int c = 0; c < 4; ++c) a.matrix[4 * r + c] = M(r, c);
+    for(int c = 0; c < 4; ++c)
+      a.matrix[4 * r + c] = M(r, c);
   a.scale = std::cbrt(M.topLeftCorner<3, 3>().determinant());
   const Eigen::Matrix3Xd A = (M.topLeftCorner<3, 3>() * T).colwise() + M.topRightCorner<3, 1>();
   const double diag = (S.rowwise().maxCoeff() - S.rowwise().minCoeff()).norm();
@@ -345,25 +370,24 @@ relative to each mesh's own size: the result does not depend on the units (teste
 The symmetric Chamfer-like distance of the two surfaces (area-weighted mean distance of face
 centroids to the other surface, both ways, each candidate with its refined translation) is
 computed for every candidate too; by default it picks the rotation (the smallest distance),
-`Alignment_criterion::overlap` picks the largest overlap instead. The scores of all 24 candidates are
-returned; ties keep the first candidate.
-\tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map, closed
-\param source the source mesh
-\param target the target mesh
-\param options the grid resolution
-\return the alignment with method `Alignment_method::automatic`
-\throws Cross_parameterization_error with code `empty_mesh` when a mesh has no face or encloses
-        no volume
+`Alignment_criterion::overlap` picks the largest overlap instead. The scores of all 24 candidates
+are returned; ties keep the first candidate. \tparam TriangleMesh a model of `FaceListGraph` with an
+internal vertex point map, closed \param source the source mesh \param target the target mesh \param
+options the grid resolution \return the alignment with method `Alignment_method::automatic` \throws
+Cross_parameterization_error with code `empty_mesh` when a mesh has no face or encloses no volume
 */
 template <class TriangleMesh>
-Alignment align_automatically(const TriangleMesh& source, const TriangleMesh& target,
-                              const Automatic_alignment_options& options = Automatic_alignment_options())
+Alignment
+align_automatically(const TriangleMesh& source, const TriangleMesh& target,
+                    const Automatic_alignment_options& options = Automatic_alignment_options())
 {
   using Code = Cross_parameterization_error_code;
   const internal::Indexed_triangles ms = internal::copy_triangles(source);
   const internal::Indexed_triangles mt = internal::copy_triangles(target);
-  const internal::Volume_moments vs = internal::volume_moments(ms), vt = internal::volume_moments(mt);
-  auto check = [](const internal::Indexed_triangles& m, const internal::Volume_moments& v, const char* which) {
+  const internal::Volume_moments vs = internal::volume_moments(ms),
+                                 vt = internal::volume_moments(mt);
+  auto check = [](const internal::Indexed_triangles& m, const internal::Volume_moments& v,
+                  const char* which) {
     const std::array<double, 6> b = m.bbox();
     const double d = std::max({b[3] - b[0], b[4] - b[1], b[5] - b[2]});
     if(m.triangles.empty() || !(std::abs(v.volume) > 1e-9 * d * d * d))
@@ -376,7 +400,8 @@ Alignment align_automatically(const TriangleMesh& source, const TriangleMesh& ta
   internal::Point3d cs = vs.centroid, ct = vt.centroid;
   double rs = std::cbrt(std::abs(vs.volume)), rt = std::cbrt(std::abs(vt.volume));
   if(options.normalization == Alignment_normalization::bounding_box) {
-    auto centre_and_diagonal = [](const internal::Indexed_triangles& m, internal::Point3d& c, double& r) {
+    auto centre_and_diagonal = [](const internal::Indexed_triangles& m, internal::Point3d& c,
+                                  double& r) {
       const std::array<double, 6> b = m.bbox();
       r = 0;
       for(int k = 0; k < 3; ++k) {
@@ -391,7 +416,8 @@ Alignment align_automatically(const TriangleMesh& source, const TriangleMesh& ta
   const internal::Triangle_soup ss = internal::normalized_soup(ms, cs, rs);
   const internal::Triangle_soup st = internal::normalized_soup(mt, ct, rt);
   const int N = std::max(8, options.grid_resolution);
-  const double L = 1.02 * std::max(internal::max_abs_coordinate(ss), internal::max_abs_coordinate(st));
+  const double L =
+      1.02 * std::max(internal::max_abs_coordinate(ss), internal::max_abs_coordinate(st));
   const std::vector<float> os = internal::symmetric_occupancy(ss, L, N, vs.volume > 0 ? 1 : -1);
   const std::vector<float> ot = internal::symmetric_occupancy(st, L, N, vt.volume > 0 ? 1 : -1);
   Alignment a;
@@ -399,10 +425,12 @@ Alignment align_automatically(const TriangleMesh& source, const TriangleMesh& ta
   a.scale = rs / rt;
   const double sum_s = internal::total(os), sum_t = internal::total(ot);
   const double cell = 2 * L / N * rs; // one grid cell in source units
-  const internal::Chamfer_surface chs(ms, options.chamfer_samples), cht(mt, options.chamfer_samples);
+  const internal::Chamfer_surface chs(ms, options.chamfer_samples),
+      cht(mt, options.chamfer_samples);
   const std::array<double, 6> bs = ms.bbox();
   const double source_diagonal =
-      std::sqrt((bs[3] - bs[0]) * (bs[3] - bs[0]) + (bs[4] - bs[1]) * (bs[4] - bs[1]) + (bs[5] - bs[2]) * (bs[5] - bs[2]));
+      std::sqrt((bs[3] - bs[0]) * (bs[3] - bs[0]) + (bs[4] - bs[1]) * (bs[4] - bs[1]) +
+                (bs[5] - bs[2]) * (bs[5] - bs[2]));
   const bool by_overlap = options.criterion == Alignment_criterion::overlap;
   double best = 0;
   for(const Axis_aligned_rotation& R : axis_aligned_rotations()) {
@@ -413,14 +441,18 @@ Alignment align_automatically(const TriangleMesh& source, const TriangleMesh& ta
                   ? internal::best_shift_overlap(os, sum_s, ot, sum_t, N, R, N / 8, shift)
                   : internal::rotated_overlap(os, sum_s, ot, sum_t, N, R);
     std::array<double, 9> Rd;
-    for(int i = 0; i < 9; ++i) Rd[i] = R[i];
+    for(int i = 0; i < 9; ++i)
+      Rd[i] = R[i];
     std::array<double, 3> t;
     for(int r = 0; r < 3; ++r)
-      t[r] = cs[r] + shift[r] * cell - a.scale * (Rd[3 * r] * ct[0] + Rd[3 * r + 1] * ct[1] + Rd[3 * r + 2] * ct[2]);
+      t[r] = cs[r] + shift[r] * cell -
+             a.scale * (Rd[3 * r] * ct[0] + Rd[3 * r + 1] * ct[1] + Rd[3 * r + 2] * ct[2]);
     c.matrix = similarity_matrix(a.scale, Rd, t);
     // target samples mapped into the source frame, source samples mapped into the target frame
     // (distances there scaled back to source units)
-    c.chamfer = 0.5 * (cht.mean_distance_to(chs, c.matrix) + a.scale * chs.mean_distance_to(cht, inverse(c.matrix))) /
+    c.chamfer = 0.5 *
+                (cht.mean_distance_to(chs, c.matrix) +
+                 a.scale * chs.mean_distance_to(cht, inverse_transform(c.matrix))) /
                 source_diagonal;
     const double value = by_overlap ? c.score : c.chamfer;
     if(a.candidates.empty() || (by_overlap ? value > best : value < best)) {
@@ -437,7 +469,8 @@ Alignment align_automatically(const TriangleMesh& source, const TriangleMesh& ta
 /// Options of `align_meshes()`: which alignment to use, and the automatic alignment's options.
 struct Alignment_options
 {
-  /// a user transform, target to source; when set it wins over feature pairs and the automatic route
+  /// a user transform, target to source; when set it wins over feature pairs and the automatic
+  /// route
   std::optional<Affine_matrix> user_matrix;
   /// when false and there are no feature pairs and no user matrix, the identity is used
   bool automatic = true;
@@ -462,9 +495,12 @@ Alignment align_meshes(const TriangleMesh& source, const TriangleMesh& target,
                        const std::vector<Located_feature_pair<TriangleMesh>>& pairs,
                        const Alignment_options& options = Alignment_options())
 {
-  if(options.user_matrix) return user_alignment(*options.user_matrix);
-  if(!pairs.empty()) return align_with_feature_pairs(pairs);
-  if(options.automatic) return align_automatically(source, target, options.automatic_options);
+  if(options.user_matrix)
+    return user_alignment(*options.user_matrix);
+  if(!pairs.empty())
+    return align_with_feature_pairs(pairs);
+  if(options.automatic)
+    return align_automatically(source, target, options.automatic_options);
   return Alignment();
 }
 
@@ -475,8 +511,7 @@ matrix, to bring it into the source's frame).
 \param mesh the mesh, changed in place
 \param m the matrix, row-major
 */
-template <class PolygonMesh>
-void transform_mesh(PolygonMesh& mesh, const Affine_matrix& m)
+template <class PolygonMesh> void transform_mesh(PolygonMesh& mesh, const Affine_matrix& m)
 {
   auto vpm = get(CGAL::vertex_point, mesh);
   using Point = typename boost::property_traits<decltype(vpm)>::value_type;

@@ -18,18 +18,18 @@ Every code has its own message, given by `message(Cross_parameterization_error_c
 own kind, given by `kind(Cross_parameterization_error_code)`.
 */
 enum class Cross_parameterization_error_code : int {
-  cannot_open_file = 1,    ///< a feature file cannot be opened for reading
-  bad_token_count,         ///< a feature line has neither 2 nor 6 values
-  not_a_number,            ///< a feature value is not a finite number (or, for indices, not an integer >= 0)
-  mixed_forms,             ///< a feature file mixes index lines and point lines
-  index_out_of_range,      ///< a feature vertex index is not below the mesh's vertex count
-  too_few_pairs,           ///< fewer than 3 feature pairs for a similarity transform
-  degenerate_pairs,        ///< the feature points are (nearly) collinear or coincident
-  invalid_transform,       ///< a user transform is not finite, not affine or not invertible
-  empty_mesh,              ///< a mesh has no face, or encloses no volume
-  incompatible_positions,  ///< two position sets have different sizes, or faces name missing vertices
-  invalid_frame_count,     ///< fewer than 2 morph frames are requested
-  write_failed             ///< an output file cannot be written
+  cannot_open_file = 1,   ///< a feature file cannot be opened for reading
+  bad_token_count,        ///< a feature line has neither 2 nor 6 values
+  not_a_number,           ///< a value is not a finite number (indices: an integer >= 0)
+  mixed_forms,            ///< a feature file mixes index lines and point lines
+  index_out_of_range,     ///< a feature vertex index is not below the mesh's vertex count
+  too_few_pairs,          ///< fewer than 3 feature pairs for a similarity transform
+  degenerate_pairs,       ///< the feature points are (nearly) collinear or coincident
+  invalid_transform,      ///< a user transform is not finite, not affine or not invertible
+  empty_mesh,             ///< a mesh has no face, or encloses no volume
+  incompatible_positions, ///< position sets differ in size, or a face names a missing vertex
+  invalid_frame_count,    ///< fewer than 2 morph frames are requested
+  write_failed            ///< an output file cannot be written
 };
 
 /*!
@@ -41,18 +41,30 @@ inline const char* message(Cross_parameterization_error_code code)
 {
   using C = Cross_parameterization_error_code;
   switch(code) {
-  case C::cannot_open_file: return "cannot open the file";
-  case C::bad_token_count: return "a feature line needs 2 values (i j) or 6 values (x0 y0 z0 x1 y1 z1)";
-  case C::not_a_number: return "not a valid number";
-  case C::mixed_forms: return "a feature file must use one form only (index pairs or point pairs)";
-  case C::index_out_of_range: return "vertex index out of range";
-  case C::too_few_pairs: return "at least 3 feature pairs are needed for a similarity transform";
-  case C::degenerate_pairs: return "the feature points are collinear or coincident";
-  case C::invalid_transform: return "the transform is not a finite invertible affine matrix";
-  case C::empty_mesh: return "the mesh has no face or encloses no volume";
-  case C::incompatible_positions: return "the position sets do not match the connectivity";
-  case C::invalid_frame_count: return "at least 2 frames are needed";
-  case C::write_failed: return "cannot write the output file";
+  case C::cannot_open_file:
+    return "cannot open the file";
+  case C::bad_token_count:
+    return "a feature line needs 2 values (i j) or 6 values (x0 y0 z0 x1 y1 z1)";
+  case C::not_a_number:
+    return "not a valid number";
+  case C::mixed_forms:
+    return "a feature file must use one form only (index pairs or point pairs)";
+  case C::index_out_of_range:
+    return "vertex index out of range";
+  case C::too_few_pairs:
+    return "at least 3 feature pairs are needed for a similarity transform";
+  case C::degenerate_pairs:
+    return "the feature points are collinear or coincident";
+  case C::invalid_transform:
+    return "the transform is not a finite invertible affine matrix";
+  case C::empty_mesh:
+    return "the mesh has no face or encloses no volume";
+  case C::incompatible_positions:
+    return "the position sets do not match the connectivity";
+  case C::invalid_frame_count:
+    return "at least 2 frames are needed";
+  case C::write_failed:
+    return "cannot write the output file";
   }
   return "unknown cross-parameterization error";
 }
@@ -84,10 +96,13 @@ public:
   \param file the file concerned (may be empty)
   \param line the 1-based line in `file`, 0 when the error is not about a line
   */
-  Cross_parameterization_error(Cross_parameterization_error_code code, const std::string& detail = std::string(),
+  Cross_parameterization_error(Cross_parameterization_error_code code,
+                               const std::string& detail = std::string(),
                                const std::string& file = std::string(), int line = 0)
-    : Error(::CGAL::Polycube_cross_param::kind(code), compose(code, detail, file, line)), code_(code), file_(file), line_(line)
-  {}
+      : Error(::CGAL::Polycube_cross_param::kind(code), compose(code, detail, file, line)),
+        code_(code), file_(file), line_(line)
+  {
+  }
 
   /// \return the error code.
   Cross_parameterization_error_code code() const noexcept { return code_; }
@@ -103,11 +118,13 @@ private:
     std::string s;
     if(!file.empty()) {
       s += file;
-      if(line > 0) s += ":" + std::to_string(line);
+      if(line > 0)
+        s += ":" + std::to_string(line);
       s += ": ";
     }
     s += message(code);
-    if(!detail.empty()) s += ": " + detail;
+    if(!detail.empty())
+      s += ": " + detail;
     return s;
   }
 

@@ -50,9 +50,9 @@ enum class Feature_form {
 /// One pair as written in a feature file, before it is located on the meshes.
 struct Feature_record
 {
-  int line = 0;                              ///< the 1-based line of the file
-  std::size_t source_index = 0;              ///< the source vertex index (form `vertex_indices`)
-  std::size_t target_index = 0;              ///< the target vertex index (form `vertex_indices`)
+  int line = 0;                 ///< the 1-based line of the file
+  std::size_t source_index = 0; ///< the source vertex index (form `vertex_indices`)
+  std::size_t target_index = 0; ///< the target vertex index (form `vertex_indices`)
   std::array<double, 3> source_point{{0, 0, 0}}; ///< the point near the source (form `points`)
   std::array<double, 3> target_point{{0, 0, 0}}; ///< the point near the target (form `points`)
 };
@@ -60,9 +60,9 @@ struct Feature_record
 /// The content of a feature file: its name (for messages), its form and its pairs in file order.
 struct Feature_file
 {
-  std::string name;                   ///< the file name used in messages
+  std::string name;                       ///< the file name used in messages
   Feature_form form = Feature_form::none; ///< the form of every line
-  std::vector<Feature_record> pairs;  ///< the pairs, in file order
+  std::vector<Feature_record> pairs;      ///< the pairs, in file order
 };
 
 namespace internal {
@@ -78,9 +78,11 @@ inline bool parse_finite_double(const std::string& token, double& value)
 
 inline bool parse_index(const std::string& token, std::size_t& value)
 {
-  if(token.empty() || token.size() > 19) return false;
+  if(token.empty() || token.size() > 19)
+    return false;
   for(char c : token)
-    if(c < '0' || c > '9') return false;
+    if(c < '0' || c > '9')
+      return false;
   value = static_cast<std::size_t>(std::stoull(token));
   return true;
 }
@@ -104,19 +106,26 @@ inline Feature_file parse_feature_pairs(std::istream& in, const std::string& nam
   int line_number = 0;
   while(std::getline(in, text)) {
     ++line_number;
-    if(line_number == 1 && text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
+    if(line_number == 1 && text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+      text.erase(0, 3);
     const std::size_t hash = text.find('#');
-    if(hash != std::string::npos) text.erase(hash);
+    if(hash != std::string::npos)
+      text.erase(hash);
     std::istringstream tokens(text); // splits on spaces, tabs and the '\r' of CRLF
     std::vector<std::string> t;
-    for(std::string s; tokens >> s;) t.push_back(s);
-    if(t.empty()) continue;
+    for(std::string s; tokens >> s;)
+      t.push_back(s);
+    if(t.empty())
+      continue;
     Feature_form form;
-    if(t.size() == 2) form = Feature_form::vertex_indices;
-    else if(t.size() == 6) form = Feature_form::points;
+    if(t.size() == 2)
+      form = Feature_form::vertex_indices;
+    else if(t.size() == 6)
+      form = Feature_form::points;
     else
-      throw Cross_parameterization_error(Code::bad_token_count, "found " + std::to_string(t.size()) + " values",
-                                         name, line_number);
+      throw Cross_parameterization_error(Code::bad_token_count,
+                                         "found " + std::to_string(t.size()) + " values", name,
+                                         line_number);
     if(out.form != Feature_form::none && form != out.form)
       throw Cross_parameterization_error(
           Code::mixed_forms,
@@ -129,13 +138,14 @@ inline Feature_file parse_feature_pairs(std::istream& in, const std::string& nam
     if(form == Feature_form::vertex_indices) {
       for(int k = 0; k < 2; ++k)
         if(!internal::parse_index(t[k], k == 0 ? r.source_index : r.target_index))
-          throw Cross_parameterization_error(Code::not_a_number, "'" + t[k] + "' is not a vertex index (an integer >= 0)",
-                                             name, line_number);
+          throw Cross_parameterization_error(
+              Code::not_a_number, "'" + t[k] + "' is not a vertex index (an integer >= 0)", name,
+              line_number);
     } else {
       for(int k = 0; k < 6; ++k)
         if(!internal::parse_finite_double(t[k], k < 3 ? r.source_point[k] : r.target_point[k - 3]))
-          throw Cross_parameterization_error(Code::not_a_number, "'" + t[k] + "' is not a finite number", name,
-                                             line_number);
+          throw Cross_parameterization_error(
+              Code::not_a_number, "'" + t[k] + "' is not a finite number", name, line_number);
     }
     out.pairs.push_back(r);
   }
@@ -151,7 +161,9 @@ inline Feature_file parse_feature_pairs(std::istream& in, const std::string& nam
 inline Feature_file read_feature_file(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
-  if(!in) throw Cross_parameterization_error(Cross_parameterization_error_code::cannot_open_file, "", path);
+  if(!in)
+    throw Cross_parameterization_error(Cross_parameterization_error_code::cannot_open_file, "",
+                                       path);
   return parse_feature_pairs(in, path);
 }
 
@@ -159,8 +171,7 @@ inline Feature_file read_feature_file(const std::string& path)
 \brief A feature pair located on the two meshes: a face and barycentric coordinates on each.
 \tparam TriangleMesh a model of `FaceListGraph`
 */
-template <class TriangleMesh>
-struct Located_feature_pair
+template <class TriangleMesh> struct Located_feature_pair
 {
   /// the location type on a mesh (a face and its three barycentric coordinates)
   using Location = CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, double>;
@@ -168,8 +179,8 @@ struct Located_feature_pair
   using Point = typename boost::property_traits<
       typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type;
 
-  Location source; ///< the location on the source mesh
-  Location target; ///< the location on the target mesh
+  Location source;    ///< the location on the source mesh
+  Location target;    ///< the location on the target mesh
   Point source_point; ///< the point on the source surface
   Point target_point; ///< the point on the target surface
   int line = 0;       ///< the 1-based line of the feature file it comes from (0 if none)
@@ -178,22 +189,26 @@ struct Located_feature_pair
 namespace internal {
 
 template <class TriangleMesh>
-std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> vertices_in_order(const TriangleMesh& tm)
+std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>
+vertices_in_order(const TriangleMesh& tm)
 {
   std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> out;
-  for(auto v : vertices(tm)) out.push_back(v);
+  for(auto v : vertices(tm))
+    out.push_back(v);
   return out;
 }
 
 template <class TriangleMesh>
-typename Located_feature_pair<TriangleMesh>::Location
-locate_feature_vertex(std::size_t index, const std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vs,
-                      const TriangleMesh& tm, const char* which, const Feature_file& file, int line)
+typename Located_feature_pair<TriangleMesh>::Location locate_feature_vertex(
+    std::size_t index,
+    const std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vs,
+    const TriangleMesh& tm, const char* which, const Feature_file& file, int line)
 {
   if(index >= vs.size())
     throw Cross_parameterization_error(Cross_parameterization_error_code::index_out_of_range,
-                                       std::string(which) + " index " + std::to_string(index) + ", the " + which +
-                                           " mesh has " + std::to_string(vs.size()) + " vertices",
+                                       std::string(which) + " index " + std::to_string(index) +
+                                           ", the " + which + " mesh has " +
+                                           std::to_string(vs.size()) + " vertices",
                                        file.name, line);
   const auto v = vs[index];
   if(halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge() ||
@@ -203,7 +218,8 @@ locate_feature_vertex(std::size_t index, const std::vector<typename boost::graph
       if(face(h, tm) != boost::graph_traits<TriangleMesh>::null_face())
         return CGAL::Polygon_mesh_processing::locate_vertex<double>(v, face(h, tm), tm);
     throw Cross_parameterization_error(Cross_parameterization_error_code::index_out_of_range,
-                                       std::string(which) + " vertex " + std::to_string(index) + " is in no face",
+                                       std::string(which) + " vertex " + std::to_string(index) +
+                                           " is in no face",
                                        file.name, line);
   }
   return CGAL::Polygon_mesh_processing::locate_vertex<double>(v, tm);
@@ -240,16 +256,19 @@ std::vector<Located_feature_pair<TriangleMesh>> locate_feature_pairs(const Featu
     for(const Feature_record& r : file.pairs) {
       Pair p;
       p.line = r.line;
-      p.source = internal::locate_feature_vertex(r.source_index, sv, source, "source", file, r.line);
-      p.target = internal::locate_feature_vertex(r.target_index, tv, target, "target", file, r.line);
+      p.source =
+          internal::locate_feature_vertex(r.source_index, sv, source, "source", file, r.line);
+      p.target =
+          internal::locate_feature_vertex(r.target_index, tv, target, "target", file, r.line);
       p.source_point = get(CGAL::vertex_point, source, sv[r.source_index]);
       p.target_point = get(CGAL::vertex_point, target, tv[r.target_index]);
       out.push_back(p);
     }
   } else if(file.form == Feature_form::points) {
     using VPM = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type;
-    using Tree = CGAL::AABB_tree<CGAL::AABB_traits<typename CGAL::Kernel_traits<Point>::Kernel,
-                                                   CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM>>>;
+    using Tree = CGAL::AABB_tree<
+        CGAL::AABB_traits<typename CGAL::Kernel_traits<Point>::Kernel,
+                          CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM>>>;
     if(faces(source).empty() || faces(target).empty())
       throw Cross_parameterization_error(Cross_parameterization_error_code::empty_mesh,
                                          "feature points cannot be snapped", file.name);
@@ -259,10 +278,10 @@ std::vector<Located_feature_pair<TriangleMesh>> locate_feature_pairs(const Featu
     for(const Feature_record& r : file.pairs) {
       Pair p;
       p.line = r.line;
-      p.source = PMP::locate_with_AABB_tree(Point(r.source_point[0], r.source_point[1], r.source_point[2]),
-                                            source_tree, source);
-      p.target = PMP::locate_with_AABB_tree(Point(r.target_point[0], r.target_point[1], r.target_point[2]),
-                                            target_tree, target);
+      p.source = PMP::locate_with_AABB_tree(
+          Point(r.source_point[0], r.source_point[1], r.source_point[2]), source_tree, source);
+      p.target = PMP::locate_with_AABB_tree(
+          Point(r.target_point[0], r.target_point[1], r.target_point[2]), target_tree, target);
       p.source_point = PMP::construct_point(p.source, source);
       p.target_point = PMP::construct_point(p.target, target);
       out.push_back(p);
@@ -281,8 +300,8 @@ std::vector<Located_feature_pair<TriangleMesh>> locate_feature_pairs(const Featu
 \throws Cross_parameterization_error as `read_feature_file()` and `locate_feature_pairs()`
 */
 template <class TriangleMesh>
-std::vector<Located_feature_pair<TriangleMesh>> read_feature_pairs(const std::string& path, const TriangleMesh& source,
-                                                                   const TriangleMesh& target)
+std::vector<Located_feature_pair<TriangleMesh>>
+read_feature_pairs(const std::string& path, const TriangleMesh& source, const TriangleMesh& target)
 {
   return locate_feature_pairs(read_feature_file(path), source, target);
 }

@@ -25,7 +25,8 @@ unseen. Both directions are measured here and the larger one is the distance.
 namespace CGAL {
 namespace Polycube_cross_param {
 
-/// The two one-sided distances, the Hausdorff distance and its value relative to the reference's size.
+/// The two one-sided distances, the Hausdorff distance and its value relative to the reference's
+/// size.
 struct Hausdorff_distance
 {
   double mesh_to_reference = 0; ///< max over samples of the mesh of the distance to the reference
@@ -50,25 +51,35 @@ sample to the other mesh (exact point-triangle distances through an AABB tree).
         reference has a zero diagonal
 */
 template <class TriangleMesh>
-Hausdorff_distance two_sided_Hausdorff_distance(const TriangleMesh& mesh, const TriangleMesh& reference,
+Hausdorff_distance two_sided_Hausdorff_distance(const TriangleMesh& mesh,
+                                                const TriangleMesh& reference,
                                                 double samples_per_face = 4)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
   if(faces(mesh).empty() || faces(reference).empty())
-    throw Cross_parameterization_error(Cross_parameterization_error_code::empty_mesh, "Hausdorff distance");
+    throw Cross_parameterization_error(Cross_parameterization_error_code::empty_mesh,
+                                       "Hausdorff distance");
   const CGAL::Bbox_3 b = PMP::bbox(reference);
   Hausdorff_distance h;
-  h.diagonal = std::sqrt((b.xmax() - b.xmin()) * (b.xmax() - b.xmin()) + (b.ymax() - b.ymin()) * (b.ymax() - b.ymin()) +
+  h.diagonal = std::sqrt((b.xmax() - b.xmin()) * (b.xmax() - b.xmin()) +
+                         (b.ymax() - b.ymin()) * (b.ymax() - b.ymin()) +
                          (b.zmax() - b.zmin()) * (b.zmax() - b.zmin()));
   if(!(h.diagonal > 0))
-    throw Cross_parameterization_error(Cross_parameterization_error_code::empty_mesh, "the reference is a point");
+    throw Cross_parameterization_error(Cross_parameterization_error_code::empty_mesh,
+                                       "the reference is a point");
   auto np = [&](const TriangleMesh& m) {
     const std::size_t n = static_cast<std::size_t>(
-        std::ceil(std::max(1.0, samples_per_face) * static_cast<double>(std::distance(faces(m).begin(), faces(m).end()))));
-    return CGAL::parameters::number_of_points_on_faces(n).random_seed(12345u).do_sample_vertices(true).do_sample_edges(true);
+        std::ceil(std::max(1.0, samples_per_face) *
+                  static_cast<double>(std::distance(faces(m).begin(), faces(m).end()))));
+    return CGAL::parameters::number_of_points_on_faces(n)
+        .random_seed(12345u)
+        .do_sample_vertices(true)
+        .do_sample_edges(true);
   };
-  h.mesh_to_reference = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(mesh, reference, np(mesh));
-  h.reference_to_mesh = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(reference, mesh, np(reference));
+  h.mesh_to_reference =
+      PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(mesh, reference, np(mesh));
+  h.reference_to_mesh =
+      PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(reference, mesh, np(reference));
   h.distance = std::max(h.mesh_to_reference, h.reference_to_mesh);
   h.percent = 100 * h.distance / h.diagonal;
   return h;

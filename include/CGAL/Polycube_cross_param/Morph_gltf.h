@@ -40,8 +40,9 @@ namespace Polycube_cross_param {
 /// Options of `write_morph_glb()`.
 struct Morph_gltf_options
 {
-  double duration_seconds = 2.0; ///< the time from the first to the last frame in the animation (default 2 s)
-  std::string name = "morph";    ///< the name of the mesh, node and animation
+  double duration_seconds =
+      2.0; ///< the time from the first to the last frame in the animation (default 2 s)
+  std::string name = "morph"; ///< the name of the mesh, node and animation
 };
 
 namespace internal {
@@ -56,13 +57,15 @@ inline int gltf_add_view(tinygltf::Model& model, const void* data, std::size_t b
   v.buffer = 0;
   v.byteOffset = offset;
   v.byteLength = bytes;
-  if(target != 0) v.target = target;
+  if(target != 0)
+    v.target = target;
   model.bufferViews.push_back(v);
   return static_cast<int>(model.bufferViews.size()) - 1;
 }
 
-inline int gltf_add_accessor(tinygltf::Model& model, int view, int component, std::size_t count, int type,
-                             std::vector<double> min_values = {}, std::vector<double> max_values = {})
+inline int gltf_add_accessor(tinygltf::Model& model, int view, int component, std::size_t count,
+                             int type, std::vector<double> min_values = {},
+                             std::vector<double> max_values = {})
 {
   tinygltf::Accessor a;
   a.bufferView = view;
@@ -82,11 +85,15 @@ inline int gltf_add_vec3(tinygltf::Model& model, const std::vector<float>& xyz)
   std::vector<double> lo(3, 0.0), hi(3, 0.0);
   for(std::size_t i = 0; i < xyz.size(); ++i) {
     const int a = static_cast<int>(i % 3);
-    if(i < 3 || xyz[i] < lo[a]) lo[a] = xyz[i];
-    if(i < 3 || xyz[i] > hi[a]) hi[a] = xyz[i];
+    if(i < 3 || xyz[i] < lo[a])
+      lo[a] = xyz[i];
+    if(i < 3 || xyz[i] > hi[a])
+      hi[a] = xyz[i];
   }
-  const int view = gltf_add_view(model, xyz.data(), xyz.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER);
-  return gltf_add_accessor(model, view, TINYGLTF_COMPONENT_TYPE_FLOAT, xyz.size() / 3, TINYGLTF_TYPE_VEC3, lo, hi);
+  const int view =
+      gltf_add_view(model, xyz.data(), xyz.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER);
+  return gltf_add_accessor(model, view, TINYGLTF_COMPONENT_TYPE_FLOAT, xyz.size() / 3,
+                           TINYGLTF_TYPE_VEC3, lo, hi);
 }
 
 } // namespace internal
@@ -113,12 +120,14 @@ void write_morph_glb(const std::string& path, const std::vector<Index_triangle>&
   const std::size_t n = interpolator.number_of_vertices();
   check_triangles(triangles, n);
   if(triangles.size() * 3 > 0xFFFFFFFFu || n > 0xFFFFFFFFu)
-    throw Cross_parameterization_error(Code::incompatible_positions, "too many vertices or triangles for glTF");
+    throw Cross_parameterization_error(Code::incompatible_positions,
+                                       "too many vertices or triangles for glTF");
 
   std::vector<Point_3> base;
   interpolator.positions(times[0], base);
   double lo[3], hi[3];
-  for(int a = 0; a < 3; ++a) lo[a] = hi[a] = CGAL::to_double(base[0][a]);
+  for(int a = 0; a < 3; ++a)
+    lo[a] = hi[a] = CGAL::to_double(base[0][a]);
   for(const Point_3& p : base)
     for(int a = 0; a < 3; ++a) {
       lo[a] = std::min(lo[a], CGAL::to_double(p[a]));
@@ -134,14 +143,17 @@ void write_morph_glb(const std::string& path, const std::vector<Index_triangle>&
   std::vector<std::uint32_t> idx;
   idx.reserve(3 * triangles.size());
   for(const Index_triangle& t : triangles)
-    for(std::size_t v : t) idx.push_back(static_cast<std::uint32_t>(v));
-  const int idx_view = internal::gltf_add_view(model, idx.data(), idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-  const int idx_acc = internal::gltf_add_accessor(model, idx_view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, idx.size(),
-                                                  TINYGLTF_TYPE_SCALAR);
+    for(std::size_t v : t)
+      idx.push_back(static_cast<std::uint32_t>(v));
+  const int idx_view = internal::gltf_add_view(model, idx.data(), idx.size() * 4,
+                                               TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  const int idx_acc = internal::gltf_add_accessor(
+      model, idx_view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, idx.size(), TINYGLTF_TYPE_SCALAR);
 
   std::vector<float> xyz(3 * n);
   for(std::size_t i = 0; i < n; ++i)
-    for(int a = 0; a < 3; ++a) xyz[3 * i + a] = static_cast<float>(CGAL::to_double(base[i][a]) - centre[a]);
+    for(int a = 0; a < 3; ++a)
+      xyz[3 * i + a] = static_cast<float>(CGAL::to_double(base[i][a]) - centre[a]);
   tinygltf::Primitive prim;
   prim.mode = TINYGLTF_MODE_TRIANGLES;
   prim.indices = idx_acc;
@@ -153,7 +165,8 @@ void write_morph_glb(const std::string& path, const std::vector<Index_triangle>&
     std::vector<float> d(3 * n);
     for(std::size_t i = 0; i < n; ++i)
       for(int a = 0; a < 3; ++a)
-        d[3 * i + a] = static_cast<float>((CGAL::to_double(frame[i][a]) - centre[a]) - static_cast<double>(xyz[3 * i + a]));
+        d[3 * i + a] = static_cast<float>((CGAL::to_double(frame[i][a]) - centre[a]) -
+                                          static_cast<double>(xyz[3 * i + a]));
     prim.targets.push_back({{"POSITION", internal::gltf_add_vec3(model, d)}});
   }
 
@@ -177,13 +190,16 @@ void write_morph_glb(const std::string& path, const std::vector<Index_triangle>&
   std::vector<float> key_times(count), weights(count * (count - 1), 0.f);
   for(std::size_t k = 0; k < count; ++k) {
     key_times[k] = static_cast<float>(times[k] * options.duration_seconds);
-    if(k > 0) weights[k * (count - 1) + (k - 1)] = 1.f;
+    if(k > 0)
+      weights[k * (count - 1) + (k - 1)] = 1.f;
   }
   const int tv = internal::gltf_add_view(model, key_times.data(), key_times.size() * 4, 0);
-  const int ta = internal::gltf_add_accessor(model, tv, TINYGLTF_COMPONENT_TYPE_FLOAT, count, TINYGLTF_TYPE_SCALAR,
-                                             {key_times.front()}, {key_times.back()});
+  const int ta =
+      internal::gltf_add_accessor(model, tv, TINYGLTF_COMPONENT_TYPE_FLOAT, count,
+                                  TINYGLTF_TYPE_SCALAR, {key_times.front()}, {key_times.back()});
   const int wv = internal::gltf_add_view(model, weights.data(), weights.size() * 4, 0);
-  const int wa = internal::gltf_add_accessor(model, wv, TINYGLTF_COMPONENT_TYPE_FLOAT, weights.size(), TINYGLTF_TYPE_SCALAR);
+  const int wa = internal::gltf_add_accessor(model, wv, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                             weights.size(), TINYGLTF_TYPE_SCALAR);
   tinygltf::Animation anim;
   anim.name = options.name;
   tinygltf::AnimationSampler sampler;
@@ -200,9 +216,11 @@ void write_morph_glb(const std::string& path, const std::vector<Index_triangle>&
   model.buffers[0].data.shrink_to_fit();
 
   tinygltf::TinyGLTF writer;
-  if(!writer.WriteGltfSceneToFile(&model, path, /*embedImages*/ true, /*embedBuffers*/ true, /*prettyPrint*/ false,
+  if(!writer.WriteGltfSceneToFile(&model, path, /*embedImages*/ true, /*embedBuffers*/ true,
+                                  /*prettyPrint*/ false,
                                   /*writeBinary*/ true))
-    throw Cross_parameterization_error(Code::write_failed, "tinygltf could not write the glTF file", path);
+    throw Cross_parameterization_error(Code::write_failed, "tinygltf could not write the glTF file",
+                                       path);
 }
 
 } // namespace Polycube_cross_param

@@ -32,9 +32,11 @@ namespace Polycube_cross_param {
 inline std::string frame_file_name(std::size_t k, std::size_t count)
 {
   std::size_t digits = 3;
-  for(std::size_t m = 1000; count > m; m *= 10) ++digits;
+  for(std::size_t m = 1000; count > m; m *= 10)
+    ++digits;
   std::string n = std::to_string(k);
-  if(n.size() < digits) n.insert(0, digits - n.size(), '0');
+  if(n.size() < digits)
+    n.insert(0, digits - n.size(), '0');
   return "frame_" + n + ".off";
 }
 
@@ -53,14 +55,18 @@ void write_triangle_off(const std::string& path, const std::vector<Point_3>& poi
 {
   check_triangles(triangles, points.size());
   std::ofstream out(path, std::ios::binary);
-  if(!out) throw Cross_parameterization_error(Cross_parameterization_error_code::write_failed, "", path);
+  if(!out)
+    throw Cross_parameterization_error(Cross_parameterization_error_code::write_failed, "", path);
   out.precision(17);
   out << "OFF\n" << points.size() << ' ' << triangles.size() << " 0\n";
   for(const Point_3& p : points)
-    out << CGAL::to_double(p.x()) << ' ' << CGAL::to_double(p.y()) << ' ' << CGAL::to_double(p.z()) << '\n';
-  for(const Index_triangle& t : triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+    out << CGAL::to_double(p.x()) << ' ' << CGAL::to_double(p.y()) << ' ' << CGAL::to_double(p.z())
+        << '\n';
+  for(const Index_triangle& t : triangles)
+    out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
   out.flush();
-  if(!out) throw Cross_parameterization_error(Cross_parameterization_error_code::write_failed, "", path);
+  if(!out)
+    throw Cross_parameterization_error(Cross_parameterization_error_code::write_failed, "", path);
 }
 
 /*!
@@ -75,8 +81,9 @@ void write_triangle_off(const std::string& path, const std::vector<Point_3>& poi
         or `write_failed`
 */
 template <class Point_3>
-std::vector<std::string> write_morph_frames_off(const std::string& folder, const std::vector<Index_triangle>& triangles,
-                                                const Shape_interpolator<Point_3>& interpolator, std::size_t count)
+std::vector<std::string>
+write_morph_frames_off(const std::string& folder, const std::vector<Index_triangle>& triangles,
+                       const Shape_interpolator<Point_3>& interpolator, std::size_t count)
 {
   const std::vector<double> times = frame_times(count);
   check_triangles(triangles, interpolator.number_of_vertices());

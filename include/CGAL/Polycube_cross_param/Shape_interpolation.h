@@ -32,8 +32,7 @@ using Index_triangle = std::array<std::size_t, 3>;
 time `t` in [0, 1], `t = 0` giving the source positions and `t = 1` the target positions.
 \tparam Point_3 the point type (constructible from three `double`, with `x()`, `y()`, `z()`)
 */
-template <class Point_3>
-class Shape_interpolator
+template <class Point_3> class Shape_interpolator
 {
 public:
   virtual ~Shape_interpolator() = default;
@@ -66,8 +65,7 @@ public:
 its target position, `p(t) = (1 - t) p_source + t p_target`.
 \tparam Point_3 the point type
 */
-template <class Point_3>
-class Linear_interpolation : public Shape_interpolator<Point_3>
+template <class Point_3> class Linear_interpolation : public Shape_interpolator<Point_3>
 {
 public:
   /*!
@@ -78,7 +76,7 @@ public:
           or are zero
   */
   Linear_interpolation(std::vector<Point_3> source, std::vector<Point_3> target)
-    : source_(std::move(source)), target_(std::move(target))
+      : source_(std::move(source)), target_(std::move(target))
   {
     if(source_.size() != target_.size() || source_.empty())
       throw Cross_parameterization_error(Cross_parameterization_error_code::incompatible_positions,
@@ -102,8 +100,10 @@ public:
     for(std::size_t i = 0; i < source_.size(); ++i) {
       const Point_3& a = source_[i];
       const Point_3& b = target_[i];
-      if(t == 0) out.push_back(a); // the end frames are exactly the inputs
-      else if(t == 1) out.push_back(b);
+      if(t == 0)
+        out.push_back(a); // the end frames are exactly the inputs
+      else if(t == 1)
+        out.push_back(b);
       else
         out.emplace_back((1 - t) * CGAL::to_double(a.x()) + t * CGAL::to_double(b.x()),
                          (1 - t) * CGAL::to_double(a.y()) + t * CGAL::to_double(b.y()),
@@ -129,7 +129,8 @@ inline std::vector<double> frame_times(std::size_t count)
     throw Cross_parameterization_error(Cross_parameterization_error_code::invalid_frame_count,
                                        "requested " + std::to_string(count));
   std::vector<double> t(count);
-  for(std::size_t k = 0; k < count; ++k) t[k] = static_cast<double>(k) / static_cast<double>(count - 1);
+  for(std::size_t k = 0; k < count; ++k)
+    t[k] = static_cast<double>(k) / static_cast<double>(count - 1);
   t.back() = 1.0;
   return t;
 }
@@ -145,9 +146,10 @@ inline void check_triangles(const std::vector<Index_triangle>& triangles, std::s
   for(std::size_t f = 0; f < triangles.size(); ++f)
     for(std::size_t v : triangles[f])
       if(v >= vertex_count)
-        throw Cross_parameterization_error(Cross_parameterization_error_code::incompatible_positions,
-                                           "triangle " + std::to_string(f) + " names vertex " + std::to_string(v) +
-                                               " of " + std::to_string(vertex_count));
+        throw Cross_parameterization_error(
+            Cross_parameterization_error_code::incompatible_positions,
+            "triangle " + std::to_string(f) + " names vertex " + std::to_string(v) + " of " +
+                std::to_string(vertex_count));
 }
 
 } // namespace Polycube_cross_param

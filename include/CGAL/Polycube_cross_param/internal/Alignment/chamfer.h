@@ -40,15 +40,18 @@ public:
       const Point3d& a = m.points[t[0]];
       const Point3d& b = m.points[t[1]];
       const Point3d& c = m.points[t[2]];
-      triangles_.emplace_back(K::Point_3(a[0], a[1], a[2]), K::Point_3(b[0], b[1], b[2]), K::Point_3(c[0], c[1], c[2]));
+      triangles_.emplace_back(K::Point_3(a[0], a[1], a[2]), K::Point_3(b[0], b[1], b[2]),
+                              K::Point_3(c[0], c[1], c[2]));
     }
     tree_.insert(triangles_.begin(), triangles_.end());
     tree_.accelerate_distance_queries();
-    const std::size_t stride = std::max<std::size_t>(1, (triangles_.size() + max_samples - 1) / std::max<std::size_t>(1, max_samples));
+    const std::size_t stride = std::max<std::size_t>(1, (triangles_.size() + max_samples - 1) /
+                                                            std::max<std::size_t>(1, max_samples));
     for(std::size_t f = 0; f < triangles_.size(); f += stride) {
       const Triangle& t = triangles_[f];
-      samples_.push_back({{(t[0].x() + t[1].x() + t[2].x()) / 3, (t[0].y() + t[1].y() + t[2].y()) / 3,
-                           (t[0].z() + t[1].z() + t[2].z()) / 3}});
+      samples_.push_back(
+          {{(t[0].x() + t[1].x() + t[2].x()) / 3, (t[0].y() + t[1].y() + t[2].y()) / 3,
+            (t[0].z() + t[1].z() + t[2].z()) / 3}});
       weights_.push_back(std::sqrt(t.squared_area()));
     }
   }
@@ -60,7 +63,8 @@ public:
     double sum = 0, wsum = 0;
     for(std::size_t i = 0; i < samples_.size(); ++i) {
       const Point3d& p = samples_[i];
-      const K::Point_3 q(m[0] * p[0] + m[1] * p[1] + m[2] * p[2] + m[3], m[4] * p[0] + m[5] * p[1] + m[6] * p[2] + m[7],
+      const K::Point_3 q(m[0] * p[0] + m[1] * p[1] + m[2] * p[2] + m[3],
+                         m[4] * p[0] + m[5] * p[1] + m[6] * p[2] + m[7],
                          m[8] * p[0] + m[9] * p[1] + m[10] * p[2] + m[11]);
       sum += weights_[i] * std::sqrt(other.tree_.squared_distance(q));
       wsum += weights_[i];

@@ -32,7 +32,7 @@ namespace internal {
 // to a reference point (the bounding-box centre) so that far-away meshes keep their precision.
 struct Volume_moments
 {
-  double volume = 0;              // signed: > 0 for an outward-oriented mesh
+  double volume = 0; // signed: > 0 for an outward-oriented mesh
   Point3d centroid{{0, 0, 0}};
 };
 
@@ -45,16 +45,19 @@ inline Volume_moments volume_moments(const Indexed_triangles& m)
   for(const auto& t : m.triangles) {
     Point3d p[3];
     for(int k = 0; k < 3; ++k)
-      for(int a = 0; a < 3; ++a) p[k][a] = m.points[t[k]][a] - o[a];
+      for(int a = 0; a < 3; ++a)
+        p[k][a] = m.points[t[k]][a] - o[a];
     const double det = p[0][0] * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) -
                        p[0][1] * (p[1][0] * p[2][2] - p[1][2] * p[2][0]) +
                        p[0][2] * (p[1][0] * p[2][1] - p[1][1] * p[2][0]);
     v += det;
-    for(int a = 0; a < 3; ++a) s[a] += det * (p[0][a] + p[1][a] + p[2][a]);
+    for(int a = 0; a < 3; ++a)
+      s[a] += det * (p[0][a] + p[1][a] + p[2][a]);
   }
   Volume_moments out;
   out.volume = v / 6.0;
-  for(int a = 0; a < 3; ++a) out.centroid[a] = (v != 0 ? s[a] / (4.0 * v) : 0.0) + o[a];
+  for(int a = 0; a < 3; ++a)
+    out.centroid[a] = (v != 0 ? s[a] / (4.0 * v) : 0.0) + o[a];
   return out;
 }
 
@@ -65,7 +68,8 @@ inline Triangle_soup normalized_soup(const Indexed_triangles& m, const Point3d& 
   s.corners.reserve(3 * m.triangles.size());
   for(const auto& t : m.triangles)
     for(std::size_t v : t)
-      s.corners.push_back({{(m.points[v][0] - c[0]) / r, (m.points[v][1] - c[1]) / r, (m.points[v][2] - c[2]) / r}});
+      s.corners.push_back({{(m.points[v][0] - c[0]) / r, (m.points[v][1] - c[1]) / r,
+                            (m.points[v][2] - c[2]) / r}});
   return s;
 }
 
@@ -73,23 +77,28 @@ inline double max_abs_coordinate(const Triangle_soup& s)
 {
   double L = 0;
   for(const Point3d& p : s.corners)
-    for(int a = 0; a < 3; ++a) L = std::max(L, std::abs(p[a]));
+    for(int a = 0; a < 3; ++a)
+      L = std::max(L, std::abs(p[a]));
   return L;
 }
 
 // Inside fractions of the N^3 cells of the cube [-L, L]^3.
-inline std::vector<float> symmetric_occupancy(const Triangle_soup& s, double L, int N, int orientation)
+inline std::vector<float> symmetric_occupancy(const Triangle_soup& s, double L, int N,
+                                              int orientation)
 {
   const double h = 2 * L / N;
-  return compute_occupancy(s, Point3d{{-L, -L, -L}}, h, std::array<int, 3>{{N, N, N}}, orientation).frac;
+  return compute_occupancy(s, Point3d{{-L, -L, -L}}, h, std::array<int, 3>{{N, N, N}}, orientation)
+      .frac;
 }
 
 // Soft IoU of source occupancy a and target occupancy b rotated by the integer matrix R
 // (row-major, maps target coordinates to source coordinates) and then shifted by `shift` cells:
 // sum(min) / (sum(a) + sum(b) - sum(min)); target mass shifted out of the grid still counts in
 // the union through sum(b).
-inline double rotated_overlap(const std::vector<float>& a, double sum_a, const std::vector<float>& b, double sum_b,
-                              int N, const std::array<int, 9>& R, const std::array<int, 3>& shift = {{0, 0, 0}})
+inline double rotated_overlap(const std::vector<float>& a, double sum_a,
+                              const std::vector<float>& b, double sum_b, int N,
+                              const std::array<int, 9>& R,
+                              const std::array<int, 3>& shift = {{0, 0, 0}})
 {
   double inter = 0;
   const int M = N - 1;
@@ -97,7 +106,8 @@ inline double rotated_overlap(const std::vector<float>& a, double sum_a, const s
     for(int j = 0; j < N; ++j)
       for(int k = 0; k < N; ++k) {
         const std::size_t ia = (static_cast<std::size_t>(i) * N + j) * N + k;
-        if(a[ia] == 0) continue;
+        if(a[ia] == 0)
+          continue;
         // cell centre in doubled index units, centred (odd integers), minus the shift
         const int d[3] = {2 * (i - shift[0]) - M, 2 * (j - shift[1]) - M, 2 * (k - shift[2]) - M};
         int e[3];
@@ -106,7 +116,8 @@ inline double rotated_overlap(const std::vector<float>& a, double sum_a, const s
           e[r] = (R[0 * 3 + r] * d[0] + R[1 * 3 + r] * d[1] + R[2 * 3 + r] * d[2] + M) / 2; // R^T d
           inside = inside && e[r] >= 0 && e[r] < N;
         }
-        if(!inside) continue;
+        if(!inside)
+          continue;
         const std::size_t ib = (static_cast<std::size_t>(e[0]) * N + e[1]) * N + e[2];
         inter += std::min(a[ia], b[ib]);
       }
@@ -116,8 +127,9 @@ inline double rotated_overlap(const std::vector<float>& a, double sum_a, const s
 
 // Best integer shift (in cells) of the rotated target by greedy ascent over the 6 axis steps,
 // starting at no shift, each coordinate within +-max_shift. Returns the score; `shift` is set.
-inline double best_shift_overlap(const std::vector<float>& a, double sum_a, const std::vector<float>& b,
-                                 double sum_b, int N, const std::array<int, 9>& R, int max_shift,
+inline double best_shift_overlap(const std::vector<float>& a, double sum_a,
+                                 const std::vector<float>& b, double sum_b, int N,
+                                 const std::array<int, 9>& R, int max_shift,
                                  std::array<int, 3>& shift)
 {
   shift = {{0, 0, 0}};
@@ -129,7 +141,8 @@ inline double best_shift_overlap(const std::vector<float>& a, double sum_a, cons
       for(int step : {-1, 1}) {
         std::array<int, 3> s = shift;
         s[axis] += step;
-        if(std::abs(s[axis]) > max_shift) continue;
+        if(std::abs(s[axis]) > max_shift)
+          continue;
         const double v = rotated_overlap(a, sum_a, b, sum_b, N, R, s);
         if(v > best) {
           best = v;
@@ -145,7 +158,8 @@ inline double best_shift_overlap(const std::vector<float>& a, double sum_a, cons
 inline double total(const std::vector<float>& v)
 {
   double s = 0;
-  for(float x : v) s += x;
+  for(float x : v)
+    s += x;
   return s;
 }
 
