@@ -1,7 +1,7 @@
 // polycube_map MESH [--labeling FILE] [--polycube FILE] [--out DIR]
 // Maps a closed triangle mesh onto the polycube of a six-direction labeling (the given one, or
 // the automatic one), certifies the map, and writes DIR/mesh_on_polycube.off (the refined mesh
-// drawn on its polycube), DIR/charts.txt (the chart of every face of it), DIR/face_e_angle.txt (its E_angle per face), DIR/polycube.polycube
+// drawn on its polycube), DIR/refined_mesh.off (the mesh the map is defined on), DIR/charts.txt (the chart of every face of it), DIR/face_e_angle.txt (its E_angle per face), DIR/polycube.polycube
 // (the voxel form) and DIR/report.json. Progress per stage on stderr.
 // Exit status: 0 success (certified bijective), 1 usage, 2 bad input, 3 the method cannot succeed.
 // SPDX-License-Identifier: GPL-3.0-or-later
@@ -108,6 +108,7 @@ int main(int argc, char** argv)
     std::filesystem::create_directories(out_dir);
     const Mesh on = map.mesh_on_polycube();
     CGAL::IO::write_polygon_mesh(out_dir + "/mesh_on_polycube.off", on, CGAL::parameters::stream_precision(17));
+    CGAL::IO::write_polygon_mesh(out_dir + "/refined_mesh.off", map.refined_mesh(), CGAL::parameters::stream_precision(17));
     {
       std::ofstream charts(out_dir + "/charts.txt");
       for(auto f : faces(map.refined_mesh()))

@@ -417,7 +417,7 @@ public:
     }
     // Order constraints: every arc runs, from its first to its last corner, in the direction of the
     // mesh's displacement along its axis, with a minimum length.
-    struct Constraint { std::size_t lo, hi; };
+    struct Constraint { std::size_t lo, hi; double weight = 0; bool arc = false; bool reversed = false; };
     std::vector<Constraint> cons;
     auto corner_group = [&](std::size_t v, int axis) {
       for(std::size_t c : vertex_charts_[v])
@@ -437,14 +437,61 @@ public:
         throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
                                  "the polycube edge from vertex " + std::to_string(p) + " to vertex " +
                                      std::to_string(q) + " has no length along its axis");
-      cons.push_back(d > 0 ? Constraint{gp, gq} : Constraint{gq, gp});
+      cons.push_back(d > 0 ? Constraint{gp, gq, d, true} : Constraint{gq, gp, -d, true});
     }
     const double gap = minimum_gap_ratio * diagonal_;
     const std::vector<double> X0 = X;
     image.assign(nv, P3{{0, 0, 0}});
     placed.assign(nv, false);
     std::set<std::pair<std::size_t, std::size_t>> added;
+    std::size_t reversals = 0;
     for(int round = 0;; ++round) {
+      // A cycle of constraints cannot be satisfied: reverse the arc of the cycle with the
+      // smallest displacement on the mesh (an edge the labeling got backwards), and check the
+      // polygons afterwards as always.
+      for(int guard = 0; guard < 1000; ++guard) {
+        std::vector<std::vector<std::size_t>> out_edges(ng);
+        for(std::size_t k = 0; k < cons.size(); ++k)
+          out_edges[cons[k].lo].push_back(k);
+        std::vector<int> state(ng, 0);
+        std::vector<std::size_t> via(ng, npos), cycle;
+        std::function<bool(std::size_t)> dfs = [&](std::size_t g) {
+          state[g] = 1;
+          for(std::size_t k : out_edges[g]) {
+            const std::size_t h = cons[k].hi;
+            if(state[h] == 1) {
+              cycle.push_back(k);
+              for(std::size_t x = g; x != h; x = cons[via[x]].lo)
+                cycle.push_back(via[x]);
+              return true;
+            }
+            if(state[h] == 0) {
+              via[h] = k;
+              if(dfs(h))
+                return true;
+            }
+          }
+          state[g] = 2;
+          return false;
+        };
+        bool found = false;
+        for(std::size_t g = 0; g < ng && !found; ++g)
+          if(state[g] == 0)
+            found = dfs(g);
+        if(!found)
+          break;
+        std::size_t weakest = npos;
+        for(std::size_t k : cycle)
+          if(cons[k].arc && !cons[k].reversed && (weakest == npos || cons[k].weight < cons[weakest].weight))
+            weakest = k;
+        if(weakest == npos)
+          throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                   "the order constraints of the plane coordinates have a cycle of " +
+                                       std::to_string(cycle.size()) + " that no edge reversal breaks");
+        std::swap(cons[weakest].lo, cons[weakest].hi);
+        cons[weakest].reversed = true;
+        ++reversals;
+      }
       X = X0;
       bool ok = false;
       for(int it = 0; it < 10000 && !ok; ++it) {
@@ -460,7 +507,8 @@ public:
       if(!ok)
         throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
                                  "the order constraints of the plane coordinates have a cycle (" +
-                                     std::to_string(cons.size()) + " constraints)");
+                                     std::to_string(cons.size()) + " constraints, " + std::to_string(added.size()) +
+                                     " of them separating chart sides)");
       for(std::size_t c = 0; c < nc; ++c)
         out.charts[c].coordinate = X[out.chart_group[c]];
       // Corners in space and chart polygons.
@@ -517,6 +565,7 @@ public:
                                      std::to_string(meet->at(1)) + " and " + std::to_string(meet->at(2)) +
                                      " meet) and no order constraint separates them");
       added.insert({best.lo, best.hi});
+      best.weight = best_margin;
       cons.push_back(best);
     }
     for(Chain& ch : chains_) {
@@ -1350,8 +1399,10 @@ private:
       for(std::size_t f : fs)
         for(int k = 0; k < 3; ++k) {
           const std::size_t a = m.faces[f][std::size_t(k)], b = m.faces[f][std::size_t((k + 1) % 3)];
-          if(face_piece_[m.face_of(b, a)] != p)
-            next[a] = b;
+          if(face_piece_[m.face_of(b, a)] != p && !next.emplace(a, b).second)
+            throw Polycube_map_error(Polycube_map_error_code::cut_failed,
+                                     "the boundary of a patch of chart " + std::to_string(m.face_chart[f]) +
+                                         " touches itself at vertex " + std::to_string(a));
         }
     };
     std::map<std::size_t, std::size_t> next;
@@ -1392,6 +1443,34 @@ private:
       throw Polycube_map_error(Polycube_map_error_code::cut_failed,
                                "a patch of chart " + std::to_string(c) + " has " + std::to_string(corners) +
                                    " rectangle corners");
+    {
+      // The boundary loop must go once counterclockwise around the rectangle: every step moves
+      // forward along the side it is on (perimeter parameter increasing), with one wrap-around.
+      auto perimeter = [&](const P2& q) {
+        const double W = umax - umin, Hh = vmax - vmin;
+        if(q[1] == vmin && q[0] < umax) return q[0] - umin;
+        if(q[0] == umax && q[1] < vmax) return W + (q[1] - vmin);
+        if(q[1] == vmax && q[0] > umin) return W + Hh + (umax - q[0]);
+        return 2 * W + Hh + (vmax - q[1]);
+      };
+      std::size_t wraps = 0, back = 0;
+      for(const auto& e : next) {
+        const double s0 = perimeter(frame(c, image[e.first])), s1 = perimeter(frame(c, image[e.second]));
+        if(s1 < s0)
+          ++wraps;
+        if(s1 == s0)
+          ++back;
+      }
+      if(wraps != 1 || back != 0) {
+        if(std::getenv("PCP_MAP_DEBUG"))
+          std::cerr << "patch " << p << " of chart " << c << ": boundary of " << next.size() << " edges wraps " << wraps
+                    << " times, " << back << " zero steps\n";
+        throw Polycube_map_error(Polycube_map_error_code::cut_failed,
+                                 "the boundary of a patch of chart " + std::to_string(c) +
+                                     " does not go once around its rectangle (" + std::to_string(wraps) +
+                                     " turns, " + std::to_string(back) + " zero-length edges)");
+      }
+    }
     // Floater's condition: no interior edge joins two vertices of one side.
     for(bool again = true; again;) {
       again = false;
@@ -1424,6 +1503,8 @@ private:
     if(interior.empty())
       return;
     const std::size_t ni = interior.size();
+    for(int attempt = 0; attempt < 2; ++attempt) {
+    const bool uniform = attempt == 1;
     std::vector<Eigen::Triplet<double>> trip;
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(ni), 2);
     const double tiny = 1e-12 * diagonal_;
@@ -1440,7 +1521,8 @@ private:
         double th = den > 0 ? norm(cross(a, b)) / den : 1e6;
         th = (std::min)(1e6, (std::max)(1e-6, th));
         for(const auto& [w, l] : {std::make_pair(y, la), std::make_pair(z, lb)}) {
-          const double wt = th / (std::max)(l, tiny);
+          // Uniform (Tutte) weights: each edge twice over its two faces, 0.5 per face.
+          const double wt = uniform ? 0.5 : th / (std::max)(l, tiny);
           const Eigen::Index r = Eigen::Index(ix->second);
           trip.emplace_back(r, r, wt);
           auto iw = index.find(w);
@@ -1475,6 +1557,52 @@ private:
       q[std::size_t(fa[1])] = X(Eigen::Index(i), 1);
       image[interior[i]] = q;
       placed[interior[i]] = true;
+    }
+    // Mean-value weights of nearly degenerate source triangles can make the solve inaccurate:
+    // if a triangle of the patch is not exactly positive, solve again with uniform weights.
+    bool positive = true;
+    for(std::size_t f : faces) {
+      const auto& t = m.faces[f];
+      if(orient(frame(c, image[t[0]]), frame(c, image[t[1]]), frame(c, image[t[2]])) <= 0) {
+        positive = false;
+        break;
+      }
+    }
+    if(positive)
+      break;
+    if(std::getenv("PCP_MAP_DEBUG")) {
+      std::set<std::size_t> vs;
+      std::size_t bad = 0, interior_edges2 = 0;
+      for(std::size_t f : faces) {
+        for(std::size_t v : m.faces[f])
+          vs.insert(v);
+        const auto& t = m.faces[f];
+        if(orient(frame(c, image[t[0]]), frame(c, image[t[1]]), frame(c, image[t[2]])) <= 0)
+          ++bad;
+        for(int k = 0; k < 3; ++k)
+          if(face_piece_[m.face_of(t[std::size_t((k + 1) % 3)], t[std::size_t(k)])] == p)
+            ++interior_edges2;
+      }
+      const long E = long(interior_edges2 / 2 + next.size());
+      std::cerr << "patch " << p << " of chart " << c << " (" << (uniform ? "uniform" : "mean value") << "): " << faces.size()
+                << " faces, " << bad << " not positive, euler " << long(vs.size()) - E + long(faces.size())
+                << ", boundary " << next.size() << ", interior " << ni << "\n";
+      int shown = 0;
+      for(std::size_t f : faces) {
+        const auto& t = m.faces[f];
+        if(orient(frame(c, image[t[0]]), frame(c, image[t[1]]), frame(c, image[t[2]])) > 0 || ++shown > 3)
+          continue;
+        std::cerr << "  face " << f << ":";
+        for(std::size_t v : t) {
+          const P2 q = frame(c, image[v]);
+          std::cerr << " v" << v << (next.count(v) ? "[B" + std::to_string(on_side(q)) + "]" : "[I]") << "(" << q[0] << ","
+                    << q[1] << ") nb:";
+          for(std::size_t w : neighbors_[v])
+            std::cerr << (next.count(w) ? "B" : "I");
+        }
+        std::cerr << "\n";
+      }
+    }
     }
   }
 };
