@@ -126,6 +126,10 @@ int main(int argc, char** argv)
     report["mesh"] = {{"file", mesh_file}, {"vertices", num_vertices(mesh)}, {"faces", num_faces(mesh)},
                       {"refined_vertices", num_vertices(map.refined_mesh())},
                       {"refined_faces", num_faces(map.refined_mesh())}};
+    std::size_t changed = 0;
+    for(std::size_t f = 0; f < labels.size(); ++f)
+      changed += (map.labels()[f] != labels[f]);
+    report["labeling"]["faces_changed_by_boundary_smoothing"] = changed;
     report["bijective"] = c.bijective;
     report["flipped"] = c.flipped;
     report["degenerate"] = c.degenerate;
