@@ -102,6 +102,12 @@ int main(int argc, char** argv)
                 composed ? (r.charts_not_one_to_one == 0 ? "1-1" : std::to_string(r.charts_not_one_to_one).c_str()) : "-",
                 composed ? r.distortion.e_angle : 0.0, composed ? r.distortion.e_area : 0.0, r.max_projection,
                 secs.c_str());
+    if(r.source_map && !r.source_certified)
+      std::printf("    source certificate: %s\n", r.source_map->certificate().message.c_str());
+    if(r.target_map && !r.target_certified)
+      std::printf("    target certificate: %s\n", r.target_map->certificate().message.c_str());
+    for(const std::string& m : r.pairing.attempt_messages)
+      std::printf("    attempt %s\n", m.c_str());
     if(!composed)
       std::printf("    failure: %s\n", r.failure.c_str());
     else

@@ -11,6 +11,7 @@
 #include <CGAL/Polycube_cross_param/Distortion_metrics.h>
 #include <CGAL/Polycube_cross_param/Pair_polycube.h>
 #include <CGAL/Polycube_cross_param/Polycube_map.h>
+#include <CGAL/Polycube_cross_param/internal/Pair_polycube/chart_embedding.h>
 #include <CGAL/Polycube_cross_param/internal/Pair_polycube/chart_map.h>
 
 #include <boost/property_map/function_property_map.hpp>
@@ -54,20 +55,21 @@ struct Cross_map_options
 \brief The cross map between two meshes with one polycube structure, and what each step did.
 
 The map between the polycubes, \f$\Phi: P_S \to P_T\f$, is defined chart by chart (same chart ids
-on both). A chart of both polycubes is a rectilinear polygon in its plane frame
-(`chart_frame_axes()`), with the same sequence of side directions on both (same structure); its
-corners are matched by that sequence (the rotation that matches the side directions, the closest
-one in normalized coordinates when several do). Then \f$\Phi(u, v) = (\phi_u(u), \phi_v(v))\f$
-with \f$\phi_u\f$ the piecewise-linear function through the pairs (corner u on \f$P_S\f$, matched
-corner u on \f$P_T\f$), likewise \f$\phi_v\f$. When both functions are strictly increasing (the
-corners of the chart have the same order along each axis on both polycubes), \f$\Phi\f$ maps the
-source polygon one-to-one onto the target polygon, sides onto sides and corners onto corners; it is
-then the identity for two equal polycubes and the canonical square-by-square map for the same voxel
-set on other grid lines. Otherwise the chart is counted in `charts_not_one_to_one` and mapped by the
-affine map of the polygons' bounding boxes (the image is projected onto \f$P_T\f$ by the inverse
-evaluation). Along a polycube edge the maps of its two charts agree at the corners but may differ
-between them (each chart's functions have breakpoints at all its own corners); a vertex on an edge
-uses the chart `Polycube_map_point::chart` of its image.
+on both) in the chart's plane frame (`chart_frame_axes()`). The two chart polygons (rectilinear,
+with the same structure) have the same sequence of side directions; their corners are matched by
+it (the rotation that matches the side directions, the closest in normalized coordinates when
+several do). On the triangulation of the source polygon by the image triangles of \f$F_S\f$,
+\f$\Phi\f$ is the piecewise-affine map that sends every side onto its matched side by arc length
+(so it is continuous across polycube edges: both charts of an edge use the same end corners) and
+every interior vertex to the mean-value combination of its neighbours (weights from the source
+polygon, one sparse LU solve per chart). It is one-to-one on a chart when every image triangle is
+positively oriented (checked in floating point against \f$10^{-18}\f$ diagonal\f$^2\f$): always
+for a convex (rectangular) chart by Floater's theorem, usually for the others; charts with a
+non-positive triangle are counted in `charts_not_one_to_one`. For two equal polycubes it is the
+identity. A chart whose polygons do not have the same side directions (impossible with equal
+structures) falls back to the separable map \f$(\phi_u(u), \phi_v(v))\f$ through the corner
+coordinates or the bounding boxes. Every image point is then located on the target by the inverse
+evaluation of \f$F_T\f$ (`max_projection` is the largest distance to \f$P_T\f$ this met).
 */
 struct Cross_map_result
 {
@@ -120,6 +122,7 @@ std::vector<Surface_location> compose(const Polycube_map& from, const Polycube_m
                      CGAL::square(bb.zmax() - bb.zmin()));
   }
   std::vector<Chart_polygon_map> phi(cf.size());
+  std::vector<Chart_embedding> embedding(cf.size());
   not_one_to_one = 0;
   for(std::size_t c = 0; c < cf.size(); ++c) {
     if(chart_to[c] >= ct.size()) {
@@ -127,8 +130,16 @@ std::vector<Surface_location> compose(const Polycube_map& from, const Polycube_m
       continue;
     }
     phi[c].build(cf[c].polygon, ct[chart_to[c]].polygon, 1e-9 * diag);
-    if(!phi[c].one_to_one)
+    if(phi[c].matched)
+      embedding[c] = embed_chart(from.image(), c, cf[c].polygon, ct[chart_to[c]].polygon, phi[c].rotation, 1e-9 * diag);
+    if(!embedding[c].solved || embedding[c].flipped > 0)
       ++not_one_to_one;
+  }
+  std::vector<std::size_t> refined_of(n_vertices, std::size_t(-1));
+  for(auto v : from.refined_mesh().vertices()) {
+    const std::size_t o = from.original_vertex(v);
+    if(o != Polycube_map::npos && o < n_vertices)
+      refined_of[o] = std::size_t(v);
   }
   std::vector<std::array<Point_3, 3>> face_points;
   const auto vpm = get(CGAL::vertex_point, to_mesh);
@@ -148,7 +159,12 @@ std::vector<Surface_location> compose(const Polycube_map& from, const Polycube_m
     const std::size_t c = p.chart;
     Point_3 q = p.point;
     if(c < cf.size() && chart_to[c] < ct.size()) {
-      const P2 uv = phi[c]({{p.chart_point.x(), p.chart_point.y()}});
+      P2 uv = phi[c]({{p.chart_point.x(), p.chart_point.y()}});
+      if(embedding[c].solved) {
+        const auto it = embedding[c].uv.find(refined_of[v]);
+        if(it != embedding[c].uv.end())
+          uv = it->second;
+      }
       const auto s = internal::polycube_map::to_space(ct[chart_to[c]], uv);
       q = Point_3(s[0], s[1], s[2]);
     }
@@ -156,7 +172,15 @@ std::vector<Surface_location> compose(const Polycube_map& from, const Polycube_m
     max_projection = std::max(max_projection, diag > 0 ? loc.distance / diag : loc.distance);
     Surface_location& s = out[v];
     s.face = loc.original_face;
-    s.barycentric = loc.original_barycentric;
+    // The closest point lies in its triangle: clamp the rounding (or a flipped image triangle of
+    // an uncertified map) back into the face.
+    double sum = 0;
+    for(int k = 0; k < 3; ++k) {
+      s.barycentric[std::size_t(k)] = std::max(0.0, loc.original_barycentric[std::size_t(k)]);
+      sum += s.barycentric[std::size_t(k)];
+    }
+    for(int k = 0; k < 3; ++k)
+      s.barycentric[std::size_t(k)] = sum > 0 ? s.barycentric[std::size_t(k)] / sum : 1.0 / 3;
     const auto& t = face_points[loc.original_face];
     s.point = Point_3(s.barycentric[0] * t[0].x() + s.barycentric[1] * t[1].x() + s.barycentric[2] * t[2].x(),
                       s.barycentric[0] * t[0].y() + s.barycentric[1] * t[1].y() + s.barycentric[2] * t[2].y(),
@@ -197,7 +221,8 @@ inline std::vector<std::size_t> carry_chart_ids(const std::vector<std::size_t>& 
 meshes of the same genus, and its inverse.
 
 Steps: the target is copied and aligned with `target_to_source` (`transform_mesh()`); the source
-is labelled automatically and its polycube map \f$F_S\f$ computed (`compute_polycube_map()`, whose
+is labelled automatically (when the polycube of the labeling cannot be realised, each value of
+the compactness schedule is tried alone) and its polycube map \f$F_S\f$ computed (`compute_polycube_map()`, whose
 boundary smoothing may change the labeling: the map's labeling is the one paired); the aligned
 target gets a labeling with the same structure (`pair_target_labeling()`), its map \f$F_T\f$; when
 the target map's smoothing changes the structure, the target map is recomputed without smoothing.
@@ -230,19 +255,39 @@ Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMes
   TriangleMesh aligned = target;
   transform_mesh(aligned, target_to_source);
 
-  const Labeling_result ls = compute_polycube_labeling(source, options.pairing.source_labeling);
-  lap("source_labeling");
-  if(!ls.check.valid()) {
-    r.failure = "source labeling: " + ls.check.summary();
-    return r;
+  // The source labeling: the automatic one; when its polycube cannot be realised, the attempts of
+  // the compactness schedule one by one (the first valid labeling whose map can be built).
+  std::vector<std::vector<double>> schedules{options.pairing.source_labeling.compactness};
+  for(double c : options.pairing.source_labeling.compactness)
+    schedules.push_back({c});
+  double seconds_map = 0;
+  for(const std::vector<double>& schedule : schedules) {
+    Labeling_options lo = options.pairing.source_labeling;
+    lo.compactness = schedule;
+    const Labeling_result ls = compute_polycube_labeling(source, lo);
+    const auto tm = Clock::now();
+    if(!ls.check.valid()) {
+      r.failure = "source labeling: " + ls.check.summary();
+      continue;
+    }
+    try {
+      r.source_map = std::make_shared<Polycube_map>(source, ls.labels, options.map);
+      r.failure.clear();
+    } catch(const Error& e) {
+      r.failure = std::string("source map: ") + e.what();
+    }
+    seconds_map += std::chrono::duration<double>(Clock::now() - tm).count();
+    if(r.source_map)
+      break;
   }
-  try {
-    r.source_map = std::make_shared<Polycube_map>(source, ls.labels, options.map);
-  } catch(const Error& e) {
-    r.failure = std::string("source map: ") + e.what();
-    return r;
+  {
+    const double total = std::chrono::duration<double>(Clock::now() - t0).count();
+    r.seconds.emplace_back("source_labeling", total - seconds_map);
+    r.seconds.emplace_back("source_map", seconds_map);
+    t0 = Clock::now();
   }
-  lap("source_map");
+  if(!r.source_map)
+    return r;
   r.source_certified = r.source_map->certificate().bijective;
 
   r.pairing = pair_target_labeling(source, r.source_map->labels(), aligned, options.pairing);

@@ -112,6 +112,8 @@ struct Pair_labelings
   /// How the target labeling was obtained ("nearest", "graph cut w=...", or of the best failure).
   std::string route;
   std::size_t attempts = 0;          ///< target attempts made
+  /// One line per target attempt: its route, labeling check and structure comparison.
+  std::vector<std::string> attempt_messages;
   double seconds_source = 0;         ///< time of the source labeling (0 when given)
   double seconds_target = 0;         ///< time of the target labeling (all attempts, repair and checks)
 };
@@ -168,6 +170,7 @@ Pair_labelings pair_target_labeling(const TriangleMesh& source, const std::vecto
   r.target_labels = std::move(pr.labels);
   r.route = pr.route;
   r.attempts = pr.attempts;
+  r.attempt_messages = pr.messages;
   r.target_check = il::check(gt, r.target_labels);
   const il::Chart_structure st = il::analyse_charts(gt, r.target_labels);
   const ipp::Comparison c = ipp::compare(ss, st, r.target_chart_of_face);

@@ -43,6 +43,59 @@ struct Monotone_1d
     return y[i - 1] + a * (y[i] - y[i - 1]);
   }
 
+  // The closest increasing function when the pairs are not the graph of one: values of equal x
+  // averaged, then the least-squares non-decreasing fit (pool adjacent violators), then spread so
+  // that it increases strictly (by 1e-3 of the range at least), keeping the first and last values.
+  void build_tolerant(std::vector<std::pair<double, double>> pairs, double tol)
+  {
+    x.clear();
+    y.clear();
+    std::sort(pairs.begin(), pairs.end());
+    std::vector<double> w;
+    for(const auto& p : pairs) {
+      if(!x.empty() && p.first - x.back() <= tol) {
+        y.back() = (y.back() * w.back() + p.second) / (w.back() + 1);
+        w.back() += 1;
+        continue;
+      }
+      x.push_back(p.first);
+      y.push_back(p.second);
+      w.push_back(1);
+    }
+    // Pool adjacent violators.
+    std::vector<double> bv, bw;
+    std::vector<std::size_t> bn;
+    for(std::size_t i = 0; i < y.size(); ++i) {
+      bv.push_back(y[i]);
+      bw.push_back(w[i]);
+      bn.push_back(1);
+      while(bv.size() > 1 && bv[bv.size() - 2] > bv.back()) {
+        const std::size_t k = bv.size() - 1;
+        bv[k - 1] = (bv[k - 1] * bw[k - 1] + bv[k] * bw[k]) / (bw[k - 1] + bw[k]);
+        bw[k - 1] += bw[k];
+        bn[k - 1] += bn[k];
+        bv.pop_back();
+        bw.pop_back();
+        bn.pop_back();
+      }
+    }
+    std::size_t i = 0;
+    for(std::size_t b = 0; b < bv.size(); ++b)
+      for(std::size_t k = 0; k < bn[b]; ++k)
+        y[i++] = bv[b];
+    if(y.size() < 2)
+      return;
+    const double lo = y.front(), hi = y.back();
+    const double range = std::max(hi - lo, tol);
+    const double eps = 1e-3 * range;
+    for(std::size_t k = 1; k < y.size(); ++k)
+      y[k] = std::max(y[k], y[k - 1] + eps);
+    const double top = y.back();
+    if(top > lo)
+      for(double& v : y)
+        v = lo + (v - lo) * (std::max(hi, lo + eps * double(y.size())) - lo) / (top - lo);
+  }
+
   // Builds the function from pairs (x_i, y_i); false if the pairs are not the graph of a strictly
   // increasing function (equal x with different y, or the order of y not that of x).
   bool build(std::vector<std::pair<double, double>> pairs, double tol)
@@ -80,6 +133,7 @@ struct Chart_polygon_map
   Monotone_1d fu, fv;
   bool one_to_one = false; // the polygons matched and both axis functions are strictly increasing
   bool matched = false;    // the polygons have the same sequence of side directions
+  std::size_t rotation = 0; // corner i of the source polygon is corner i + rotation of the target
 
   P2 operator()(const P2& p) const { return {{fu(p[0]), fv(p[1])}}; }
 
@@ -114,6 +168,7 @@ struct Chart_polygon_map
       }
     }
     matched = best < std::numeric_limits<double>::infinity();
+    rotation = best_r;
     if(matched) {
       std::vector<std::pair<double, double>> pu, pv;
       for(std::size_t i = 0; i < n; ++i) {
@@ -122,10 +177,13 @@ struct Chart_polygon_map
       }
       const bool ou = fu.build(pu, tol), ov = fv.build(pv, tol);
       one_to_one = ou && ov;
-      if(one_to_one)
-        return;
+      if(!ou)
+        fu.build_tolerant(pu, tol);
+      if(!ov)
+        fv.build_tolerant(pv, tol);
+      return;
     }
-    // Fallback: the affine map of the bounding boxes (not guaranteed to stay in the polygon).
+    // Unmatched polygons: the affine map of the bounding boxes (not guaranteed to stay in the polygon).
     one_to_one = false;
     if(from.empty() || to.empty()) {
       fu.x.clear();

@@ -110,8 +110,6 @@ inline Comparison compare(const il::Chart_structure& ss, const il::Chart_structu
   for(std::size_t id = 0; id < n; ++id)
     if(hit[id] == none)
       fail("source chart " + std::to_string(id) + " is missing on the target");
-  if(ss.corners.size() != st.corners.size())
-    fail(std::to_string(st.corners.size()) + " target corners for " + std::to_string(ss.corners.size()) + " source corners");
   if(r.message.empty())
     for(std::size_t k = 0; k < st.charts.size(); ++k) {
       const il::Chart& c = st.charts[k];
@@ -121,12 +119,19 @@ inline Comparison compare(const il::Chart_structure& ss, const il::Chart_structu
         break;
       }
       if(!cyclic_equal(neighbour_cycle(s, nullptr), neighbour_cycle(c, &r.target_to_source))) {
-        fail("the neighbours around chart " + std::to_string(r.target_to_source[k]) + " differ (" +
-             std::to_string(neighbour_cycle(s, nullptr).size()) + " arcs on the source, " +
-             std::to_string(neighbour_cycle(c, &r.target_to_source).size()) + " on the target)");
+        auto text = [](const std::vector<std::size_t>& v) {
+          std::string t;
+          for(std::size_t x : v)
+            t += (t.empty() ? "" : " ") + std::to_string(x);
+          return t;
+        };
+        fail("the neighbours around chart " + std::to_string(r.target_to_source[k]) + " differ (source: " +
+             text(neighbour_cycle(s, nullptr)) + "; target: " + text(neighbour_cycle(c, &r.target_to_source)) + ")");
         break;
       }
     }
+  if(ss.corners.size() != st.corners.size())
+    fail(std::to_string(st.corners.size()) + " target corners for " + std::to_string(ss.corners.size()) + " source corners");
   r.same = r.message.empty();
   return r;
 }
@@ -146,6 +151,7 @@ struct Pairing_result
   std::vector<int> labels;
   std::string route;
   std::size_t attempts = 0;
+  std::vector<std::string> messages;
 };
 
 class Pairing
@@ -215,9 +221,12 @@ public:
   void repair(std::vector<std::size_t>& id) const
   {
     seed_missing(id);
-    for(int pass = 0; pass < 3; ++pass) {
+    for(int pass = 0; pass < 4; ++pass) {
       connect(id);
-      if(!fix_contacts(id))
+      const bool a = fix_contacts(id);
+      connect(id);
+      const bool b = create_missing_contacts(id);
+      if(!a && !b)
         break;
     }
     connect(id);
@@ -440,6 +449,86 @@ private:
     return changed;
   }
 
+  // Source neighbours that touch on the target only at a vertex (e.g. four charts meeting where
+  // the source has two corners joined by a short arc): the faces of the fan between them on the
+  // shorter side take the first chart, which gives the two charts an edge in common.
+  bool create_missing_contacts(std::vector<std::size_t>& id) const
+  {
+    std::vector<std::vector<bool>> touch(nc_, std::vector<bool>(nc_, false));
+    for(std::size_t f = 0; f < id.size(); ++f)
+      for(std::size_t n : gt_.neighbor[f])
+        if(n != none)
+          touch[id[f]][id[n]] = true;
+    bool changed = false;
+    std::vector<std::pair<std::size_t, int>> fan;
+    for(std::size_t v = 0; v < gt_.num_vertices(); ++v) {
+      if(!gt_.fan(v, fan))
+        continue;
+      const std::size_t m = fan.size();
+      bool done = false;
+      for(std::size_t i = 0; i < m && !done; ++i)
+        for(std::size_t j = 0; j < m && !done; ++j) {
+          const std::size_t a = id[fan[i].first], b = id[fan[j].first];
+          if(a == b || !adjacent_[a][b] || touch[a][b])
+            continue;
+          // Faces strictly between i and j, both ways round; the shorter run takes a.
+          const std::size_t forward = (j + m - i) % m - 1, backward = (i + m - j) % m - 1;
+          const bool fw = forward <= backward;
+          const std::size_t len = fw ? forward : backward;
+          for(std::size_t k = 1; k <= len; ++k) {
+            const std::size_t idx = fw ? (i + k) % m : (i + m - k) % m;
+            id[fan[idx].first] = a;
+          }
+          touch[a][b] = touch[b][a] = true;
+          changed = true;
+          done = true;
+        }
+    }
+    // Source neighbours that do not touch at all: the shortest face path from a to b (a few
+    // rings at most) takes a.
+    for(std::size_t a = 0; a < nc_; ++a)
+      for(std::size_t b = a + 1; b < nc_; ++b) {
+        if(!adjacent_[a][b] || touch[a][b])
+          continue;
+        if(connect_pair(id, a, b)) {
+          touch[a][b] = touch[b][a] = true;
+          changed = true;
+        }
+      }
+    return changed;
+  }
+
+  bool connect_pair(std::vector<std::size_t>& id, std::size_t a, std::size_t b) const
+  {
+    const std::size_t nf = id.size();
+    std::vector<std::size_t> parent(nf, none), depth(nf, 0);
+    std::vector<std::size_t> queue;
+    for(std::size_t f = 0; f < nf; ++f)
+      if(id[f] == a) {
+        parent[f] = f;
+        queue.push_back(f);
+      }
+    const std::size_t max_depth = 8;
+    for(std::size_t qi = 0; qi < queue.size(); ++qi) {
+      const std::size_t f = queue[qi];
+      for(std::size_t n : gt_.neighbor[f]) {
+        if(n == none || parent[n] != none)
+          continue;
+        if(id[n] == b) {
+          for(std::size_t g = f; id[g] != a; g = parent[g])
+            id[g] = a;
+          return true;
+        }
+        if(depth[f] + 1 > max_depth)
+          continue;
+        parent[n] = f;
+        depth[n] = depth[f] + 1;
+        queue.push_back(n);
+      }
+    }
+    return false;
+  }
+
   // Number of faces around the vertices of f whose id is a non-neighbour of c.
   int vertex_bad(const std::vector<std::size_t>& id, std::size_t f, std::size_t c) const
   {
@@ -481,6 +570,7 @@ inline Pairing_result pair_labeling(const il::Face_graph& gs, const il::Chart_st
     const Labeling_check chk = il::check(gt, labels);
     const il::Chart_structure st = il::analyse_charts(gt, labels);
     const Comparison c = compare(ss, st, id);
+    best.messages.push_back(route + ": " + chk.summary() + (c.same ? "; same structure" : "; " + c.message));
     const std::size_t problems = chk.violations.size() + (c.same ? 0 : 1 + (st.charts.size() > ss.charts.size()
                                                                                  ? st.charts.size() - ss.charts.size()
                                                                                  : ss.charts.size() - st.charts.size()));
