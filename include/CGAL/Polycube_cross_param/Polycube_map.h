@@ -53,7 +53,8 @@ struct Polycube_map_options
   double snap_tolerance = 1e-6;
   /// Maximum number of relaxation sweeps per chart (vertex-by-vertex Newton steps on the symmetric
   /// Dirichlet energy with a flip-preventing line search; a chart stops when a sweep lowers its
-  /// energy by less than 1e-4 relative); 0 keeps the mean-value map.
+  /// energy by less than 1e-4 relative and the energy is within twice its minimum, or by less
+  /// than 1e-9 relative); 0 keeps the mean-value map.
   int relaxation_iterations = 300;
   /// Passes of boundary smoothing of the labeling: a face with two or three neighbours of one
   /// other label takes that label, pass after pass; the result is used only if it is still a

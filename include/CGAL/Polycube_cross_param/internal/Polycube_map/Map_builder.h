@@ -1250,6 +1250,9 @@ private:
         std::cerr << "relax chart " << c << ": infinite initial energy\n";
       return;
     }
+    double ideal = 0;
+    for(double a : rest_area)
+      ideal += 4 * a;
     std::vector<std::vector<std::pair<std::size_t, int>>> incident(free.size()); // (local face, corner)
     std::vector<std::array<double, 4>> rinv(nf);
     for(std::size_t i = 0; i < nf; ++i) {
@@ -1366,7 +1369,9 @@ private:
           }
         }
       }
-      if(improvement <= 1e-4 * E)
+      // Stop when a sweep gains little, unless the energy is still far above its minimum
+      // (4 times the area: every triangle an isometry), as in charts crowded by the mean-value map.
+      if(improvement <= 1e-9 * E || (improvement <= 1e-4 * E && E <= 2 * ideal))
         break;
       E -= improvement;
     }
