@@ -225,7 +225,10 @@ is labelled automatically (when the polycube of the labeling cannot be realised,
 the compactness schedule is tried alone) and its polycube map \f$F_S\f$ computed (`compute_polycube_map()`, whose
 boundary smoothing may change the labeling: the map's labeling is the one paired); the aligned
 target gets a labeling with the same structure (`pair_target_labeling()`), its map \f$F_T\f$; when
-the target map's smoothing changes the structure, the target map is recomputed without smoothing.
+the target map's smoothing changes the structure or the map is not certified, the target map is
+recomputed without smoothing (the certified one of the two is kept); when it is still not certified
+and the target labeling came from the nearest-chart transfer, the graph-cut routes are tried and
+kept if their map is certified.
 \f$\Phi\f$ is the chart-by-chart map of `Cross_map_result`; every source vertex's image on
 \f$P_T\f$ is located on the target by the inverse evaluation of \f$F_T\f$ (`Polycube_map::locate()`),
 and likewise for the target vertices through \f$\Phi^{-1}\f$ and \f$F_S\f$.
@@ -300,7 +303,9 @@ Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMes
                                                                              : r.pairing.structure.message);
     return r;
   }
-  std::vector<std::size_t> target_chart_id;
+  std::vector<std::size_t> target_chart_id, kept_ids;
+  std::shared_ptr<Polycube_map> kept;
+  Chart_structure_comparison kept_structure;
   for(int attempt = 0; attempt < 2; ++attempt) {
     Polycube_map_options mo = options.map;
     if(attempt == 1)
@@ -312,7 +317,13 @@ Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMes
       r.failure = std::string("target map: ") + e.what();
       if(attempt == 0)
         continue;
-      return r;
+      if(!kept)
+        return r;
+      r.target_map = kept;
+      target_chart_id = kept_ids;
+      r.pairing.structure = kept_structure;
+      r.failure.clear();
+      break;
     }
     const Labeling_check& tc = r.target_map->labeling_check();
     target_chart_id = ipp::carry_chart_ids(tc.chart_of_face, tc.charts, r.pairing.target_chart_of_face);
@@ -321,11 +332,54 @@ Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMes
     if(cmp.same) {
       r.pairing.structure = cmp;
       r.failure.clear();
+      // An uncertified map with boundary smoothing is tried again without it.
+      if(attempt == 0 && !r.target_map->certificate().bijective) {
+        kept = r.target_map;
+        kept_ids = target_chart_id;
+        kept_structure = cmp;
+        continue;
+      }
+      if(kept && !r.target_map->certificate().bijective) {
+        r.target_map = kept;
+        target_chart_id = kept_ids;
+        r.pairing.structure = kept_structure;
+      }
       break;
     }
     r.failure = "target map changed the structure: " + cmp.message;
-    if(attempt == 1)
-      return r;
+    if(attempt == 1) {
+      if(!kept)
+        return r;
+      r.target_map = kept;
+      target_chart_id = kept_ids;
+      r.pairing.structure = kept_structure;
+      r.failure.clear();
+    }
+  }
+  // A target map that is not certified on the nearest-chart labeling: the graph-cut labelings
+  // (smoother boundaries) are tried, and kept if their map is certified with the same structure.
+  if(!r.target_map->certificate().bijective && r.pairing.route == "nearest") {
+    Pair_polycube_options po = options.pairing;
+    po.nearest_first = false;
+    Pair_labelings second = pair_target_labeling(source, r.source_map->labels(), aligned, po);
+    if(second.shared) {
+      try {
+        auto map = std::make_shared<Polycube_map>(aligned, second.target_labels, options.map);
+        const Labeling_check& tc = map->labeling_check();
+        const std::vector<std::size_t> ids = ipp::carry_chart_ids(tc.chart_of_face, tc.charts, second.target_chart_of_face);
+        const Chart_structure_comparison cmp =
+            compare_chart_structures(source, r.source_map->labels(), aligned, map->labels(), ids);
+        if(cmp.same && map->certificate().bijective) {
+          second.structure = cmp;
+          second.seconds_source = r.pairing.seconds_source;
+          second.attempt_messages.insert(second.attempt_messages.begin(), r.pairing.attempt_messages.begin(),
+                                         r.pairing.attempt_messages.end());
+          r.pairing = std::move(second);
+          r.target_map = map;
+        }
+      } catch(const Error&) {
+      }
+    }
   }
   lap("target_map");
   r.target_certified = r.target_map->certificate().bijective;

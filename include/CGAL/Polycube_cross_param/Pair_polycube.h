@@ -90,6 +90,9 @@ struct Pair_polycube_options
   /// transfer; 0 entries are skipped. The first attempt that gives a valid labeling with the
   /// source's structure is returned.
   std::vector<double> smoothness = {1.0, 3.0, 0.3};
+  /// Try the nearest-chart transfer first (exact for a mesh paired with itself); when false only
+  /// the graph cuts are tried (smoother chart boundaries).
+  bool nearest_first = true;
   /// Maximum number of rounds of the contact repair (relabel a face on a contact between charts
   /// that are not adjacent on the source).
   std::size_t max_repair_rounds = 60;
@@ -165,6 +168,7 @@ Pair_labelings pair_target_labeling(const TriangleMesh& source, const std::vecto
   pp.neighbours = options.neighbours;
   pp.smoothness = options.smoothness;
   pp.max_repair_rounds = options.max_repair_rounds;
+  pp.nearest = options.nearest_first;
   ipp::Pairing_result pr = ipp::pair_labeling(gs, ss, gt, pp);
   r.target_chart_of_face = std::move(pr.chart_id);
   r.target_labels = std::move(pr.labels);

@@ -143,6 +143,7 @@ struct Pairing_parameters
   std::size_t neighbours = 48;
   std::vector<double> smoothness;
   std::size_t max_repair_rounds = 60;
+  bool nearest = true;
 };
 
 struct Pairing_result
@@ -584,7 +585,7 @@ inline Pairing_result pair_labeling(const il::Face_graph& gs, const il::Chart_st
     }
     return problems == 0;
   };
-  if(attempt(pairing.nearest(), "nearest"))
+  if(p.nearest && attempt(pairing.nearest(), "nearest"))
     return best;
   for(double w : p.smoothness)
     if(w > 0 && attempt(pairing.graph_cut(w), "graph cut w=" + std::to_string(w)))
