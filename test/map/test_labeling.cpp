@@ -14,6 +14,7 @@
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
+#include "labeling_test_util.h"
 #include "test_support.h"
 
 #include <fstream>
@@ -62,25 +63,7 @@ Mesh cube()
   return m;
 }
 
-std::vector<int> normal_labels(const Mesh& m)
-{
-  std::vector<int> labels;
-  for(auto f : faces(m)) {
-    const auto n = CGAL::Polygon_mesh_processing::compute_face_normal(f, m);
-    const double c[3] = {n.x(), n.y(), n.z()};
-    int best = 0;
-    double best_v = -2;
-    for(int l = 0; l < 6; ++l) {
-      const double v = (l % 2 == 0 ? 1 : -1) * c[l / 2];
-      if(v > best_v) {
-        best_v = v;
-        best = l;
-      }
-    }
-    labels.push_back(best);
-  }
-  return labels;
-}
+using pcp_test::normal_labels;
 
 bool has(const pcp::Labeling_check& c, pcp::Labeling_violation_code code) { return c.count[std::size_t(code)] > 0; }
 

@@ -10,6 +10,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
+#include "labeling_test_util.h"
 #include "test_support.h"
 
 #include <cmath>
@@ -73,25 +74,7 @@ Mesh cube_mesh(int n, double jitter = 0)
   return m;
 }
 
-std::vector<int> normal_labels(const Mesh& m)
-{
-  std::vector<int> labels;
-  for(auto f : faces(m)) {
-    const auto n = CGAL::Polygon_mesh_processing::compute_face_normal(f, m);
-    const double c[3] = {n.x(), n.y(), n.z()};
-    int best = 0;
-    double best_v = -2;
-    for(int l = 0; l < 6; ++l) {
-      const double v = (l % 2 == 0 ? 1 : -1) * c[l / 2];
-      if(v > best_v) {
-        best_v = v;
-        best = l;
-      }
-    }
-    labels.push_back(best);
-  }
-  return labels;
-}
+using pcp_test::normal_labels;
 
 // Every check the tests make on a map: certified, no flip, distortion finite, inverse evaluation.
 void expect_certified(const pcp::Polycube_map& map, const std::string& name, double max_e_angle, double max_e_area)
