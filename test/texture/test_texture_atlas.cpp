@@ -34,16 +34,7 @@ pcp::Polycube ring_8()
   return pcp::Polycube::unit(pcp_test::box_minus(3, 3, 1, [](int i, int j, int) { return i == 1 && j == 1; }));
 }
 
-template <class F>
-Code code_of(F f)
-{
-  try {
-    f();
-  } catch(const pcp::Texture_error& e) {
-    return e.code();
-  }
-  return Code(0);
-}
+using pcp_test::code_of;
 
 // Every seam check on one polycube, for a smooth function and for a checkerboard.
 void check_seamless(const std::string& name, const pcp::Polycube& p, const pcp::Texture_atlas_options& opt)

@@ -24,16 +24,7 @@ using Code = pcp::Texture_error_code;
 
 namespace {
 
-template <class F>
-Code code_of(F f)
-{
-  try {
-    f();
-  } catch(const pcp::Texture_error& e) {
-    return e.code();
-  }
-  return Code(0);
-}
+using pcp_test::code_of;
 
 double area2d(const std::array<pcp::Polycube_point, 3>& c)
 {

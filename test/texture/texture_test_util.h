@@ -116,6 +116,18 @@ inline std::filesystem::path output_dir()
   return d;
 }
 
+// The code of the Texture_error that f() throws, or 0 when it throws none.
+template <class F>
+pcp::Texture_error_code code_of(F f)
+{
+  try {
+    f();
+  } catch(const pcp::Texture_error& e) {
+    return e.code();
+  }
+  return pcp::Texture_error_code(0);
+}
+
 } // namespace pcp_test
 
 #endif // PCP_TEST_TEXTURE_UTIL_H
