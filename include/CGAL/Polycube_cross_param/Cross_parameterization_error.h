@@ -29,7 +29,9 @@ enum class Cross_parameterization_error_code : int {
   empty_mesh,             ///< a mesh has no face, or encloses no volume
   incompatible_positions, ///< position sets differ in size, or a face names a missing vertex
   invalid_frame_count,    ///< fewer than 2 morph frames are requested
-  write_failed            ///< an output file cannot be written
+  write_failed,           ///< an output file cannot be written
+  not_closed_triangle_mesh, ///< a mesh is not one closed, connected, manifold triangle mesh
+  genus_mismatch            ///< the two meshes of a pair have different genus
 };
 
 /*!
@@ -65,6 +67,10 @@ inline const char* message(Cross_parameterization_error_code code)
     return "at least 2 frames are needed";
   case C::write_failed:
     return "cannot write the output file";
+  case C::not_closed_triangle_mesh:
+    return "the mesh is not one closed, connected, manifold triangle mesh";
+  case C::genus_mismatch:
+    return "the two meshes have different genus (the same genus is required)";
   }
   return "unknown cross-parameterization error";
 }
