@@ -60,6 +60,23 @@ void expect_identity(const std::string& name)
   }
   EXPECT_LE(worst, tol) << name;
   EXPECT_LE(worst_back, tol) << name;
+  // Phi at the refined vertices: one value per vertex, the identity of the polycube, in the
+  // frame of a chart whose plane contains it.
+  ASSERT_EQ(r.phi_of_source_refined_vertex.size(), r.source_map->refined_mesh().number_of_vertices());
+  ASSERT_EQ(r.phi_inverse_of_target_refined_vertex.size(), r.target_map->refined_mesh().number_of_vertices());
+  const auto images = r.source_map->vertex_image_map();
+  double worst_phi = 0;
+  for(auto v : r.source_map->refined_mesh().vertices()) {
+    const pcp::Polycube_map_point& p = r.phi_of_source_refined_vertex[std::size_t(v)];
+    worst_phi = std::max(worst_phi, std::sqrt(CGAL::squared_distance(p.point, images[v].point)));
+    ASSERT_LT(p.chart, r.target_map->number_of_charts());
+    const auto& plane = r.target_map->image().charts[p.chart];
+    const auto axes = pcp::chart_frame_axes(plane.axis, plane.sign);
+    EXPECT_NEAR(p.point[plane.axis], plane.coordinate, tol);
+    EXPECT_NEAR(p.point[axes[0]], p.chart_point.x(), tol);
+    EXPECT_NEAR(p.point[axes[1]], p.chart_point.y(), tol);
+  }
+  EXPECT_LE(worst_phi, tol) << name;
   EXPECT_NEAR(r.distortion.e_angle, 1.0, 1e-6);
   EXPECT_NEAR(r.distortion.e_area, 1.0, 1e-6);
 }

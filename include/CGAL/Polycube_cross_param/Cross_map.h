@@ -62,10 +62,13 @@ several do). On the triangulation of the source polygon by the image triangles o
 \f$\Phi\f$ is the piecewise-affine map that sends every side onto its matched side by arc length
 (so it is continuous across polycube edges: both charts of an edge use the same end corners) and
 every interior vertex to the mean-value combination of its neighbours (weights from the source
-polygon, one sparse LU solve per chart). It is one-to-one on a chart when every image triangle is
-positively oriented (checked in floating point against \f$10^{-18}\f$ diagonal\f$^2\f$): always
-for a convex (rectangular) chart by Floater's theorem, usually for the others; charts with a
-non-positive triangle are counted in `charts_not_one_to_one`. For two equal polycubes it is the
+polygon, one sparse LU solve per chart). It is certified one-to-one on a chart when every image triangle is
+exactly positively oriented (exact orientation predicate on the double coordinates, as in the
+polycube map certificate) and every boundary edge of the chart runs forward along one side of the
+target polygon with the sides covered once in total (exact coordinate comparisons; the corners are
+placed exactly): then the chart is mapped one-to-one onto the target polygon (argument
+principle). This always holds for a convex (rectangular) chart by Floater's theorem, usually for
+the others; charts that fail are counted in `charts_not_one_to_one`. For two equal polycubes it is the
 identity. A chart whose polygons do not have the same side directions (impossible with equal
 structures) falls back to the separable map \f$(\phi_u(u), \phi_v(v))\f$ through the corner
 coordinates or the bounding boxes. Every image point is then located on the target by the inverse
@@ -80,6 +83,15 @@ struct Cross_map_result
   std::vector<Surface_location> source_to_target;
   /// For every target vertex its image on the source.
   std::vector<Surface_location> target_to_source;
+  /// \f$\Phi\f$ at every vertex of `source_map->refined_mesh()` (indexed by its vertex index): the
+  /// point on the target polycube (of the aligned target), its target chart and the coordinates in
+  /// that chart's frame. \f$\Phi\f$ is affine on every image triangle of the source map, so the
+  /// image of a point of \f$P_S\f$ is the barycentric combination of the values at the three
+  /// vertices of the image triangle containing it (`Polycube_map::locate()`).
+  std::vector<Polycube_map_point> phi_of_source_refined_vertex;
+  /// \f$\Phi^{-1}\f$ at every vertex of `target_map->refined_mesh()`: the point on the source
+  /// polycube, its source chart and the coordinates in that chart's frame.
+  std::vector<Polycube_map_point> phi_inverse_of_target_refined_vertex;
   /// For every chart of the source map, the corresponding chart of the target map.
   std::vector<std::size_t> source_to_target_chart;
   std::size_t charts = 0;               ///< charts of the shared structure
@@ -110,7 +122,8 @@ namespace pair_polycube {
 template <class TriangleMesh>
 std::vector<Surface_location> compose(const Polycube_map& from, const Polycube_map& to,
                                       const std::vector<std::size_t>& chart_to, std::size_t n_vertices,
-                                      const TriangleMesh& to_mesh, std::size_t& not_one_to_one, double& max_projection)
+                                      const TriangleMesh& to_mesh, std::size_t& not_one_to_one, double& max_projection,
+                                      std::vector<Polycube_map_point>& phi_of_refined)
 {
   using Point_3 = Exact_predicates_inexact_constructions_kernel::Point_3;
   const auto& cf = from.image().charts;
@@ -132,8 +145,30 @@ std::vector<Surface_location> compose(const Polycube_map& from, const Polycube_m
     phi[c].build(cf[c].polygon, ct[chart_to[c]].polygon, 1e-9 * diag);
     if(phi[c].matched)
       embedding[c] = embed_chart(from.image(), c, cf[c].polygon, ct[chart_to[c]].polygon, phi[c].rotation, 1e-9 * diag);
-    if(!embedding[c].solved || embedding[c].flipped > 0)
+    if(!embedding[c].one_to_one())
       ++not_one_to_one;
+  }
+  // Phi at every refined vertex of `from`: its embedding in the chart of its image (the arc-length
+  // sides give the same point from every chart of a boundary vertex), else the polygon map.
+  const auto images = from.vertex_image_map();
+  phi_of_refined.assign(from.refined_mesh().number_of_vertices(), Polycube_map_point());
+  for(auto v : from.refined_mesh().vertices()) {
+    const Polycube_map_point& p = images[v];
+    Polycube_map_point& out = phi_of_refined[std::size_t(v)];
+    out = p;
+    const std::size_t c = p.chart;
+    if(c >= cf.size() || chart_to[c] >= ct.size())
+      continue;
+    P2 uv = phi[c]({{p.chart_point.x(), p.chart_point.y()}});
+    if(embedding[c].solved) {
+      const auto it = embedding[c].uv.find(std::size_t(v));
+      if(it != embedding[c].uv.end())
+        uv = it->second;
+    }
+    const auto sp = internal::polycube_map::to_space(ct[chart_to[c]], uv);
+    out.point = Point_3(sp[0], sp[1], sp[2]);
+    out.chart = chart_to[c];
+    out.chart_point = Exact_predicates_inexact_constructions_kernel::Point_2(uv[0], uv[1]);
   }
   std::vector<std::size_t> refined_of(n_vertices, std::size_t(-1));
   for(auto v : from.refined_mesh().vertices()) {
@@ -155,19 +190,9 @@ std::vector<Surface_location> compose(const Polycube_map& from, const Polycube_m
   std::vector<Surface_location> out(n_vertices);
   max_projection = 0;
   for(std::size_t v = 0; v < n_vertices; ++v) {
-    const Polycube_map_point& p = from.image_of_original_vertex(v);
-    const std::size_t c = p.chart;
-    Point_3 q = p.point;
-    if(c < cf.size() && chart_to[c] < ct.size()) {
-      P2 uv = phi[c]({{p.chart_point.x(), p.chart_point.y()}});
-      if(embedding[c].solved) {
-        const auto it = embedding[c].uv.find(refined_of[v]);
-        if(it != embedding[c].uv.end())
-          uv = it->second;
-      }
-      const auto s = internal::polycube_map::to_space(ct[chart_to[c]], uv);
-      q = Point_3(s[0], s[1], s[2]);
-    }
+    Point_3 q = from.image_of_original_vertex(v).point;
+    if(refined_of[v] < phi_of_refined.size())
+      q = phi_of_refined[refined_of[v]].point;
     const Polycube_map_location loc = to.locate(q);
     max_projection = std::max(max_projection, diag > 0 ? loc.distance / diag : loc.distance);
     Surface_location& s = out[v];
@@ -392,9 +417,9 @@ Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMes
   std::size_t bad_forward = 0, bad_backward = 0;
   double proj_forward = 0, proj_backward = 0;
   r.source_to_target = ipp::compose(*r.source_map, *r.target_map, r.source_to_target_chart, num_vertices(source),
-                                    target, bad_forward, proj_forward);
-  r.target_to_source =
-      ipp::compose(*r.target_map, *r.source_map, t2s, num_vertices(target), source, bad_backward, proj_backward);
+                                    target, bad_forward, proj_forward, r.phi_of_source_refined_vertex);
+  r.target_to_source = ipp::compose(*r.target_map, *r.source_map, t2s, num_vertices(target), source, bad_backward,
+                                    proj_backward, r.phi_inverse_of_target_refined_vertex);
   r.charts_not_one_to_one = std::max(bad_forward, bad_backward);
   r.max_projection = std::max(proj_forward, proj_backward);
   r.bijective = r.source_certified && r.target_certified && r.charts_not_one_to_one == 0;

@@ -10,6 +10,8 @@
 #include <CGAL/Polycube_cross_param/Polycube_map_certificate.h>
 #include <CGAL/Polycube_cross_param/internal/Pair_polycube/chart_map.h>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
 
@@ -29,12 +31,14 @@ struct Chart_embedding
 {
   std::unordered_map<std::size_t, P2> uv; // vertex of the source map -> point of the target polygon
   bool solved = false;
-  std::size_t flipped = 0; // image triangles with non-positive orientation
+  std::size_t flipped = 0;      // image triangles without exactly positive orientation
+  std::size_t bad_boundary = 0; // boundary edges not running forward along a target side, +1 if not once around
+  bool one_to_one() const { return solved && flipped == 0 && bad_boundary == 0; }
 };
 
 // The source polygon `from` and the target polygon `to` with `rotation` (corner i -> i + rotation).
 inline Chart_embedding embed_chart(const Polycube_map_image& image, std::size_t chart, const std::vector<P2>& from,
-                                   const std::vector<P2>& to, std::size_t rotation, double tol)
+                                   const std::vector<P2>& to, std::size_t rotation, double /* tolerance: the checks are exact */)
 {
   Chart_embedding r;
   const std::size_t n = from.size();
@@ -77,7 +81,8 @@ inline Chart_embedding embed_chart(const Polycube_map_image& image, std::size_t 
         best = d;
         const P2& A = to[(i + rotation) % n];
         const P2& B = to[(i + 1 + rotation) % n];
-        image_point = {{A[0] + t * (B[0] - A[0]), A[1] + t * (B[1] - A[1])}};
+        // The corners exactly (the exact side checks below compare coordinates).
+        image_point = t <= 0 ? A : (t >= 1 ? B : P2{{A[0] + t * (B[0] - A[0]), A[1] + t * (B[1] - A[1])}});
       }
     }
     r.uv[bv.first] = image_point;
@@ -138,14 +143,54 @@ inline Chart_embedding embed_chart(const Polycube_map_image& image, std::size_t 
     for(const auto& iv : index)
       r.uv[iv.first] = {{x[iv.second], y[iv.second]}};
   }
-  for(std::size_t t : tris) {
-    const P2& a = r.uv[image.triangles[t][0]];
-    const P2& b = r.uv[image.triangles[t][1]];
-    const P2& c = r.uv[image.triangles[t][2]];
-    const double det = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-    if(!(det > tol * tol))
+  // Exact check (filtered exact predicates on the double coordinates, as the polycube map
+  // certificate does): every image triangle strictly positive, and every boundary edge of the
+  // chart (directed as in its triangle) running forward along one side of the target polygon, the
+  // sides covered once in total. Positive triangles with the boundary once around the polygon
+  // make the piecewise-affine map one-to-one onto the polygon (argument principle).
+  using EK = Exact_predicates_inexact_constructions_kernel;
+  auto pt = [&](std::size_t v) {
+    const P2& a = r.uv[v];
+    return EK::Point_2(a[0], a[1]);
+  };
+  for(std::size_t t : tris)
+    if(CGAL::orientation(pt(image.triangles[t][0]), pt(image.triangles[t][1]), pt(image.triangles[t][2])) !=
+       CGAL::LEFT_TURN)
       ++r.flipped;
-  }
+  double covered = 0, perimeter = 0;
+  for(std::size_t i = 0; i < n; ++i)
+    perimeter += std::abs(to[(i + 1) % n][0] - to[i][0]) + std::abs(to[(i + 1) % n][1] - to[i][1]);
+  for(std::size_t t : tris)
+    for(int k = 0; k < 3; ++k) {
+      const std::size_t a = image.triangles[t][std::size_t(k)], b = image.triangles[t][std::size_t((k + 1) % 3)];
+      if(edge_count[{std::min(a, b), std::max(a, b)}] != 1)
+        continue;
+      const P2 &pa = r.uv[a], &pb = r.uv[b];
+      bool on_side = false;
+      for(std::size_t i = 0; i < n && !on_side; ++i) {
+        const P2& A = to[i];
+        const P2& B = to[(i + 1) % n];
+        const int axis = A[0] == B[0] ? 1 : 0; // the coordinate that varies along the side
+        const int fixed = 1 - axis;
+        if(A[std::size_t(fixed)] != B[std::size_t(fixed)] || pa[std::size_t(fixed)] != A[std::size_t(fixed)] ||
+           pb[std::size_t(fixed)] != A[std::size_t(fixed)])
+          continue;
+        const double lo = std::min(A[std::size_t(axis)], B[std::size_t(axis)]);
+        const double hi = std::max(A[std::size_t(axis)], B[std::size_t(axis)]);
+        const double x = pa[std::size_t(axis)], y = pb[std::size_t(axis)];
+        if(x < lo || x > hi || y < lo || y > hi)
+          continue;
+        const bool forward = B[std::size_t(axis)] > A[std::size_t(axis)] ? y > x : y < x;
+        if(forward) {
+          on_side = true;
+          covered += std::abs(y - x);
+        }
+      }
+      if(!on_side)
+        ++r.bad_boundary;
+    }
+  if(!(std::abs(covered - perimeter) <= 1e-6 * perimeter))
+    ++r.bad_boundary;
   r.solved = true;
   return r;
 }
