@@ -1,0 +1,136 @@
+// Random polycube pairs and feature configurations for the patch layout tests and benchmark.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PCP_LAYOUT_TEST_UTIL_H
+#define PCP_LAYOUT_TEST_UTIL_H
+
+#include <CGAL/Polycube_cross_param/Patch_layout.h>
+#include <CGAL/Polycube_cross_param/Polycube.h>
+#include <CGAL/Polycube_cross_param/Polycube_surface.h>
+
+#include <algorithm>
+#include <array>
+#include <random>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace pcp_layout_test {
+
+namespace PCP = CGAL::Polycube_cross_param;
+using Surface = PCP::Polycube_surface<>;
+
+// A genus-0 voxel set: a box plus random face-adjacent voxels, valid as a polycube.
+inline std::vector<PCP::Cell> random_voxels(std::mt19937& rng, int extra)
+{
+  std::uniform_int_distribution<int> dim(1, 3);
+  for(;;) {
+    const int a = dim(rng), b = dim(rng), c = dim(rng);
+    std::set<PCP::Cell> vox;
+    for(int i = 0; i < a; ++i)
+      for(int j = 0; j < b; ++j)
+        for(int k = 0; k < c; ++k)
+          vox.insert({{i + 2, j + 2, k + 2}});
+    for(int n = 0; n < extra; ++n) {
+      std::vector<PCP::Cell> v(vox.begin(), vox.end());
+      PCP::Cell x = v[std::uniform_int_distribution<std::size_t>(0, v.size() - 1)(rng)];
+      const int ax = std::uniform_int_distribution<int>(0, 2)(rng);
+      x[ax] += std::uniform_int_distribution<int>(0, 1)(rng) ? 1 : -1;
+      if(x[ax] < 0 || x[ax] > 7)
+        continue;
+      std::set<PCP::Cell> w = vox;
+      w.insert(x);
+      PCP::Polycube p({{8, 8, 8}}, std::vector<PCP::Cell>(w.begin(), w.end()));
+      try {
+        p.validate();
+        if(Surface(p).genus() == 0)
+          vox = w;
+      } catch(const PCP::Error&) {
+      }
+    }
+    PCP::Polycube p({{8, 8, 8}}, std::vector<PCP::Cell>(vox.begin(), vox.end()));
+    try {
+      p.validate();
+      if(Surface(p).genus() == 0)
+        return std::vector<PCP::Cell>(vox.begin(), vox.end());
+    } catch(const PCP::Error&) {
+    }
+  }
+}
+
+// The same voxels with random strictly increasing grid lines.
+inline PCP::Polycube with_random_lines(std::mt19937& rng, const std::vector<PCP::Cell>& vox, double lo, double hi)
+{
+  std::uniform_real_distribution<double> gap(lo, hi);
+  PCP::Polycube::Grid_lines L;
+  for(int a = 0; a < 3; ++a) {
+    double x = gap(rng) - 3;
+    for(int i = 0; i <= 8; ++i) {
+      L[a].push_back(x);
+      x += gap(rng);
+    }
+  }
+  return PCP::Polycube(L, vox);
+}
+
+struct Pair
+{
+  Surface s0, s1;
+};
+
+inline Pair random_pair(std::mt19937& rng, int extra)
+{
+  const std::vector<PCP::Cell> vox = random_voxels(rng, extra);
+  return {Surface(with_random_lines(rng, vox, 0.5, 1.5)), Surface(with_random_lines(rng, vox, 0.4, 2.0))};
+}
+
+struct Features
+{
+  std::vector<PCP::Polycube_point> p0, p1;
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+};
+
+// n feature pairs: random points of polycube 0, their canonical images on polycube 1 (same
+// squarelet and s, t) perturbed by up to `perturb` in s and t (staying in the squarelet).
+// Mode 1 adds a near-coincident pair, mode 2 a near-collinear triple, mode 3 an exactly
+// collinear triple (all in one squarelet).
+inline Features random_features(std::mt19937& rng, const Surface& s, std::size_t n, double perturb, int mode)
+{
+  Features f;
+  std::uniform_int_distribution<std::size_t> sq(0, s.number_of_squarelets() - 1);
+  std::uniform_real_distribution<double> st(0.05, 0.95), d(-perturb, perturb);
+  auto clamp = [](double x) { return (std::min)(0.97, (std::max)(0.03, x)); };
+  auto add = [&](PCP::Polycube_point q) {
+    PCP::Polycube_point r = q;
+    r.s = clamp(q.s + d(rng));
+    r.t = clamp(q.t + d(rng));
+    f.pairs.push_back({f.p0.size(), f.p1.size()});
+    f.p0.push_back(q);
+    f.p1.push_back(r);
+  };
+  for(std::size_t i = 0; i < n; ++i) {
+    PCP::Polycube_point q;
+    q.squarelet = Surface::face_descriptor(static_cast<Surface::Mesh::size_type>(sq(rng)));
+    q.s = st(rng);
+    q.t = st(rng);
+    if(mode == 1 && i == 1) {
+      q = f.p0[0];
+      q.s += 1e-7;
+    } else if((mode == 2 || mode == 3) && i == 2) {
+      q = f.p0[0];
+      const PCP::Polycube_point& b = f.p0[1];
+      if(b.squarelet == q.squarelet) {
+        q.s = 0.5 * (q.s + b.s);
+        q.t = 0.5 * (q.t + b.t) + (mode == 2 ? 1e-9 : 0.0);
+      } else
+        q.s = clamp(q.s + 0.25);
+    } else if((mode == 2 || mode == 3) && i == 1) {
+      q.squarelet = f.p0[0].squarelet;
+    }
+    add(q);
+  }
+  return f;
+}
+
+} // namespace pcp_layout_test
+
+#endif

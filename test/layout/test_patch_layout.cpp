@@ -1,0 +1,345 @@
+// Patch layouts (issue 7): validity after construction, exact feature landing, point location
+// and mapping, the specific error codes, and a stress test of random configurations.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "layout_test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <random>
+
+namespace {
+
+namespace PCP = CGAL::Polycube_cross_param;
+using namespace pcp_layout_test;
+using Layout = PCP::Patch_layout<>;
+
+PCP::Polycube box(int a, int b, int c, double sx, double sy, double sz)
+{
+  std::vector<PCP::Cell> v;
+  for(int i = 0; i < a; ++i)
+    for(int j = 0; j < b; ++j)
+      for(int k = 0; k < c; ++k)
+        v.push_back({{i, j, k}});
+  PCP::Polycube::Grid_lines L;
+  const int n[3] = {a, b, c};
+  const double s[3] = {sx, sy, sz};
+  for(int ax = 0; ax < 3; ++ax)
+    for(int i = 0; i <= n[ax]; ++i)
+      L[ax].push_back(s[ax] * i * i + i); // non-uniform lines
+  return PCP::Polycube(L, v);
+}
+
+// Checks that do not use the layout's own checker: every plane is covered exactly by its
+// patches on both polycubes (sum of positive areas equals the plane's area), features sit at
+// their input positions, and mapping a point there and back returns it.
+void independent_checks(const Layout& L, const Features& f, std::mt19937& rng)
+{
+  for(int k = 0; k < 2; ++k) {
+    const Surface& s = L.surface(k);
+    std::vector<double> plane_area(s.planes().size(), 0.0), patch_area(s.planes().size(), 0.0);
+    for(std::size_t p = 0; p < s.planes().size(); ++p)
+      for(auto fd : s.planes()[p].squarelets) {
+        const auto g = s.lower_grid_vertex(fd);
+        const int a = s.planes()[p].axis, u = (a + 1) % 3, v = (a + 2) % 3;
+        const auto& Lu = s.polycube().grid_lines(u);
+        const auto& Lv = s.polycube().grid_lines(v);
+        plane_area[p] += (Lu[g[u] + 1] - Lu[g[u]]) * (Lv[g[v] + 1] - Lv[g[v]]);
+      }
+    for(const PCP::Layout_patch& t : L.patches()) {
+      const int a = s.planes()[t.plane].axis, u = (a + 1) % 3, v = (a + 2) % 3;
+      const auto& A = L.vertices()[t.vertices[0]].position[k];
+      const auto& B = L.vertices()[t.vertices[1]].position[k];
+      const auto& C = L.vertices()[t.vertices[2]].position[k];
+      double det = (B[u] - A[u]) * (C[v] - A[v]) - (B[v] - A[v]) * (C[u] - A[u]);
+      if(s.planes()[t.plane].sign < 0)
+        det = -det;
+      EXPECT_GT(det, 0.0);
+      patch_area[t.plane] += 0.5 * det;
+    }
+    for(std::size_t p = 0; p < s.planes().size(); ++p)
+      EXPECT_NEAR(patch_area[p], plane_area[p], 1e-9 * plane_area[p]) << "plane " << p << " polycube " << k;
+  }
+  for(std::size_t i = 0; i < f.pairs.size(); ++i) {
+    const PCP::Layout_vertex& v = L.vertices()[L.feature_vertex(i)];
+    const auto p0 = L.surface(0).point(f.p0[f.pairs[i].first]);
+    const auto p1 = L.surface(1).point(f.p1[f.pairs[i].second]);
+    EXPECT_EQ(v.position[0][0], p0.x());
+    EXPECT_EQ(v.position[0][2], p0.z());
+    EXPECT_EQ(v.position[1][1], p1.y());
+    // The feature maps onto its partner.
+    const PCP::Polycube_point m = L.map(0, f.p0[f.pairs[i].first]);
+    const auto q = L.surface(1).point(m);
+    EXPECT_LT(std::sqrt(CGAL::squared_distance(q, p1)), 1e-9);
+  }
+  std::uniform_int_distribution<std::size_t> sq(0, L.surface(0).number_of_squarelets() - 1);
+  std::uniform_real_distribution<double> st(0, 1);
+  for(int r = 0; r < 20; ++r) {
+    PCP::Polycube_point q;
+    q.squarelet = Surface::face_descriptor(static_cast<Surface::Mesh::size_type>(sq(rng)));
+    q.s = st(rng);
+    q.t = st(rng);
+    const PCP::Polycube_point back = L.map(1, L.map(0, q));
+    EXPECT_LT(std::sqrt(CGAL::squared_distance(L.surface(0).point(back), L.surface(0).point(q))), 1e-8);
+  }
+}
+
+TEST(PatchLayout, CubeWithoutFeaturesIsValid)
+{
+  const Surface s0(box(1, 1, 1, 0, 0, 0)), s1(box(1, 1, 1, 0.5, 0.2, 0.1));
+  const Layout L(s0, s1, {}, {}, {});
+  const PCP::Layout_validity v = L.validity();
+  EXPECT_TRUE(v.valid) << v.problem;
+  EXPECT_EQ(L.vertices().size(), 8u);
+  EXPECT_EQ(L.patches().size(), 12u);
+  EXPECT_EQ(L.paths().size(), 18u);
+}
+
+TEST(PatchLayout, BoxWithFeaturesLandsExactly)
+{
+  std::mt19937 rng(7);
+  const Surface s0(box(2, 3, 1, 0.1, 0.3, 0.0)), s1(box(2, 3, 1, 0.7, 0.0, 0.4));
+  const Features f = random_features(rng, s0, 12, 0.2, 0);
+  const Layout L(s0, s1, f.p0, f.p1, f.pairs);
+  const PCP::Layout_validity v = L.validity();
+  EXPECT_TRUE(v.valid) << v.problem;
+  independent_checks(L, f, rng);
+}
+
+// The checker is not a rubber stamp: breaking a valid layout is detected.
+TEST(PatchLayout, CheckerRejectsBrokenLayouts)
+{
+  std::mt19937 rng(3);
+  const Surface s0(box(2, 2, 2, 0.1, 0.2, 0.0)), s1(box(2, 2, 2, 0.0, 0.5, 0.3));
+  const Features f = random_features(rng, s0, 6, 0.1, 0);
+  const Layout L(s0, s1, f.p0, f.p1, f.pairs);
+  ASSERT_TRUE(L.is_valid());
+  using Checker = PCP::internal::Patch_layout_impl::Layout_checker<Surface, PCP::Layout_vertex, PCP::Layout_path>;
+  using Geometry = PCP::internal::Patch_layout_impl::Plane_geometry<Surface>;
+  const Geometry g0(L.surface(0)), g1(L.surface(1));
+  {
+    std::vector<PCP::Layout_path> paths = L.paths();
+    paths.pop_back(); // a face becomes a quadrilateral
+    EXPECT_FALSE(Checker({{&g0, &g1}}, L.vertices(), paths).run().valid);
+  }
+  {
+    // Swap the positions of two features on polycube 1 only: cyclic orders or crossings break.
+    std::vector<PCP::Layout_vertex> v = L.vertices();
+    std::swap(v[L.feature_vertex(0)].position[1], v[L.feature_vertex(1)].position[1]);
+    std::vector<PCP::Layout_path> paths = L.paths();
+    for(PCP::Layout_path& p : paths)
+      for(PCP::Path_piece& pc : p.pieces[1]) {
+        pc.source = v[p.source].position[1];
+        pc.target = v[p.target].position[1];
+        (void)pc;
+      }
+    const auto r = Checker({{&g0, &g1}}, v, paths).run();
+    // Either the paths leave their planes, cross, or the rotations differ.
+    EXPECT_FALSE(r.valid);
+  }
+  {
+    // A corner that is not a layout vertex.
+    std::vector<PCP::Layout_vertex> v = L.vertices();
+    v[0].position[1][0] += 1e-3;
+    EXPECT_FALSE(Checker({{&g0, &g1}}, v, L.paths()).run().valid);
+  }
+}
+
+PCP::Patch_layout_error_code code_of(const Surface& s0, const Surface& s1, const Features& f)
+{
+  try {
+    const Layout L(s0, s1, f.p0, f.p1, f.pairs);
+  } catch(const PCP::Patch_layout_error& e) {
+    return e.code();
+  }
+  return PCP::Patch_layout_error_code::invalid_result; // not thrown: marks "no error"
+}
+
+TEST(PatchLayout, ErrorCodes)
+{
+  using C = PCP::Patch_layout_error_code;
+  std::mt19937 rng(11);
+  const Surface s0(box(2, 2, 1, 0.1, 0.0, 0.0)), s1(box(2, 2, 1, 0.0, 0.3, 0.0));
+  const Features base = random_features(rng, s0, 4, 0.0, 0);
+  {
+    Features f = base;
+    f.pairs.push_back({9, 0});
+    EXPECT_EQ(code_of(s0, s1, f), C::feature_index_out_of_range);
+  }
+  {
+    Features f = base;
+    f.pairs[1].first = f.pairs[0].first;
+    EXPECT_EQ(code_of(s0, s1, f), C::same_vertex_twice);
+  }
+  {
+    Features f = base;
+    f.p0.push_back(f.p0[0]); // another index, the same point
+    f.p1.push_back(f.p1[0]);
+    f.p1.back().s = 0.5 * (f.p1[0].s + 0.5);
+    f.pairs.push_back({f.p0.size() - 1, f.p1.size() - 1});
+    EXPECT_EQ(code_of(s0, s1, f), C::coincident_features);
+  }
+  {
+    Features f = base;
+    f.p0[0].s = 0;
+    f.p0[0].t = 0; // the lower corner of a squarelet: a grid vertex
+    const C c = code_of(s0, s1, f);
+    EXPECT_TRUE(c == C::feature_on_corner || c == C::feature_on_edge || c == C::invalid_result);
+  }
+  {
+    // Exactly on a polycube corner.
+    Features f = base;
+    const auto& corner = s0.corners().front();
+    const auto h = s0.mesh().halfedge(corner.vertex);
+    const auto fd = s0.mesh().face(h);
+    PCP::Polycube_point q;
+    q.squarelet = fd;
+    const auto p = s0.mesh().point(corner.vertex);
+    q = s0.locate(p);
+    f.p0[0] = q;
+    EXPECT_EQ(code_of(s0, s1, f), C::feature_on_corner);
+  }
+  {
+    // On a polycube edge: s = 0 on a squarelet at the border of its plane.
+    Features f = base;
+    bool placed = false;
+    for(auto fd : s0.mesh().faces()) {
+      PCP::Polycube_point q;
+      q.squarelet = fd;
+      q.s = 0.5;
+      q.t = 0;
+      const auto p = s0.point(q);
+      const PCP::Polycube_point r = s0.locate(p);
+      if(s0.plane_map()[r.squarelet] != s0.plane_map()[fd] || true) {
+        // count the planes holding p
+        std::set<std::size_t> planes;
+        for(auto g : s0.mesh().faces()) {
+          PCP::Polycube_point t;
+          (void)t;
+          (void)g;
+        }
+      }
+      // A point at t = 0 of a squarelet whose neighbour across that side is in another plane.
+      const auto h = s0.mesh().halfedge(fd);
+      for(auto hh : CGAL::halfedges_around_face(h, s0.mesh())) {
+        const auto other = s0.mesh().face(s0.mesh().opposite(hh));
+        if(s0.plane_map()[other] != s0.plane_map()[fd]) {
+          const auto a = s0.mesh().point(s0.mesh().source(hh)), b = s0.mesh().point(s0.mesh().target(hh));
+          f.p0[0] = s0.locate(CGAL::midpoint(a, b));
+          placed = true;
+          break;
+        }
+      }
+      if(placed)
+        break;
+    }
+    ASSERT_TRUE(placed);
+    EXPECT_EQ(code_of(s0, s1, f), C::feature_on_edge);
+  }
+  {
+    Features f = base;
+    f.p1[0].squarelet = Surface::face_descriptor(100000);
+    EXPECT_EQ(code_of(s0, s1, f), C::invalid_point);
+  }
+  {
+    // A feature in another plane on polycube 1.
+    Features f = base;
+    for(auto fd : s1.mesh().faces())
+      if(s1.plane_map()[fd] != s1.plane_map()[f.p1[0].squarelet]) {
+        f.p1[0].squarelet = fd;
+        break;
+      }
+    EXPECT_EQ(code_of(s0, s1, f), C::feature_plane_mismatch);
+  }
+  {
+    const Surface other(box(3, 1, 1, 0, 0, 0));
+    EXPECT_EQ(code_of(s0, other, base), C::different_polycubes);
+  }
+  // Every code has its own message and a kind.
+  std::set<std::string> messages;
+  for(int c = 1; c <= static_cast<int>(C::invalid_result); ++c)
+    messages.insert(PCP::message(static_cast<C>(c)));
+  EXPECT_EQ(messages.size(), static_cast<std::size_t>(C::invalid_result));
+  EXPECT_EQ(PCP::kind(C::feature_on_edge), PCP::Failure_kind::bad_input);
+  EXPECT_EQ(PCP::kind(C::construction_failed), PCP::Failure_kind::method_failed);
+}
+
+// Features in an order that differs on the two polycubes: needs soft constraints; without them
+// the construction says so.
+TEST(PatchLayout, SwappedOrderNeedsSoftConstraints)
+{
+  const Surface s0(box(1, 1, 1, 0, 0, 0)), s1(box(1, 1, 1, 0, 0, 0));
+  Features f;
+  PCP::Polycube_point q;
+  // The top face (+z) of the unit cube: find a squarelet with normal +z.
+  for(auto fd : s0.mesh().faces())
+    if(s0.normal_axis_map()[fd] == 2 && s0.normal_sign_map()[fd] > 0)
+      q.squarelet = fd;
+  const double a[4][2] = {{0.3, 0.3}, {0.7, 0.3}, {0.7, 0.7}, {0.3, 0.7}};
+  for(int i = 0; i < 4; ++i) {
+    PCP::Polycube_point x = q, y = q;
+    x.s = a[i][0];
+    x.t = a[i][1];
+    // On polycube 1 the square turned by a quarter and mirrored: a different cyclic order.
+    y.s = a[(5 - i) % 4][0];
+    y.t = a[(5 - i) % 4][1];
+    f.p0.push_back(x);
+    f.p1.push_back(y);
+    f.pairs.push_back({static_cast<std::size_t>(i), static_cast<std::size_t>(i)});
+  }
+  PCP::Patch_layout_options no_soft;
+  no_soft.max_soft_constraints_per_plane = 0;
+  EXPECT_EQ(code_of(s0, s1, f), PCP::Patch_layout_error_code::invalid_result); // builds with soft constraints
+  const Layout L(s0, s1, f.p0, f.p1, f.pairs);
+  EXPECT_TRUE(L.is_valid());
+  EXPECT_GT(L.number_of_soft_constraints(), 0u);
+  std::mt19937 rng(1);
+  independent_checks(L, f, rng);
+  try {
+    const Layout M(s0, s1, f.p0, f.p1, f.pairs, no_soft);
+    ADD_FAILURE() << "built without soft constraints";
+  } catch(const PCP::Patch_layout_error& e) {
+    EXPECT_EQ(e.code(), PCP::Patch_layout_error_code::unmatchable_cyclic_order);
+  }
+}
+
+// Issue 7's stress test: 200 random configurations (3 to 40 pairs) on generated polycube pairs.
+TEST(PatchLayout, StressRandomConfigurations)
+{
+  std::mt19937 rng(2026);
+  std::size_t valid = 0, specific = 0, invalid = 0, soft = 0;
+  std::map<int, std::size_t> codes;
+  for(int c = 0; c < 200; ++c) {
+    const Pair pair = random_pair(rng, 2 + c % 6);
+    const std::size_t n = 3 + static_cast<std::size_t>(c * 37 % 38);
+    const Features f = random_features(rng, pair.s0, n, c % 4 == 3 ? 0.3 : 0.08, c % 4);
+    try {
+      PCP::Patch_layout_options o;
+      o.check_result = false; // the test checks, independently
+      const Layout L(pair.s0, pair.s1, f.p0, f.p1, f.pairs, o);
+      const PCP::Layout_validity v = L.validity();
+      if(v.valid) {
+        ++valid;
+        soft += L.number_of_soft_constraints();
+        independent_checks(L, f, rng);
+      } else {
+        ++invalid;
+        ADD_FAILURE() << "configuration " << c << ": invalid layout returned: " << v.problem;
+      }
+    } catch(const PCP::Patch_layout_error& e) {
+      ++specific;
+      ++codes[static_cast<int>(e.code())];
+      EXPECT_NE(e.code(), PCP::Patch_layout_error_code::invalid_result);
+    }
+  }
+  std::cout << "[ layout  ] 200 configurations: " << valid << " valid, " << specific << " specific errors, " << invalid
+            << " invalid; " << soft << " soft constraints in the valid ones\n";
+  for(const auto& kv : codes)
+    std::cout << "[ layout  ]   code " << kv.first << " (" << PCP::message(static_cast<PCP::Patch_layout_error_code>(kv.first))
+              << "): " << kv.second << '\n';
+  EXPECT_GE(valid, 190u);
+  EXPECT_EQ(invalid, 0u);
+}
+
+} // namespace
