@@ -276,14 +276,16 @@ TEST(PatchLayout, SwappedOrderNeedsSoftConstraints)
   for(auto fd : s0.mesh().faces())
     if(s0.normal_axis_map()[fd] == 2 && s0.normal_sign_map()[fd] > 0)
       q.squarelet = fd;
-  const double a[4][2] = {{0.3, 0.3}, {0.7, 0.3}, {0.7, 0.7}, {0.3, 0.7}};
-  for(int i = 0; i < 4; ++i) {
+  // On polycube 1 the first two features are exchanged: the triangle of the three features has
+  // the opposite orientation, so no triangulation without extra vertices fits both.
+  const double a[3][2] = {{0.3, 0.3}, {0.7, 0.35}, {0.45, 0.7}};
+  const int image[3] = {1, 0, 2};
+  for(int i = 0; i < 3; ++i) {
     PCP::Polycube_point x = q, y = q;
     x.s = a[i][0];
     x.t = a[i][1];
-    // On polycube 1 the square turned by a quarter and mirrored: a different cyclic order.
-    y.s = a[(5 - i) % 4][0];
-    y.t = a[(5 - i) % 4][1];
+    y.s = a[image[i]][0];
+    y.t = a[image[i]][1];
     f.p0.push_back(x);
     f.p1.push_back(y);
     f.pairs.push_back({static_cast<std::size_t>(i), static_cast<std::size_t>(i)});
