@@ -19,13 +19,15 @@ int main(int argc, char** argv)
   const std::size_t n = argc > 2 ? static_cast<std::size_t>(std::atoi(argv[2])) : 40;
   std::mt19937 rng(40);
   std::printf("| pair | voxels | squarelets | planes | corners | features | layout vertices | soft | patches | "
-              "build ms (median of 3, incl. check) | check ms | valid |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  std::vector<double> all;
+              "build ms (median of 3, incl. check) | check ms | relax + refine ms | energy: built, relaxed, refined (Steiner) | valid |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::vector<double> all, total;
   for(int c = 0; c < pairs; ++c) {
     const Pair pr = random_pair(rng, 2 + 2 * c);
     const Features f = random_features(rng, pr.s0, n, 0.1, 0);
-    std::vector<double> build_ms, check_ms;
+    std::vector<double> build_ms, check_ms, opt_ms;
+    double e0 = 0, e1 = 0, e2 = 0;
+    std::size_t steiner = 0;
     std::size_t verts = 0, soft = 0, patches = 0;
     bool valid = false;
     const char* error = nullptr;
@@ -35,10 +37,21 @@ int main(int argc, char** argv)
         const auto t0 = std::chrono::steady_clock::now();
         const PCP::Patch_layout<> L(pr.s0, pr.s1, f.p0, f.p1, f.pairs);
         const auto t1 = std::chrono::steady_clock::now();
-        valid = L.is_valid();
         const auto t2 = std::chrono::steady_clock::now();
+        PCP::Patch_layout<> M = L;
+        const PCP::Layout_optimization_report r1 = M.relax();
+        const PCP::Layout_optimization_report r2 = M.refine();
+        const auto t3 = std::chrono::steady_clock::now();
+        valid = L.is_valid() && M.is_valid();
+        opt_ms.push_back(std::chrono::duration<double, std::milli>(t3 - t2).count());
+        e0 = r1.energy_before;
+        e1 = r1.energy_after;
+        e2 = r2.energy_after;
+        steiner = r2.changes;
         build_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-        check_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+        const auto t4 = std::chrono::steady_clock::now();
+        (void)L.validity();
+        check_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t4).count());
         verts = L.vertices().size();
         soft = L.number_of_soft_constraints();
         patches = L.patches().size();
@@ -49,20 +62,27 @@ int main(int argc, char** argv)
       }
     }
     if(error != nullptr) {
-      std::printf("| %d | %zu | %zu | %zu | %zu | %zu | - | - | - | - | - | error: %s |\n", c,
+      std::printf("| %d | %zu | %zu | %zu | %zu | %zu | - | - | - | - | - | - | - | error: %s |\n", c,
                   pr.s0.polycube().voxels().size(), pr.s0.number_of_squarelets(), pr.s0.planes().size(),
                   pr.s0.corners().size(), n, error);
       continue;
     }
     std::sort(build_ms.begin(), build_ms.end());
     std::sort(check_ms.begin(), check_ms.end());
+    std::sort(opt_ms.begin(), opt_ms.end());
     all.push_back(build_ms[1]);
-    std::printf("| %d | %zu | %zu | %zu | %zu | %zu | %zu | %zu | %zu | %.1f | %.1f | %s |\n", c,
+    total.push_back(build_ms[1] + opt_ms[1]);
+    std::printf("| %d | %zu | %zu | %zu | %zu | %zu | %zu | %zu | %zu | %.1f | %.1f | %.1f | %.3f, %.3f, %.3f (%zu) | %s |\n", c,
                 pr.s0.polycube().voxels().size(), pr.s0.number_of_squarelets(), pr.s0.planes().size(),
-                pr.s0.corners().size(), n, verts, soft, patches, build_ms[1], check_ms[1], valid ? "yes" : "NO");
+                pr.s0.corners().size(), n, verts, soft, patches, build_ms[1], check_ms[1], opt_ms[1], e0, e1, e2,
+                steiner, valid ? "yes" : "NO");
   }
   std::sort(all.begin(), all.end());
   if(!all.empty())
-    std::printf("\nmedian build time over %zu pairs: %.1f ms, max %.1f ms\n", all.size(), all[all.size() / 2], all.back());
+  {
+    std::sort(total.begin(), total.end());
+    std::printf("\nmedian build time over %zu pairs: %.1f ms, max %.1f ms; build + relax + refine: median %.1f ms, max %.1f ms\n",
+                all.size(), all[all.size() / 2], all.back(), total[total.size() / 2], total.back());
+  }
   return 0;
 }

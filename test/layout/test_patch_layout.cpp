@@ -306,6 +306,38 @@ TEST(PatchLayout, SwappedOrderNeedsSoftConstraints)
   }
 }
 
+// Relaxation and refinement lower the energy, keep the layouts valid and the features in place.
+TEST(PatchLayout, OptimizationLowersEnergy)
+{
+  std::mt19937 rng(5);
+  std::size_t soft_cases = 0, refined = 0;
+  for(int c = 0; c < 6; ++c) {
+    const Pair pair = random_pair(rng, 3 + c);
+    const Features f = random_features(rng, pair.s0, 12, 0.3, 0);
+    Layout L(pair.s0, pair.s1, f.p0, f.p1, f.pairs);
+    const double e0 = L.energy();
+    EXPECT_GE(e0, 4.0);
+    const PCP::Layout_optimization_report r1 = L.relax();
+    EXPECT_DOUBLE_EQ(r1.energy_before, e0);
+    EXPECT_LE(r1.energy_after, r1.energy_before);
+    if(L.number_of_soft_constraints() > 0)
+      ++soft_cases;
+    EXPECT_TRUE(L.is_valid()) << L.validity().problem;
+    const PCP::Layout_optimization_report r2 = L.refine();
+    EXPECT_LE(r2.energy_after, r2.energy_before);
+    if(r2.changes > 0) {
+      ++refined;
+      EXPECT_LT(r2.energy_after, r2.energy_before);
+    }
+    EXPECT_TRUE(L.is_valid()) << L.validity().problem;
+    independent_checks(L, f, rng);
+    std::cout << "[ layout  ] pair " << c << ": energy " << e0 << " -> relaxed " << r1.energy_after << " ("
+              << r1.changes << " moves, " << L.number_of_soft_constraints() << " soft) -> refined "
+              << r2.energy_after << " (" << r2.changes << " Steiner)\n";
+  }
+  EXPECT_GT(refined, 0u);
+}
+
 // Issue 7's stress test: 200 random configurations (3 to 40 pairs) on generated polycube pairs.
 TEST(PatchLayout, StressRandomConfigurations)
 {

@@ -3,6 +3,7 @@
 #ifndef CGAL_POLYCUBE_CROSS_PARAM_PATCH_LAYOUT_H
 #define CGAL_POLYCUBE_CROSS_PARAM_PATCH_LAYOUT_H
 
+#include <CGAL/Polycube_cross_param/Distortion_metrics.h>
 #include <CGAL/Polycube_cross_param/Error.h>
 #include <CGAL/Polycube_cross_param/Polycube_surface.h>
 #include <CGAL/Polycube_cross_param/internal/Patch_layout/Layout_checker.h>
@@ -10,10 +11,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <map>
 #include <memory>
+#include <queue>
 #include <set>
 #include <string>
 #include <utility>
@@ -172,6 +175,28 @@ struct Patch_layout_options
   std::size_t max_soft_constraints_per_plane = 64;
   /// Run the independent validity check on the result and throw `invalid_result` when it fails.
   bool check_result = true;
+};
+
+/// Options of the optimization of the layouts (soft-constraint relaxation and Steiner refinement).
+struct Layout_optimization_options
+{
+  /// The weight of the area term in Degener's energy \f$e_{angle}\,e_{area}^{\theta}\f$.
+  double theta = 1.0;
+  /// Rounds over all movable vertices in the relaxation.
+  std::size_t iterations = 10;
+  /// Refinement: the largest number of Steiner pairs inserted.
+  std::size_t steiner_budget = 20;
+  /// Refinement: patches whose energy is below this value are not refined (the minimum is
+  /// \f$2^{1+\theta}\f$, 4 for \f$\theta = 1\f$).
+  double energy_threshold = 4.4;
+};
+
+/// What an optimization step did: the layouts' energy before and after (`Patch_layout::energy()`).
+struct Layout_optimization_report
+{
+  double energy_before = 0;   ///< the energy before
+  double energy_after = 0;    ///< the energy after
+  std::size_t changes = 0;    ///< accepted vertex moves (relaxation) or Steiner pairs kept (refinement)
 };
 
 /*!
@@ -358,8 +383,348 @@ public:
     return surface(1 - k).locate(typename GeomTraits::Point_3(p[0], p[1], p[2]));
   }
 
+  /*!
+  \brief returns the energy of the map between the two layouts (each patch of polycube 0 onto
+  its partner, affine in the developed triangles).
+
+  It is the area-weighted mean of Degener's energy \f$e_{angle}\,e_{area}^{\theta}\f$ (not
+  halved, at least \f$2^{1+\theta}\f$) after scaling polycube 1 to the area of polycube 0; the
+  weight of a patch is the mean of its two areas. It is measured in the polycubes' own flat
+  metric (not through maps from meshes).
+  \param theta the weight of the area term
+  \return the energy; infinity when a patch is degenerate or flipped
+  */
+  double energy(double theta = 1.0) const
+  {
+    const double sc = scale();
+    double num = 0, den = 0;
+    for(std::size_t t = 0; t < patches_.size(); ++t) {
+      const std::array<double, 2> ew = patch_energy(t, theta, sc);
+      num += ew[0] * ew[1];
+      den += ew[1];
+    }
+    return den > 0 ? num / den : 0.0;
+  }
+
+  /*!
+  \brief moves the soft constraints and Steiner vertices on both polycubes (symmetrically: in
+  turn on each) to lower the energy of their patches, keeping the layouts valid; hard features,
+  corners and plane vertices stay.
+
+  Each move is a step along the numerical gradient of the vertex's patch energies with
+  backtracking, accepted when the energy drops and every incident patch stays a positive
+  triangle (exact orientation) inside the plane; the whole relaxation is undone if the
+  independent check fails at the end.
+  \param options the options (`theta`, `iterations`)
+  \return the energy before and after, and the number of accepted moves
+  */
+  Layout_optimization_report relax(const Layout_optimization_options& options = Layout_optimization_options())
+  {
+    Layout_optimization_report r;
+    r.energy_before = energy(options.theta);
+    const std::vector<Layout_vertex> vbak = vertices_;
+    const std::vector<Layout_path> pbak = paths_;
+    std::vector<std::size_t> movable;
+    for(std::size_t v = 0; v < vertices_.size(); ++v)
+      if(vertices_[v].kind == Layout_vertex_kind::soft_constraint || vertices_[v].kind == Layout_vertex_kind::steiner)
+        movable.push_back(v);
+    for(std::size_t it = 0; it < options.iterations; ++it)
+      for(std::size_t v : movable)
+        for(int k = 0; k < 2; ++k)
+          r.changes += move_vertex(v, k, options.theta) ? 1 : 0;
+    if(!validity().valid) {
+      vertices_ = vbak;
+      paths_ = pbak;
+      r.changes = 0;
+    }
+    r.energy_after = energy(options.theta);
+    return r;
+  }
+
+  /*!
+  \brief refines the layouts with Steiner vertices where the energy is highest.
+
+  A priority queue holds the patches by energy; for the worst one above `energy_threshold`,
+  its longest side inside a plane (length summed on both polycubes) is split at its midpoint on
+  both polycubes (its two patches become four; the map is unchanged), the new vertex is relaxed,
+  and the insertion is kept only when the energy of the layouts drops; up to `steiner_budget`
+  insertions. Every kept insertion leaves the layouts valid (checked).
+  \param options the options (`theta`, `steiner_budget`, `energy_threshold`, `iterations` for
+         the new vertex)
+  \return the energy before and after, and the number of Steiner pairs kept
+  */
+  Layout_optimization_report refine(const Layout_optimization_options& options = Layout_optimization_options())
+  {
+    Layout_optimization_report r;
+    r.energy_before = energy(options.theta);
+    double current = r.energy_before;
+    const double sc = scale();
+    std::priority_queue<std::pair<double, std::size_t>> queue;
+    for(std::size_t t = 0; t < patches_.size(); ++t)
+      queue.push({patch_energy(t, options.theta, sc)[0], t});
+    std::size_t tries = 0;
+    while(!queue.empty() && r.changes < options.steiner_budget && tries < 4 * options.steiner_budget + 4) {
+      const std::pair<double, std::size_t> top = queue.top();
+      queue.pop();
+      if(top.first < options.energy_threshold)
+        break;
+      if(top.second >= patches_.size() || patch_energy(top.second, options.theta, sc)[0] != top.first)
+        continue; // stale entry
+      ++tries;
+      const std::vector<Layout_vertex> vbak = vertices_;
+      const std::vector<Layout_path> pbak = paths_;
+      const std::vector<Layout_patch> tbak = patches_;
+      const std::vector<std::vector<std::size_t>> qbak = patches_of_plane_;
+      const std::size_t m = split_longest_side(top.second);
+      if(m == internal::Patch_layout_impl::npos)
+        continue;
+      for(std::size_t it = 0; it < options.iterations; ++it)
+        for(int k = 0; k < 2; ++k)
+          move_vertex(m, k, options.theta);
+      const double e = energy(options.theta);
+      if(e < current && validity().valid) {
+        current = e;
+        ++r.changes;
+        for(std::size_t t = 0; t < patches_.size(); ++t)
+          for(std::size_t c : patches_[t].vertices)
+            if(c == m)
+              queue.push({patch_energy(t, options.theta, sc)[0], t});
+      } else {
+        vertices_ = vbak;
+        paths_ = pbak;
+        patches_ = tbak;
+        patches_of_plane_ = qbak;
+      }
+    }
+    r.energy_after = energy(options.theta);
+    return r;
+  }
+
 private:
   using Geometry = internal::Patch_layout_impl::Plane_geometry<Surface>;
+
+  // The factor bringing the area of polycube 1 to that of polycube 0.
+  double scale() const
+  {
+    double a[2] = {0, 0};
+    for(int k = 0; k < 2; ++k)
+      for(std::size_t t = 0; t < patches_.size(); ++t)
+        a[k] += patch_area(t, k);
+    return a[1] > 0 ? std::sqrt(a[0] / a[1]) : 1.0;
+  }
+
+  double patch_area(std::size_t t, int k) const
+  {
+    const Layout_patch& p = patches_[t];
+    const int a = surface(k).planes()[p.plane].axis, u = (a + 1) % 3, v = (a + 2) % 3;
+    const auto& A = vertices_[p.vertices[0]].position[k];
+    const auto& B = vertices_[p.vertices[1]].position[k];
+    const auto& C = vertices_[p.vertices[2]].position[k];
+    const double det = (B[u] - A[u]) * (C[v] - A[v]) - (B[v] - A[v]) * (C[u] - A[u]);
+    return 0.5 * std::abs(det);
+  }
+
+  bool patch_positive(std::size_t t, int k) const
+  {
+    const Layout_patch& p = patches_[t];
+    return CGAL::orientation(geometry_[k]->epoint(p.plane, vertices_[p.vertices[0]].position[k]),
+                             geometry_[k]->epoint(p.plane, vertices_[p.vertices[1]].position[k]),
+                             geometry_[k]->epoint(p.plane, vertices_[p.vertices[2]].position[k])) == CGAL::LEFT_TURN;
+  }
+
+  // {Degener energy, weight} of one patch.
+  std::array<double, 2> patch_energy(std::size_t t, double theta, double sc) const
+  {
+    using P = typename GeomTraits::Point_3;
+    const Layout_patch& p = patches_[t];
+    std::array<P, 3> a, b;
+    for(int i = 0; i < 3; ++i) {
+      const auto& x = vertices_[p.vertices[i]].position[0];
+      const auto& y = vertices_[p.vertices[i]].position[1];
+      a[i] = P(x[0], x[1], x[2]);
+      b[i] = P(sc * y[0], sc * y[1], sc * y[2]);
+    }
+    const double w = 0.5 * (patch_area(t, 0) + sc * sc * patch_area(t, 1));
+    if(!patch_positive(t, 0) || !patch_positive(t, 1))
+      return {{std::numeric_limits<double>::infinity(), w}};
+    const std::array<double, 4> sv = triangle_map_singular_values(a[0], a[1], a[2], b[0], b[1], b[2]);
+    return {{degener_energy(sv[0], sv[1], theta), w}};
+  }
+
+  std::vector<std::size_t> incident_patches(std::size_t v) const
+  {
+    std::vector<std::size_t> out;
+    for(std::size_t t = 0; t < patches_.size(); ++t)
+      if(patches_[t].vertices[0] == v || patches_[t].vertices[1] == v || patches_[t].vertices[2] == v)
+        out.push_back(t);
+    return out;
+  }
+
+  void set_position(std::size_t v, int k, const std::array<double, 3>& x)
+  {
+    vertices_[v].position[k] = x;
+    for(Layout_path& p : paths_) {
+      if(p.source == v)
+        p.pieces[k].front().source = x;
+      if(p.target == v)
+        p.pieces[k].back().target = x;
+    }
+  }
+
+  // One gradient step with backtracking for vertex v on polycube k; returns whether it moved.
+  bool move_vertex(std::size_t v, int k, double theta)
+  {
+    using namespace internal::Patch_layout_impl;
+    const std::vector<std::size_t> star = incident_patches(v);
+    if(star.empty())
+      return false;
+    const double sc = scale();
+    const std::size_t plane = patches_[star.front()].plane;
+    for(std::size_t t : star)
+      if(patches_[t].plane != plane)
+        return false;
+    const int a = surface(k).planes()[plane].axis, u = (a + 1) % 3, w = (a + 2) % 3;
+    auto local = [&]() {
+      double e = 0;
+      for(std::size_t t : star) {
+        const std::array<double, 2> ew = patch_energy(t, theta, sc);
+        e += ew[0] * ew[1];
+      }
+      return e;
+    };
+    const std::array<double, 3> x0 = vertices_[v].position[k];
+    double len = std::numeric_limits<double>::infinity();
+    for(std::size_t t : star)
+      for(std::size_t c : patches_[t].vertices)
+        if(c != v) {
+          const auto& y = vertices_[c].position[k];
+          len = (std::min)(len, std::hypot(y[u] - x0[u], y[w] - x0[w]));
+        }
+    const double e0 = local();
+    if(!(e0 < std::numeric_limits<double>::infinity()))
+      return false;
+    const double h = 1e-6 * len;
+    std::array<double, 2> grad{{0, 0}};
+    for(int d = 0; d < 2; ++d) {
+      std::array<double, 3> x = x0;
+      x[d == 0 ? u : w] += h;
+      set_position(v, k, x);
+      const double ep = local();
+      x[d == 0 ? u : w] -= 2 * h;
+      set_position(v, k, x);
+      const double em = local();
+      grad[d] = (ep - em) / (2 * h);
+    }
+    set_position(v, k, x0);
+    const double gn = std::hypot(grad[0], grad[1]);
+    if(!(gn > 0) || !std::isfinite(gn))
+      return false;
+    double step = 0.25 * len;
+    for(int tries = 0; tries < 12; ++tries, step *= 0.5) {
+      std::array<double, 3> x = x0;
+      x[u] -= step * grad[0] / gn;
+      x[w] -= step * grad[1] / gn;
+      const Point_class c = geometry_[k]->classify(x);
+      if(c.kind != Point_class::plane_interior || c.plane != plane)
+        continue;
+      set_position(v, k, x);
+      bool ok = true;
+      for(std::size_t t : star)
+        ok = ok && patch_positive(t, k);
+      if(ok && local() < e0)
+        return true;
+      set_position(v, k, x0);
+    }
+    return false;
+  }
+
+  // Splits the longest side inside a plane of patch t and of its neighbour at the midpoints.
+  std::size_t split_longest_side(std::size_t t)
+  {
+    using namespace internal::Patch_layout_impl;
+    std::size_t best = npos;
+    double best_len = -1;
+    for(int i = 0; i < 3; ++i) {
+      const std::size_t e = patches_[t].paths[i];
+      if(e < boundary_planes_.size())
+        continue; // on a polycube edge
+      double len = 0;
+      for(int k = 0; k < 2; ++k) {
+        const auto& a = vertices_[paths_[e].source].position[k];
+        const auto& b = vertices_[paths_[e].target].position[k];
+        len += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+      }
+      if(len > best_len) {
+        best_len = len;
+        best = static_cast<std::size_t>(i);
+      }
+    }
+    if(best == npos)
+      return npos;
+    const std::size_t e = patches_[t].paths[best];
+    std::size_t t2 = npos;
+    for(std::size_t q = 0; q < patches_.size(); ++q)
+      if(q != t && (patches_[q].paths[0] == e || patches_[q].paths[1] == e || patches_[q].paths[2] == e))
+        t2 = q;
+    if(t2 == npos)
+      return npos;
+    const std::size_t a = paths_[e].source, b = paths_[e].target;
+    Layout_vertex m;
+    m.kind = Layout_vertex_kind::steiner;
+    for(int k = 0; k < 2; ++k)
+      for(int c = 0; c < 3; ++c)
+        m.position[k][c] = 0.5 * (vertices_[a].position[k][c] + vertices_[b].position[k][c]);
+    for(int k = 0; k < 2; ++k) {
+      const Point_class c = geometry_[k]->classify(m.position[k]);
+      if(c.kind != Point_class::plane_interior)
+        return npos;
+      for(const Layout_vertex& w : vertices_)
+        if(w.position[k] == m.position[k])
+          return npos;
+    }
+    const std::size_t mv = vertices_.size();
+    vertices_.push_back(m);
+    const std::size_t plane = patches_[t].plane;
+    auto new_path = [&](std::size_t x, std::size_t y) {
+      Layout_path p;
+      p.source = x;
+      p.target = y;
+      for(int k = 0; k < 2; ++k) {
+        Path_piece pc;
+        pc.plane = plane;
+        pc.source = vertices_[x].position[k];
+        pc.target = vertices_[y].position[k];
+        p.pieces[k].push_back(pc);
+      }
+      paths_.push_back(p);
+      return paths_.size() - 1;
+    };
+    // The old path becomes a -> m; a new one m -> b.
+    paths_[e].target = mv;
+    for(int k = 0; k < 2; ++k)
+      paths_[e].pieces[k].back().target = m.position[k];
+    const std::size_t e_mb = new_path(mv, b);
+    for(std::size_t q : {t, t2}) {
+      const Layout_patch old = patches_[q];
+      int i = 0;
+      while(old.paths[i] != e)
+        ++i;
+      // Corners: x = vertices[i], y = vertices[i+1] (the split side), z = vertices[i+2].
+      const std::size_t x = old.vertices[i], y = old.vertices[(i + 1) % 3], z = old.vertices[(i + 2) % 3];
+      const std::size_t e_mz = new_path(mv, z);
+      const std::size_t e_xm = x == a ? e : e_mb, e_my = y == b ? e_mb : e;
+      Layout_patch p1, p2;
+      p1.plane = p2.plane = plane;
+      p1.vertices = {{x, mv, z}};
+      p1.paths = {{e_xm, e_mz, old.paths[(i + 2) % 3]}};
+      p2.vertices = {{mv, y, z}};
+      p2.paths = {{e_my, old.paths[(i + 1) % 3], e_mz}};
+      patches_[q] = p1;
+      patches_of_plane_[plane].push_back(patches_.size());
+      patches_.push_back(p2);
+    }
+    return mv;
+  }
 
   void build(const std::vector<Polycube_point>& points0, const std::vector<Polycube_point>& points1,
              const std::vector<std::pair<std::size_t, std::size_t>>& features, const Patch_layout_options& options)

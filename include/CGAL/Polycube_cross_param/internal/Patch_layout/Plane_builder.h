@@ -21,8 +21,6 @@
 #include <array>
 #include <cmath>
 #include <functional>
-#include <cstdlib>
-#include <iostream>
 #include <numeric>
 #include <utility>
 #include <vector>
@@ -92,16 +90,6 @@ public:
     while(d > 0 && soft_added_ < max_soft && attempts < 4 * max_soft + 8) {
       bool improved = false;
       const std::vector<std::array<P3, 2>> cands = soft_candidates();
-      if(std::getenv("PCP_LAYOUT_DEBUG")) {
-        std::cerr << "plane " << plane_ << ": deficit " << d << ", " << V_.size() << " vertices, " << E_.size()
-                  << " edges, " << cands.size() << " soft candidates\n";
-        for(const Cycle& c : cycles()) {
-          std::cerr << (c.inside ? " in:" : " out:");
-          for(std::size_t w : c.v)
-            std::cerr << ' ' << w;
-          std::cerr << '\n';
-        }
-      }
       for(const std::array<P3, 2>& c : cands) {
         ++attempts;
         Plane_builder trial = *this;
