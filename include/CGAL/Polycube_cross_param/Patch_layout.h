@@ -175,6 +175,11 @@ struct Patch_layout_options
   std::size_t max_soft_constraints_per_plane = 64;
   /// Run the independent validity check on the result and throw `invalid_result` when it fails.
   bool check_result = true;
+  /// The construction strategies tried in turn on each plane, the first that succeeds is kept:
+  /// each value is a clearance margin; a positive margin also rejects (in floating point) paths
+  /// passing closer than margin times their length to another vertex or leaving a vertex at an
+  /// angle below margin (radians) to another path; 0 relies on exact validity alone.
+  std::vector<double> clearance_margins{{1e-2, 0.0}};
 };
 
 /// Options of the optimization of the layouts (soft-constraint relaxation and Steiner refinement).
@@ -866,27 +871,41 @@ private:
     const std::array<const Geometry*, 2> g{{geometry_[0].get(), geometry_[1].get()}};
     patches_of_plane_.assign(s0.planes().size(), {});
     for(std::size_t pl = 0; pl < s0.planes().size(); ++pl) {
-      Plane_builder<Surface> b(g, pl);
-      std::map<std::size_t, std::size_t> local;
-      for(std::size_t v = 0; v < vertices_.size(); ++v) {
-        const bool in = vertices_[v].kind == Layout_vertex_kind::hard_feature
-                          ? fplane[vertices_[v].feature] == pl
-                          : g[0]->plane_contains(pl, vertices_[v].position[0]);
-        if(in)
-          local[v] = b.add_vertex(v, vertices_[v].position);
-      }
-      for(std::size_t e = 0; e < boundary_planes_.size(); ++e)
-        if(boundary_planes_[e].first == pl || boundary_planes_[e].second == pl) {
-          const Layout_path& p = paths_[e];
-          const int left = g[0]->side_of_boundary(pl, vertices_[p.source].position[0], vertices_[p.target].position[0]);
-          b.add_boundary_edge(local.at(p.source), local.at(p.target), e, left);
+      // Strategies in turn, the first that succeeds is kept: with a clearance margin (no path
+      // grazing a vertex, no sliver angle), then exact validity alone.
+      std::vector<Plane_builder<Surface>> tried;
+      bool done = false;
+      for(double margin : options.clearance_margins) {
+        Plane_builder<Surface> b(g, pl, margin);
+        std::map<std::size_t, std::size_t> local;
+        for(std::size_t v = 0; v < vertices_.size(); ++v) {
+          const bool in = vertices_[v].kind == Layout_vertex_kind::hard_feature
+                            ? fplane[vertices_[v].feature] == pl
+                            : g[0]->plane_contains(pl, vertices_[v].position[0]);
+          if(in)
+            local[v] = b.add_vertex(v, vertices_[v].position);
         }
-      if(!b.run(options.max_soft_constraints_per_plane)) {
+        for(std::size_t e = 0; e < boundary_planes_.size(); ++e)
+          if(boundary_planes_[e].first == pl || boundary_planes_[e].second == pl) {
+            const Layout_path& p = paths_[e];
+            const int left = g[0]->side_of_boundary(pl, vertices_[p.source].position[0], vertices_[p.target].position[0]);
+            b.add_boundary_edge(local.at(p.source), local.at(p.target), e, left);
+          }
+        done = b.run(options.max_soft_constraints_per_plane);
+        tried.push_back(std::move(b));
+        if(done)
+          break;
+      }
+      if(tried.empty())
+        throw Patch_layout_error(C::construction_failed, "no strategy (empty clearance_margins)");
+      if(!done) {
         if(options.max_soft_constraints_per_plane == 0)
           throw Patch_layout_error(C::unmatchable_cyclic_order, "plane " + std::to_string(pl));
         throw Patch_layout_error(C::construction_failed, "plane " + std::to_string(pl) + " after " +
-                                                           std::to_string(b.soft_constraints()) + " soft constraints");
+                                                           std::to_string(tried.back().soft_constraints()) +
+                                                           " soft constraints");
       }
+      const Plane_builder<Surface>& b = tried.back();
       // Commit: soft vertices, new paths, patches.
       std::vector<std::size_t> global(b.vertices().size());
       for(std::size_t i = 0; i < b.vertices().size(); ++i) {

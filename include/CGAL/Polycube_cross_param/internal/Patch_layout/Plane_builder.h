@@ -48,7 +48,10 @@ public:
     int boundary_left = 0;          // +1: the plane is left of a->b, -1: right, 0: inside path
   };
 
-  Plane_builder(const std::array<const Plane_geometry<Surface>*, 2>& g, std::size_t plane) : g_(g), plane_(plane)
+  // margin > 0: also reject (in floating point) paths passing closer than margin * length to
+  // another vertex or leaving a vertex at an angle below margin (radians) to another path.
+  Plane_builder(const std::array<const Plane_geometry<Surface>*, 2>& g, std::size_t plane, double margin = 0)
+    : g_(g), plane_(plane), margin_(margin)
   {
     a_ = g_[0]->axis(plane);
     u_ = (a_ + 1) % 3;
@@ -176,9 +179,37 @@ private:
     return R[(i + R.size() - 1) % R.size()];
   }
 
+  bool clear(int k, std::size_t a, std::size_t b) const
+  {
+    const std::array<double, 2> pa = raw(k, a), pb = raw(k, b);
+    const double dx = pb[0] - pa[0], dy = pb[1] - pa[1], len = std::hypot(dx, dy);
+    for(std::size_t w = 0; w < V_.size(); ++w) {
+      if(w == a || w == b)
+        continue;
+      const std::array<double, 2> q = raw(k, w);
+      const double t = ((q[0] - pa[0]) * dx + (q[1] - pa[1]) * dy) / (len * len);
+      const double cx = pa[0] + (std::min)(1.0, (std::max)(0.0, t)) * dx, cy = pa[1] + (std::min)(1.0, (std::max)(0.0, t)) * dy;
+      if(std::hypot(q[0] - cx, q[1] - cy) < margin_ * len)
+        return false;
+    }
+    for(std::size_t end : {a, b}) {
+      const std::size_t o = end == a ? b : a;
+      const std::array<double, 2> p = raw(k, end), d = {{raw(k, o)[0] - p[0], raw(k, o)[1] - p[1]}};
+      for(std::size_t e : rot_[k][end]) {
+        const std::array<double, 2> r = raw(k, other(e, end)), f = {{r[0] - p[0], r[1] - p[1]}};
+        const double c = d[0] * f[1] - d[1] * f[0], dot = d[0] * f[0] + d[1] * f[1];
+        if(std::abs(std::atan2(c, dot)) < margin_)
+          return false;
+      }
+    }
+    return true;
+  }
+
   bool segment_ok(int k, std::size_t a, std::size_t b) const
   {
     using ESeg = EK::Segment_2;
+    if(margin_ > 0 && !clear(k, a, b))
+      return false;
     if(!g_[k]->plane_contains_segment(plane_, V_[a].position[k], V_[b].position[k]))
       return false;
     const ESeg s(V_[a].p[k], V_[b].p[k]);
@@ -564,6 +595,7 @@ private:
 
   std::array<const Plane_geometry<Surface>*, 2> g_;
   std::size_t plane_;
+  double margin_ = 0;
   int a_ = 0, u_ = 1, v_ = 2;
   std::vector<Local_vertex> V_;
   std::vector<Local_edge> E_;
