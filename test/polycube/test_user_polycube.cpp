@@ -1,0 +1,271 @@
+// Mapping a mesh onto a user polycube (issue 5 items 1 and 5, issue 6 item 3): meshes made from a
+// polycube's own surface map back onto it (certified, on the file's plane coordinates); a blob
+// onto a box; the shipped hand-made polycube of the generated animal; robustness (wrong genus,
+// non-manifold polycube, a plane with a hole, a mesh rotated 45 degrees, zero-area and sliver
+// faces): a clear error or a certified map, never an invalid map reported as valid.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Polycube_cross_param/Polycube_io.h>
+#include <CGAL/Polycube_cross_param/User_polycube_map.h>
+
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include "test_support.h"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+namespace pcp = CGAL::Polycube_cross_param;
+using Mesh = pcp::Polycube_map::Mesh;
+using Point = pcp::Polycube_map::Point_3;
+
+namespace {
+
+// The surface of a polycube cut into about `triangles` triangles (the transfer's own
+// triangulation), as a mesh to map.
+Mesh polycube_mesh(const pcp::Polycube& p, std::size_t triangles)
+{
+  const pcp::Polycube_surface<> s(p);
+  return pcp::internal::user_polycube::triangulate(s, triangles).mesh;
+}
+
+pcp::Polycube l_shape(const pcp::Polycube::Grid_lines& lines)
+{
+  return pcp::Polycube(lines, {{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}});
+}
+
+Mesh read_mesh(const std::string& path)
+{
+  Mesh m;
+  EXPECT_TRUE(CGAL::IO::read_polygon_mesh(path, m)) << path;
+  return m;
+}
+
+// Whatever is claimed is true: when the map is said to land on the user's polycube, it is
+// certified, no face is flipped (independent exact count of the distortion metrics), every
+// image vertex lies on a plane of the placed polycube, and the covering degree is 1.
+void expect_consistent(const pcp::User_polycube_map& r, const std::string& name)
+{
+  ASSERT_TRUE(r.map.has_value()) << name;
+  if(!r.on_user_polycube) {
+    std::cout << name << ": not on the user's coordinates (" << r.on_polycube.problem << r.certificate.message << ")\n";
+    return;
+  }
+  EXPECT_TRUE(r.certificate.bijective) << name << ": " << r.certificate.message;
+  EXPECT_EQ(r.certificate.flipped, 0u) << name;
+  EXPECT_NEAR(r.certificate.degree, 1.0, 1e-6) << name;
+  EXPECT_EQ(r.distortion.flipped, 0u) << name;
+  EXPECT_LT(r.plane_area_error, 1e-9) << name;
+  const pcp::Polycube_map_image& im = r.on_polycube.image;
+  for(std::size_t t = 0; t < im.triangles.size(); ++t) {
+    const pcp::Polycube_chart_plane& c = im.charts[im.triangle_chart[t]];
+    EXPECT_EQ(c.coordinate, r.labeling.planes[r.chart_plane[im.triangle_chart[t]]].coordinate) << name;
+  }
+  // Every image vertex of the refined mesh is on the surface of the placed polycube.
+  const pcp::Polycube_surface<> s(r.labeling.placed_polycube);
+  ASSERT_EQ(r.on_polycube.vertex_points.size(), num_vertices(r.map->refined_mesh())) << name;
+  std::size_t off = 0;
+  for(const auto& p : r.on_polycube.vertex_points) {
+    try {
+      (void)s.locate(Point(p[0], p[1], p[2]));
+    } catch(const pcp::Polycube_error&) {
+      ++off;
+    }
+  }
+  EXPECT_EQ(off, 0u) << name << ": image vertices off the placed polycube";
+  std::cout << name << ": " << r.labeling.planes.size() << " planes, certified on the user's polycube ("
+            << r.on_polycube.method << "), E_angle "
+            << r.distortion.e_angle << ", E_area " << r.distortion.e_area << "\n";
+}
+
+} // namespace
+
+TEST(UserPolycube, ErrorCodesHaveMessages)
+{
+  using C = pcp::User_polycube_error_code;
+  for(C c : {C::genus_mismatch, C::plane_not_a_disk, C::invalid_polycube_labeling, C::structure_not_reached, C::empty_mesh})
+    EXPECT_EQ(pcp::user_polycube_error_message(c).find("unknown"), std::string::npos);
+  EXPECT_EQ(pcp::User_polycube_error(C::genus_mismatch, "x").exit_status(), 2);
+  EXPECT_EQ(pcp::User_polycube_error(C::structure_not_reached, "x").exit_status(), 3);
+}
+
+TEST(UserPolycube, MeshOfAPolycubeMapsBackOntoIt)
+{
+  // An L-shaped polycube with unequal cells; the mesh is its own surface, so the transfer is
+  // exact and the map lands on the file's coordinates.
+  const pcp::Polycube p = l_shape({{{0, 1, 3}, {0, 2, 2.5}, {0, 1}}});
+  const Mesh m = polycube_mesh(p, 3000);
+  const pcp::User_polycube_map r = pcp::map_onto_user_polycube(m, p);
+  EXPECT_TRUE(r.labeling.pairing.shared);
+  EXPECT_EQ(r.labeling.planes.size(), 8u);
+  EXPECT_TRUE(r.map->certificate().bijective) << r.map->certificate().message;
+  EXPECT_TRUE(r.on_user_polycube) << r.on_polycube.problem << r.certificate.message;
+  expect_consistent(r, "L onto itself");
+  EXPECT_LT(r.distortion.e_angle, 1.2);
+}
+
+TEST(UserPolycube, PlaneCoordinatesOfTheFileAreImposed)
+{
+  // The same voxels with other grid lines: the map lands on the file's proportions (bounding-box
+  // placement), not on the mesh's.
+  const pcp::Polycube mesh_shape = l_shape({{{0, 1, 3}, {0, 2, 2.5}, {0, 1}}});
+  const pcp::Polycube file = l_shape({{{0, 1, 2}, {0, 1, 2}, {0, 1}}});
+  const Mesh m = polycube_mesh(mesh_shape, 3000);
+  const pcp::User_polycube_map r = pcp::map_onto_user_polycube(m, file);
+  ASSERT_TRUE(r.labeling.pairing.shared);
+  EXPECT_TRUE(r.on_polycube.imposed) << r.on_polycube.problem;
+  expect_consistent(r, "L onto the unit L");
+  // The placed grid lines are the file's, stretched onto the mesh's bounding box.
+  EXPECT_DOUBLE_EQ(r.labeling.placed_polycube.grid_line(0, 1), 1.5);
+  EXPECT_DOUBLE_EQ(r.labeling.placed_polycube.grid_line(1, 1), 1.25);
+}
+
+TEST(UserPolycube, ImposingRefusesAnotherOrder)
+{
+  const pcp::Polycube p = pcp::Polycube::unit({{{0, 0, 0}}});
+  const Mesh m = polycube_mesh(p, 2000);
+  const pcp::User_polycube_map r = pcp::map_onto_user_polycube(m, p);
+  ASSERT_TRUE(r.on_user_polycube);
+  std::vector<double> wanted;
+  for(const auto& c : r.map->image().charts)
+    wanted.push_back(c.sign > 0 ? 0.0 : 1.0); // +X below -X: the box turned inside out
+  const pcp::Imposed_plane_coordinates bad = pcp::impose_plane_coordinates(r.map->image(), wanted);
+  EXPECT_FALSE(bad.imposed);
+  EXPECT_NE(bad.problem.find("another order"), std::string::npos) << bad.problem;
+  EXPECT_FALSE(pcp::impose_plane_coordinates(r.map->image(), {1.0}).imposed);
+}
+
+TEST(UserPolycube, BlobOntoABox)
+{
+  const Mesh m = read_mesh(pcp_test::generated_mesh("blob.off"));
+  const pcp::User_polycube_map r = pcp::map_onto_user_polycube(m, pcp::Polycube::unit({{{0, 0, 0}}}));
+  EXPECT_TRUE(r.on_user_polycube) << r.on_polycube.problem << r.certificate.message;
+  expect_consistent(r, "blob onto a box");
+  EXPECT_LT(r.distortion.e_angle, 1.3);
+}
+
+TEST(UserPolycube, WrongGenusIsBadInput)
+{
+  const Mesh torus = read_mesh(pcp_test::generated_mesh("torus.off"));
+  try {
+    pcp::label_mesh_from_polycube(torus, pcp::Polycube::unit({{{0, 0, 0}}}));
+    ADD_FAILURE() << "no error";
+  } catch(const pcp::User_polycube_error& e) {
+    EXPECT_EQ(e.code(), pcp::User_polycube_error_code::genus_mismatch);
+    EXPECT_EQ(e.exit_status(), 2);
+    EXPECT_NE(std::string(e.what()).find("genus 0, the mesh 1"), std::string::npos) << e.what();
+  }
+  const Mesh blob = read_mesh(pcp_test::generated_mesh("blob.off"));
+  const pcp::Polycube g2 = pcp::read_polycube(pcp_test::test_data("polycube/genus_2_fitted.polycube"));
+  try {
+    pcp::map_onto_user_polycube(blob, g2);
+    ADD_FAILURE() << "no error";
+  } catch(const pcp::User_polycube_error& e) {
+    EXPECT_EQ(e.code(), pcp::User_polycube_error_code::genus_mismatch);
+  }
+}
+
+TEST(UserPolycube, NonManifoldPolycubeIsRejected)
+{
+  EXPECT_THROW(pcp::read_polycube(pcp_test::test_data("polycube/edge_contact.polycube")), pcp::Polycube_error);
+  const pcp::Polycube edge = pcp::Polycube::unit({{{0, 0, 0}}, {{1, 1, 0}}});
+  const Mesh m = read_mesh(pcp_test::generated_mesh("blob.off"));
+  try {
+    pcp::label_mesh_from_polycube(m, edge);
+    ADD_FAILURE() << "no error";
+  } catch(const pcp::Polycube_error& e) {
+    EXPECT_EQ(e.code(), pcp::Polycube_error_code::edge_contact);
+    EXPECT_EQ(e.exit_status(), 2);
+  }
+}
+
+TEST(UserPolycube, PlaneWithAHoleIsBadInput)
+{
+  // A 3x3 slab with a cube on its middle: the slab's top is an annulus, which no labeling chart can be.
+  std::vector<pcp::Cell> v;
+  for(int i = 0; i < 3; ++i)
+    for(int k = 0; k < 3; ++k)
+      v.push_back({{i, 0, k}});
+  v.push_back({{1, 1, 1}});
+  const pcp::Polycube p = pcp::Polycube::unit(v);
+  const Mesh m = read_mesh(pcp_test::generated_mesh("blob.off"));
+  try {
+    pcp::label_mesh_from_polycube(m, p);
+    ADD_FAILURE() << "no error";
+  } catch(const pcp::User_polycube_error& e) {
+    EXPECT_EQ(e.code(), pcp::User_polycube_error_code::plane_not_a_disk);
+    EXPECT_NE(std::string(e.what()).find("+Y"), std::string::npos) << e.what();
+    EXPECT_EQ(e.exit_status(), 2);
+  }
+}
+
+TEST(UserPolycube, RotatedMeshGivesCertifiedMapOrClearError)
+{
+  // The L's own surface turned by 45 degrees about y: its normals are halfway between directions.
+  const pcp::Polycube p = l_shape({{{0, 1, 2}, {0, 1, 2}, {0, 1}}});
+  Mesh m = polycube_mesh(p, 4000);
+  const double c = std::cos(CGAL_PI / 4), s = std::sin(CGAL_PI / 4);
+  for(auto v : vertices(m)) {
+    const Point q = m.point(v);
+    m.point(v) = Point(c * q.x() + s * q.z(), q.y(), -s * q.x() + c * q.z());
+  }
+  try {
+    const pcp::User_polycube_map r = pcp::map_onto_user_polycube(m, p);
+    std::cout << "rotated L: mesh-coordinate map bijective " << r.map->certificate().bijective << "\n";
+    expect_consistent(r, "rotated L");
+  } catch(const pcp::Error& e) {
+    std::cout << "rotated L: " << e.what() << "\n";
+    SUCCEED();
+  }
+}
+
+TEST(UserPolycube, ZeroAreaAndSliverFacesGiveCertifiedMapOrClearError)
+{
+  // A vertex inside the top of a box moved onto the segment of two of its neighbours (a zero-area
+  // face), or almost (a sliver).
+  const pcp::Polycube p = pcp::Polycube::unit({{{0, 0, 0}}});
+  for(double eps : {0.0, 1e-9, 1e-4}) {
+    Mesh m = polycube_mesh(p, 2000);
+    Mesh::Vertex_index target;
+    bool found = false;
+    for(auto v : vertices(m)) {
+      const Point q = m.point(v);
+      if(q.y() == 1 && q.x() > 0.3 && q.x() < 0.7 && q.z() > 0.3 && q.z() < 0.7 && !found) {
+        target = v;
+        found = true;
+      }
+    }
+    ASSERT_TRUE(found);
+    std::vector<Point> nb;
+    for(auto h : CGAL::halfedges_around_target(halfedge(target, m), m))
+      nb.push_back(m.point(source(h, m)));
+    const Point a = nb[0], b = nb[1];
+    m.point(target) = Point(0.5 * (a.x() + b.x()) + eps, 1.0, 0.5 * (a.z() + b.z()) + eps);
+    try {
+      const pcp::User_polycube_map r = pcp::map_onto_user_polycube(m, p);
+      expect_consistent(r, "box with a sliver, eps " + std::to_string(eps));
+    } catch(const pcp::Error& e) {
+      std::cout << "sliver eps " << eps << ": " << e.what() << "\n";
+      SUCCEED();
+    }
+  }
+}
+
+TEST(UserPolycube, ShippedPolycubeOfTheGeneratedAnimal)
+{
+  // data/polycubes/animal_a.polycube: body, four legs, neck and head (the voxels of the camel and
+  // horse files). The labeling transfer must reach its structure and the map be certified.
+  const std::string file = std::string(PCP_TEST_DATA_DIR) + "/../../data/polycubes/animal_a.polycube";
+  const pcp::Polycube p = pcp::read_polycube(file);
+  const Mesh m = read_mesh(pcp_test::generated_mesh("animal_a.off"));
+  const pcp::User_polycube_map r = pcp::map_onto_user_polycube(m, p);
+  EXPECT_TRUE(r.labeling.pairing.shared);
+  EXPECT_EQ(r.labeling.planes.size(), 26u);
+  EXPECT_EQ(r.map->number_of_charts(), 26u);
+  EXPECT_TRUE(r.map->certificate().bijective) << r.map->certificate().message;
+  expect_consistent(r, "animal_a onto its polycube");
+  const pcp::Distortion_result d = r.map->distortion();
+  std::cout << "animal_a (mesh plane coordinates): E_angle " << d.e_angle << ", E_area " << d.e_area << "\n";
+}
