@@ -90,7 +90,7 @@ void check_seamless(const std::string& name, const pcp::Polycube& p, const pcp::
 TEST(TextureAtlas, ErrorCodesHaveDistinctMessages)
 {
   std::set<std::string> seen;
-  for(int c = 1; c <= static_cast<int>(Code::not_unfoldable); ++c) {
+  for(int c = 1; c <= static_cast<int>(Code::invalid_location); ++c) {
     const std::string m = pcp::message(static_cast<Code>(c));
     EXPECT_NE(m, "unknown texture error");
     EXPECT_TRUE(seen.insert(m).second) << m;

@@ -24,11 +24,13 @@ holds the implementation: do not define `TINYGLTF_IMPLEMENTATION`); link `TinyGL
 */
 
 #include <CGAL/Polycube_cross_param/Cross_parameterization_error.h>
+#include <CGAL/Polycube_cross_param/Image_io.h>
 #include <CGAL/Polycube_cross_param/Shape_interpolation.h>
 
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -43,6 +45,30 @@ struct Morph_gltf_options
   double duration_seconds =
       2.0; ///< the time from the first to the last frame in the animation (default 2 s)
   std::string name = "morph"; ///< the name of the mesh, node and animation
+};
+
+/*!
+\brief A texture for `write_morph_glb()`: the textured vertices (each a weighted combination of
+at most three vertices of the morph, e.g. a vertex of a triangle split along the squarelets of a
+polycube atlas), their texture coordinates, the triangles over them and the image.
+
+glTF has one texture coordinate per vertex, so a morph vertex where the texture has a seam (a
+vertex on a squarelet edge, with one UV in each tile) appears once per UV; every textured vertex
+follows the morph as the same combination of its morph vertices in every frame (exact for a
+split point on a morph triangle, which stays on that triangle).
+*/
+struct Morph_texture
+{
+  /// For every textured vertex, the morph vertices it combines (indices into the interpolator's vertices).
+  std::vector<std::array<std::size_t, 3>> vertex_sources;
+  /// For every textured vertex, the weights of its `vertex_sources` (summing to 1).
+  std::vector<std::array<double, 3>> vertex_weights;
+  /// For every textured vertex, its texture coordinates, OBJ convention (`v` up; stored as `1 - v` in glTF).
+  std::vector<std::array<double, 2>> uvs;
+  /// The triangles, indices into the textured vertices.
+  std::vector<Index_triangle> triangles;
+  /// The texture image (1 to 4 channels), embedded in the file as PNG.
+  Image image;
 };
 
 namespace internal {
@@ -98,22 +124,96 @@ inline int gltf_add_vec3(tinygltf::Model& model, const std::vector<float>& xyz)
 
 } // namespace internal
 
-/*!
-\brief writes `count` evenly spaced frames of a morph as one glTF 2.0 binary file with one morph
-target per frame after the first and an animation of the morph weights (layout in `Morph_gltf.h`).
-\tparam Point_3 the point type
-\param path the `.glb` file
-\param triangles the connectivity shared by all frames
-\param interpolator the shape interpolation
-\param count the number of frames (at least 2)
-\param options the duration and the names
-\throws Cross_parameterization_error with code `invalid_frame_count`, `incompatible_positions`,
-        or `write_failed` when tinygltf cannot write the file
-*/
+namespace internal {
+
+// Adds TEXCOORD_0, a material with the base-colour texture and the image (PNG in a buffer view).
+inline void gltf_add_texture(tinygltf::Model& model, tinygltf::Primitive& prim, const Morph_texture& texture)
+{
+  std::vector<float> st(2 * texture.uvs.size());
+  for(std::size_t i = 0; i < texture.uvs.size(); ++i) {
+    st[2 * i] = static_cast<float>(texture.uvs[i][0]);
+    st[2 * i + 1] = static_cast<float>(1.0 - texture.uvs[i][1]);
+  }
+  const int uv_view = gltf_add_view(model, st.data(), st.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER);
+  prim.attributes["TEXCOORD_0"] =
+      gltf_add_accessor(model, uv_view, TINYGLTF_COMPONENT_TYPE_FLOAT, texture.uvs.size(), TINYGLTF_TYPE_VEC2);
+  std::vector<unsigned char> png;
+  auto sink = [](void* context, void* data, int size) {
+    auto* out = static_cast<std::vector<unsigned char>*>(context);
+    const unsigned char* bytes = static_cast<const unsigned char*>(data);
+    out->insert(out->end(), bytes, bytes + size);
+  };
+  if(stbi_write_png_to_func(sink, &png, texture.image.width, texture.image.height, texture.image.channels,
+                            texture.image.pixels.data(), texture.image.width * texture.image.channels) == 0)
+    throw Cross_parameterization_error(Cross_parameterization_error_code::write_failed,
+                                       "the texture could not be encoded as PNG", "");
+  while(png.size() % 4 != 0)
+    png.push_back(0); // keep every buffer view 4-byte aligned
+  tinygltf::Image image;
+  image.name = "texture";
+  image.mimeType = "image/png";
+  image.bufferView = gltf_add_view(model, png.data(), png.size(), 0);
+  model.images.push_back(image);
+  tinygltf::Sampler sampler;
+  sampler.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+  sampler.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+  sampler.wrapS = TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
+  sampler.wrapT = TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
+  model.samplers.push_back(sampler);
+  tinygltf::Texture tex;
+  tex.source = 0;
+  tex.sampler = 0;
+  model.textures.push_back(tex);
+  tinygltf::Material material;
+  material.name = "polycube_texture";
+  material.pbrMetallicRoughness.baseColorTexture.index = 0;
+  material.pbrMetallicRoughness.metallicFactor = 0.0;
+  material.pbrMetallicRoughness.roughnessFactor = 1.0;
+  material.doubleSided = false;
+  model.materials.push_back(material);
+  prim.material = 0;
+}
+
+// The textured vertices' positions at any time: combinations of the morph's positions.
+template <class Point_3> class Textured_vertex_interpolator : public Shape_interpolator<Point_3>
+{
+public:
+  Textured_vertex_interpolator(const Shape_interpolator<Point_3>& base, const Morph_texture& texture)
+      : base_(base), texture_(texture)
+  {
+  }
+  std::size_t number_of_vertices() const override { return texture_.vertex_sources.size(); }
+  void positions(double t, std::vector<Point_3>& out) const override
+  {
+    base_.positions(t, frame_);
+    out.clear();
+    out.reserve(texture_.vertex_sources.size());
+    for(std::size_t i = 0; i < texture_.vertex_sources.size(); ++i) {
+      double p[3] = {0, 0, 0};
+      for(std::size_t k = 0; k < 3; ++k) {
+        const double w = texture_.vertex_weights[i][k];
+        if(w == 0)
+          continue;
+        const Point_3& q = frame_[texture_.vertex_sources[i][k]];
+        p[0] += w * CGAL::to_double(q.x());
+        p[1] += w * CGAL::to_double(q.y());
+        p[2] += w * CGAL::to_double(q.z());
+      }
+      out.emplace_back(p[0], p[1], p[2]);
+    }
+  }
+  using Shape_interpolator<Point_3>::positions;
+
+private:
+  const Shape_interpolator<Point_3>& base_;
+  const Morph_texture& texture_;
+  mutable std::vector<Point_3> frame_;
+};
+
 template <class Point_3>
-void write_morph_glb(const std::string& path, const std::vector<Index_triangle>& triangles,
-                     const Shape_interpolator<Point_3>& interpolator, std::size_t count,
-                     const Morph_gltf_options& options = Morph_gltf_options())
+void write_morph_glb_impl(const std::string& path, const std::vector<Index_triangle>& triangles,
+                          const Shape_interpolator<Point_3>& interpolator, std::size_t count,
+                          const Morph_gltf_options& options, const Morph_texture* texture)
 {
   using Code = Cross_parameterization_error_code;
   const std::vector<double> times = frame_times(count);
@@ -145,9 +245,9 @@ void write_morph_glb(const std::string& path, const std::vector<Index_triangle>&
   for(const Index_triangle& t : triangles)
     for(std::size_t v : t)
       idx.push_back(static_cast<std::uint32_t>(v));
-  const int idx_view = internal::gltf_add_view(model, idx.data(), idx.size() * 4,
+  const int idx_view = gltf_add_view(model, idx.data(), idx.size() * 4,
                                                TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-  const int idx_acc = internal::gltf_add_accessor(
+  const int idx_acc = gltf_add_accessor(
       model, idx_view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, idx.size(), TINYGLTF_TYPE_SCALAR);
 
   std::vector<float> xyz(3 * n);
@@ -157,7 +257,9 @@ void write_morph_glb(const std::string& path, const std::vector<Index_triangle>&
   tinygltf::Primitive prim;
   prim.mode = TINYGLTF_MODE_TRIANGLES;
   prim.indices = idx_acc;
-  prim.attributes["POSITION"] = internal::gltf_add_vec3(model, xyz);
+  prim.attributes["POSITION"] = gltf_add_vec3(model, xyz);
+  if(texture != nullptr)
+    gltf_add_texture(model, prim, *texture);
 
   std::vector<Point_3> frame;
   for(std::size_t k = 1; k < count; ++k) {
@@ -167,7 +269,7 @@ void write_morph_glb(const std::string& path, const std::vector<Index_triangle>&
       for(int a = 0; a < 3; ++a)
         d[3 * i + a] = static_cast<float>((CGAL::to_double(frame[i][a]) - centre[a]) -
                                           static_cast<double>(xyz[3 * i + a]));
-    prim.targets.push_back({{"POSITION", internal::gltf_add_vec3(model, d)}});
+    prim.targets.push_back({{"POSITION", gltf_add_vec3(model, d)}});
   }
 
   tinygltf::Mesh mesh;
@@ -193,12 +295,12 @@ void write_morph_glb(const std::string& path, const std::vector<Index_triangle>&
     if(k > 0)
       weights[k * (count - 1) + (k - 1)] = 1.f;
   }
-  const int tv = internal::gltf_add_view(model, key_times.data(), key_times.size() * 4, 0);
+  const int tv = gltf_add_view(model, key_times.data(), key_times.size() * 4, 0);
   const int ta =
-      internal::gltf_add_accessor(model, tv, TINYGLTF_COMPONENT_TYPE_FLOAT, count,
+      gltf_add_accessor(model, tv, TINYGLTF_COMPONENT_TYPE_FLOAT, count,
                                   TINYGLTF_TYPE_SCALAR, {key_times.front()}, {key_times.back()});
-  const int wv = internal::gltf_add_view(model, weights.data(), weights.size() * 4, 0);
-  const int wa = internal::gltf_add_accessor(model, wv, TINYGLTF_COMPONENT_TYPE_FLOAT,
+  const int wv = gltf_add_view(model, weights.data(), weights.size() * 4, 0);
+  const int wa = gltf_add_accessor(model, wv, TINYGLTF_COMPONENT_TYPE_FLOAT,
                                              weights.size(), TINYGLTF_TYPE_SCALAR);
   tinygltf::Animation anim;
   anim.name = options.name;
@@ -221,6 +323,70 @@ void write_morph_glb(const std::string& path, const std::vector<Index_triangle>&
                                   /*writeBinary*/ true))
     throw Cross_parameterization_error(Code::write_failed, "tinygltf could not write the glTF file",
                                        path);
+}
+
+} // namespace internal
+
+/*!
+\brief writes `count` evenly spaced frames of a morph as one glTF 2.0 binary file with one morph
+target per frame after the first and an animation of the morph weights (layout in `Morph_gltf.h`).
+\tparam Point_3 the point type
+\param path the `.glb` file
+\param triangles the connectivity shared by all frames
+\param interpolator the shape interpolation
+\param count the number of frames (at least 2)
+\param options the duration and the names
+\throws Cross_parameterization_error with code `invalid_frame_count`, `incompatible_positions`,
+        or `write_failed` when tinygltf cannot write the file
+*/
+template <class Point_3>
+void write_morph_glb(const std::string& path, const std::vector<Index_triangle>& triangles,
+                     const Shape_interpolator<Point_3>& interpolator, std::size_t count,
+                     const Morph_gltf_options& options = Morph_gltf_options())
+{
+  internal::write_morph_glb_impl(path, triangles, interpolator, count, options, nullptr);
+}
+
+/*!
+\brief writes a textured morph as one glTF 2.0 binary file: as `write_morph_glb()` without a
+texture, on the textured vertices of `texture` (each following the morph as the combination of
+its morph vertices), with their texture coordinates (`TEXCOORD_0`), one material whose base
+colour is the texture, and the image embedded as PNG (one buffer view, `image/png`), sampled
+linearly and clamped to its edge.
+\tparam Point_3 the point type
+\param path the `.glb` file
+\param texture the textured vertices, their triangles and the image (e.g. from
+       `make_morph_texture()` in `Texture_transfer.h`)
+\param interpolator the shape interpolation of the morph vertices
+\param count the number of frames (at least 2)
+\param options the duration and the names
+\throws Cross_parameterization_error with code `invalid_frame_count`, `incompatible_positions`
+        (also for a texture whose sizes disagree or that names a missing vertex, or an empty
+        image), or `write_failed`
+*/
+template <class Point_3>
+void write_morph_glb(const std::string& path, const Morph_texture& texture,
+                     const Shape_interpolator<Point_3>& interpolator, std::size_t count,
+                     const Morph_gltf_options& options = Morph_gltf_options())
+{
+  using Code = Cross_parameterization_error_code;
+  const std::size_t n = texture.vertex_sources.size();
+  if(texture.vertex_weights.size() != n || texture.uvs.size() != n || n == 0)
+    throw Cross_parameterization_error(Code::incompatible_positions,
+                                       std::to_string(n) + " textured vertices, " +
+                                           std::to_string(texture.vertex_weights.size()) + " weights, " +
+                                           std::to_string(texture.uvs.size()) + " texture coordinates");
+  for(std::size_t i = 0; i < n; ++i)
+    for(std::size_t k = 0; k < 3; ++k)
+      if(texture.vertex_weights[i][k] != 0 && texture.vertex_sources[i][k] >= interpolator.number_of_vertices())
+        throw Cross_parameterization_error(Code::incompatible_positions,
+                                           "textured vertex " + std::to_string(i) + " names morph vertex " +
+                                               std::to_string(texture.vertex_sources[i][k]) + " of " +
+                                               std::to_string(interpolator.number_of_vertices()));
+  if(!texture.image.is_valid() || texture.image.empty())
+    throw Cross_parameterization_error(Code::incompatible_positions, "the texture image is empty or inconsistent");
+  const internal::Textured_vertex_interpolator<Point_3> textured(interpolator, texture);
+  internal::write_morph_glb_impl(path, texture.triangles, textured, count, options, &texture);
 }
 
 } // namespace Polycube_cross_param

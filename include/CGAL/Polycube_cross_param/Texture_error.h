@@ -25,7 +25,9 @@ enum class Texture_error_code : int {
   cannot_write_mesh,         ///< an OBJ or MTL file cannot be written
   invalid_point,             ///< a point on the polycube names no squarelet of the atlas, or is outside [0,1]^2
   invalid_triangle,          ///< a triangle of a soup names an unknown vertex or squarelet, or has non-finite coordinates
-  not_unfoldable             ///< points or a triangle cannot be unfolded into one squarelet's frame (e.g. around a cone vertex)
+  not_unfoldable,            ///< points or a triangle cannot be unfolded into one squarelet's frame (e.g. around a cone vertex)
+  polycube_mismatch,         ///< an atlas is not on the voxel form of a polycube map (or the map has none), or a chart lies on no squarelet
+  invalid_location           ///< a surface location names no face of the mesh, or a texture needs UVs the mesh does not have
 };
 
 /*!
@@ -45,6 +47,8 @@ inline const char* message(Texture_error_code code)
   case Texture_error_code::invalid_point: return "invalid point on the polycube";
   case Texture_error_code::invalid_triangle: return "invalid triangle";
   case Texture_error_code::not_unfoldable: return "cannot unfold into one squarelet's frame";
+  case Texture_error_code::polycube_mismatch: return "the atlas and the polycube map are not on the same polycube";
+  case Texture_error_code::invalid_location: return "invalid surface location or texture coordinates";
   }
   return "unknown texture error";
 }
