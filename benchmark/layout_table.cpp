@@ -18,8 +18,10 @@ int main(int argc, char** argv)
   const int pairs = argc > 1 ? std::atoi(argv[1]) : 10;
   const std::size_t n = argc > 2 ? static_cast<std::size_t>(std::atoi(argv[2])) : 40;
   std::mt19937 rng(40);
-  std::printf("| pair | voxels | squarelets | planes | corners | features | layout vertices | soft | patches | "
-              "build ms (median of 3, incl. check) | check ms | relax + refine ms | energy: built, relaxed, refined (Steiner) | valid |\n");
+  std::printf("| pair | voxels | squarelets | planes | corners | features | layout vertices | soft "
+              "| patches | "
+              "build ms (median of 3, incl. check) | check ms | relax + refine ms | energy: built, "
+              "relaxed, refined (Steiner) | valid |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<double> all, total;
   for(int c = 0; c < pairs; ++c) {
@@ -51,7 +53,9 @@ int main(int argc, char** argv)
         build_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
         const auto t4 = std::chrono::steady_clock::now();
         (void)L.validity();
-        check_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t4).count());
+        check_ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t4)
+                .count());
         verts = L.vertices().size();
         soft = L.number_of_soft_constraints();
         patches = L.patches().size();
@@ -62,9 +66,9 @@ int main(int argc, char** argv)
       }
     }
     if(error != nullptr) {
-      std::printf("| %d | %zu | %zu | %zu | %zu | %zu | - | - | - | - | - | - | - | error: %s |\n", c,
-                  pr.s0.polycube().voxels().size(), pr.s0.number_of_squarelets(), pr.s0.planes().size(),
-                  pr.s0.corners().size(), n, error);
+      std::printf("| %d | %zu | %zu | %zu | %zu | %zu | - | - | - | - | - | - | - | error: %s |\n",
+                  c, pr.s0.polycube().voxels().size(), pr.s0.number_of_squarelets(),
+                  pr.s0.planes().size(), pr.s0.corners().size(), n, error);
       continue;
     }
     std::sort(build_ms.begin(), build_ms.end());
@@ -72,16 +76,17 @@ int main(int argc, char** argv)
     std::sort(opt_ms.begin(), opt_ms.end());
     all.push_back(build_ms[1]);
     total.push_back(build_ms[1] + opt_ms[1]);
-    std::printf("| %d | %zu | %zu | %zu | %zu | %zu | %zu | %zu | %zu | %.1f | %.1f | %.1f | %.3f, %.3f, %.3f (%zu) | %s |\n", c,
-                pr.s0.polycube().voxels().size(), pr.s0.number_of_squarelets(), pr.s0.planes().size(),
-                pr.s0.corners().size(), n, verts, soft, patches, build_ms[1], check_ms[1], opt_ms[1], e0, e1, e2,
-                steiner, valid ? "yes" : "NO");
+    std::printf("| %d | %zu | %zu | %zu | %zu | %zu | %zu | %zu | %zu | %.1f | %.1f | %.1f | %.3f, "
+                "%.3f, %.3f (%zu) | %s |\n",
+                c, pr.s0.polycube().voxels().size(), pr.s0.number_of_squarelets(),
+                pr.s0.planes().size(), pr.s0.corners().size(), n, verts, soft, patches, build_ms[1],
+                check_ms[1], opt_ms[1], e0, e1, e2, steiner, valid ? "yes" : "NO");
   }
   std::sort(all.begin(), all.end());
-  if(!all.empty())
-  {
+  if(!all.empty()) {
     std::sort(total.begin(), total.end());
-    std::printf("\nmedian build time over %zu pairs: %.1f ms, max %.1f ms; build + relax + refine: median %.1f ms, max %.1f ms\n",
+    std::printf("\nmedian build time over %zu pairs: %.1f ms, max %.1f ms; build + relax + refine: "
+                "median %.1f ms, max %.1f ms\n",
                 all.size(), all[all.size() / 2], all.back(), total[total.size() / 2], total.back());
   }
   return 0;

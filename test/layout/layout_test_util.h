@@ -58,7 +58,8 @@ inline std::vector<PCP::Cell> random_voxels(std::mt19937& rng, int extra)
 }
 
 // The same voxels with random strictly increasing grid lines.
-inline PCP::Polycube with_random_lines(std::mt19937& rng, const std::vector<PCP::Cell>& vox, double lo, double hi)
+inline PCP::Polycube with_random_lines(std::mt19937& rng, const std::vector<PCP::Cell>& vox,
+                                       double lo, double hi)
 {
   std::uniform_real_distribution<double> gap(lo, hi);
   PCP::Polycube::Grid_lines L;
@@ -80,7 +81,8 @@ struct Pair
 inline Pair random_pair(std::mt19937& rng, int extra)
 {
   const std::vector<PCP::Cell> vox = random_voxels(rng, extra);
-  return {Surface(with_random_lines(rng, vox, 0.5, 1.5)), Surface(with_random_lines(rng, vox, 0.4, 2.0))};
+  return {Surface(with_random_lines(rng, vox, 0.5, 1.5)),
+          Surface(with_random_lines(rng, vox, 0.4, 2.0))};
 }
 
 struct Features
@@ -93,7 +95,8 @@ struct Features
 // squarelet and s, t) perturbed by up to `perturb` in s and t (staying in the squarelet).
 // Mode 1 adds a near-coincident pair, mode 2 a near-collinear triple, mode 3 an exactly
 // collinear triple (all in one squarelet).
-inline Features random_features(std::mt19937& rng, const Surface& s, std::size_t n, double perturb, int mode)
+inline Features random_features(std::mt19937& rng, const Surface& s, std::size_t n, double perturb,
+                                int mode)
 {
   Features f;
   std::uniform_int_distribution<std::size_t> sq(0, s.number_of_squarelets() - 1);

@@ -59,7 +59,8 @@ void independent_checks(const Layout& L, const Features& f, std::mt19937& rng)
       patch_area[t.plane] += 0.5 * det;
     }
     for(std::size_t p = 0; p < s.planes().size(); ++p)
-      EXPECT_NEAR(patch_area[p], plane_area[p], 1e-9 * plane_area[p]) << "plane " << p << " polycube " << k;
+      EXPECT_NEAR(patch_area[p], plane_area[p], 1e-9 * plane_area[p])
+          << "plane " << p << " polycube " << k;
   }
   for(std::size_t i = 0; i < f.pairs.size(); ++i) {
     const PCP::Layout_vertex& v = L.vertices()[L.feature_vertex(i)];
@@ -81,7 +82,8 @@ void independent_checks(const Layout& L, const Features& f, std::mt19937& rng)
     q.s = st(rng);
     q.t = st(rng);
     const PCP::Polycube_point back = L.map(1, L.map(0, q));
-    EXPECT_LT(std::sqrt(CGAL::squared_distance(L.surface(0).point(back), L.surface(0).point(q))), 1e-8);
+    EXPECT_LT(std::sqrt(CGAL::squared_distance(L.surface(0).point(back), L.surface(0).point(q))),
+              1e-8);
   }
 }
 
@@ -115,7 +117,8 @@ TEST(PatchLayout, CheckerRejectsBrokenLayouts)
   const Features f = random_features(rng, s0, 6, 0.1, 0);
   const Layout L(s0, s1, f.p0, f.p1, f.pairs);
   ASSERT_TRUE(L.is_valid());
-  using Checker = PCP::internal::Patch_layout_impl::Layout_checker<Surface, PCP::Layout_vertex, PCP::Layout_path>;
+  using Checker = PCP::internal::Patch_layout_impl::Layout_checker<Surface, PCP::Layout_vertex,
+                                                                   PCP::Layout_path>;
   using Geometry = PCP::internal::Patch_layout_impl::Plane_geometry<Surface>;
   const Geometry g0(L.surface(0)), g1(L.surface(1));
   {
@@ -225,7 +228,8 @@ TEST(PatchLayout, ErrorCodes)
       for(auto hh : CGAL::halfedges_around_face(h, s0.mesh())) {
         const auto other = s0.mesh().face(s0.mesh().opposite(hh));
         if(s0.plane_map()[other] != s0.plane_map()[fd]) {
-          const auto a = s0.mesh().point(s0.mesh().source(hh)), b = s0.mesh().point(s0.mesh().target(hh));
+          const auto a = s0.mesh().point(s0.mesh().source(hh)),
+                     b = s0.mesh().point(s0.mesh().target(hh));
           f.p0[0] = s0.locate(CGAL::midpoint(a, b));
           placed = true;
           break;
@@ -292,7 +296,8 @@ TEST(PatchLayout, SwappedOrderNeedsSoftConstraints)
   }
   PCP::Patch_layout_options no_soft;
   no_soft.max_soft_constraints_per_plane = 0;
-  EXPECT_EQ(code_of(s0, s1, f), PCP::Patch_layout_error_code::invalid_result); // builds with soft constraints
+  EXPECT_EQ(code_of(s0, s1, f),
+            PCP::Patch_layout_error_code::invalid_result); // builds with soft constraints
   const Layout L(s0, s1, f.p0, f.p1, f.pairs);
   EXPECT_TRUE(L.is_valid());
   EXPECT_GT(L.number_of_soft_constraints(), 0u);
@@ -331,49 +336,95 @@ TEST(PatchLayout, OptimizationLowersEnergy)
     }
     EXPECT_TRUE(L.is_valid()) << L.validity().problem;
     independent_checks(L, f, rng);
-    std::cout << "[ layout  ] pair " << c << ": energy " << e0 << " -> relaxed " << r1.energy_after << " ("
-              << r1.changes << " moves, " << L.number_of_soft_constraints() << " soft) -> refined "
-              << r2.energy_after << " (" << r2.changes << " Steiner)\n";
+    std::cout << "[ layout  ] pair " << c << ": energy " << e0 << " -> relaxed " << r1.energy_after
+              << " (" << r1.changes << " moves, " << L.number_of_soft_constraints()
+              << " soft) -> refined " << r2.energy_after << " (" << r2.changes << " Steiner)\n";
   }
   EXPECT_GT(refined, 0u);
 }
 
-// Issue 7's stress test: 200 random configurations (3 to 40 pairs) on generated polycube pairs.
-TEST(PatchLayout, StressRandomConfigurations)
+// Issue 7's stress test: 200 random configurations (3 to 40 pairs) on generated polycube pairs,
+// with the default options (all strategies, first success kept) and with each strategy alone.
+struct Stress_result
 {
-  std::mt19937 rng(2026);
   std::size_t valid = 0, specific = 0, invalid = 0, soft = 0;
   std::map<int, std::size_t> codes;
+  std::map<std::size_t, std::size_t> strategies;
+};
+
+Stress_result stress(const PCP::Patch_layout_options& base, bool independent)
+{
+  std::mt19937 rng(2026);
+  Stress_result r;
   for(int c = 0; c < 200; ++c) {
     const Pair pair = random_pair(rng, 2 + c % 6);
     const std::size_t n = 3 + static_cast<std::size_t>(c * 37 % 38);
     const Features f = random_features(rng, pair.s0, n, c % 4 == 3 ? 0.3 : 0.08, c % 4);
     try {
-      PCP::Patch_layout_options o;
-      o.check_result = false; // the test checks, independently
+      PCP::Patch_layout_options o = base;
+      o.check_result = false; // the test checks
       const Layout L(pair.s0, pair.s1, f.p0, f.p1, f.pairs, o);
       const PCP::Layout_validity v = L.validity();
       if(v.valid) {
-        ++valid;
-        soft += L.number_of_soft_constraints();
-        independent_checks(L, f, rng);
+        ++r.valid;
+        r.soft += L.number_of_soft_constraints();
+        for(const auto& kv : L.strategy_use())
+          r.strategies[kv.first] += kv.second;
+        if(independent) {
+          std::mt19937 local(
+              static_cast<unsigned>(c)); // keeps the configurations the same with or without
+          independent_checks(L, f, local);
+        }
       } else {
-        ++invalid;
+        ++r.invalid;
         ADD_FAILURE() << "configuration " << c << ": invalid layout returned: " << v.problem;
       }
     } catch(const PCP::Patch_layout_error& e) {
-      ++specific;
-      ++codes[static_cast<int>(e.code())];
+      ++r.specific;
+      ++r.codes[static_cast<int>(e.code())];
       EXPECT_NE(e.code(), PCP::Patch_layout_error_code::invalid_result);
     }
   }
-  std::cout << "[ layout  ] 200 configurations: " << valid << " valid, " << specific << " specific errors, " << invalid
-            << " invalid; " << soft << " soft constraints in the valid ones\n";
-  for(const auto& kv : codes)
-    std::cout << "[ layout  ]   code " << kv.first << " (" << PCP::message(static_cast<PCP::Patch_layout_error_code>(kv.first))
+  return r;
+}
+
+void print(const std::string& name, const Stress_result& r)
+{
+  std::cout << "[ layout  ] " << name << ": 200 configurations: " << r.valid << " valid, "
+            << r.specific << " specific errors, " << r.invalid << " invalid; " << r.soft
+            << " soft constraints in the valid ones\n";
+  for(const auto& kv : r.codes)
+    std::cout << "[ layout  ]   code " << kv.first << " ("
+              << PCP::message(static_cast<PCP::Patch_layout_error_code>(kv.first))
               << "): " << kv.second << '\n';
-  EXPECT_GE(valid, 190u);
-  EXPECT_EQ(invalid, 0u);
+  for(const auto& kv : r.strategies)
+    std::cout << "[ layout  ]   planes triangulated by strategy " << kv.first << ": " << kv.second
+              << '\n';
+}
+
+TEST(PatchLayout, StressRandomConfigurations)
+{
+  const Stress_result r = stress(PCP::Patch_layout_options(), true);
+  print("default (margin 1e-2, exact, sounder start)", r);
+  EXPECT_GE(r.valid, 190u);
+  EXPECT_EQ(r.invalid, 0u);
+}
+
+// Each strategy alone: how many configurations it solves (none may return an invalid layout).
+TEST(PatchLayout, StressEachStrategyAlone)
+{
+  PCP::Patch_layout_options exact, margin, canonical;
+  exact.clearance_margins = {0.0};
+  exact.canonical_start = false;
+  margin.clearance_margins = {1e-2};
+  margin.canonical_start = false;
+  canonical.clearance_margins = {};
+  const Stress_result a = stress(exact, false), b = stress(margin, false),
+                      c = stress(canonical, false);
+  print("greedy, exact validity only", a);
+  print("greedy with clearance margin 1e-2", b);
+  print("sounder start only", c);
+  EXPECT_EQ(a.invalid + b.invalid + c.invalid, 0u);
 }
 
 } // namespace

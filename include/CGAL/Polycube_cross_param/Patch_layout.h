@@ -38,11 +38,14 @@ enum class Patch_layout_error_code : int {
   invalid_point,              ///< a point names no squarelet or has s, t outside [0, 1]
   coincident_features,        ///< two features lie at the same point of one polycube
   feature_on_corner,          ///< a feature lies on a polycube corner
-  feature_on_edge,            ///< a feature lies on a polycube edge (between two planes) or where planes meet
-  feature_plane_mismatch,     ///< a feature pair lies in two different planes (not supported by this construction)
-  unmatchable_cyclic_order,   ///< the cyclic orders cannot be matched without soft constraints, which are disabled
-  construction_failed,        ///< the construction found no compatible triangulation within its soft-constraint budget
-  invalid_result              ///< internal: the result failed the independent validity check (never returned)
+  feature_on_edge, ///< a feature lies on a polycube edge (between two planes) or where planes meet
+  feature_plane_mismatch,   ///< a feature pair lies in two different planes (not supported by this
+                            ///< construction)
+  unmatchable_cyclic_order, ///< the cyclic orders cannot be matched without soft constraints, which
+                            ///< are disabled
+  construction_failed,      ///< the construction found no compatible triangulation within its
+                            ///< soft-constraint budget
+  invalid_result ///< internal: the result failed the independent validity check (never returned)
 };
 
 /*!
@@ -54,17 +57,28 @@ inline const char* message(Patch_layout_error_code code)
 {
   using C = Patch_layout_error_code;
   switch(code) {
-  case C::different_polycubes: return "the two polycubes do not have the same voxels";
-  case C::feature_index_out_of_range: return "a feature index is out of range";
-  case C::same_vertex_twice: return "the same point is used by two feature pairs";
-  case C::invalid_point: return "a feature point is not a valid point on the polycube";
-  case C::coincident_features: return "two features lie at the same point";
-  case C::feature_on_corner: return "a feature lies on a polycube corner";
-  case C::feature_on_edge: return "a feature lies on a polycube edge";
-  case C::feature_plane_mismatch: return "the two features of a pair lie in different planes";
-  case C::unmatchable_cyclic_order: return "the cyclic order of the features cannot be matched without soft constraints";
-  case C::construction_failed: return "no compatible triangulation was found within the soft-constraint budget";
-  case C::invalid_result: return "the constructed layouts failed the validity check";
+  case C::different_polycubes:
+    return "the two polycubes do not have the same voxels";
+  case C::feature_index_out_of_range:
+    return "a feature index is out of range";
+  case C::same_vertex_twice:
+    return "the same point is used by two feature pairs";
+  case C::invalid_point:
+    return "a feature point is not a valid point on the polycube";
+  case C::coincident_features:
+    return "two features lie at the same point";
+  case C::feature_on_corner:
+    return "a feature lies on a polycube corner";
+  case C::feature_on_edge:
+    return "a feature lies on a polycube edge";
+  case C::feature_plane_mismatch:
+    return "the two features of a pair lie in different planes";
+  case C::unmatchable_cyclic_order:
+    return "the cyclic order of the features cannot be matched without soft constraints";
+  case C::construction_failed:
+    return "no compatible triangulation was found within the soft-constraint budget";
+  case C::invalid_result:
+    return "the constructed layouts failed the validity check";
   }
   return "unknown patch layout error";
 }
@@ -76,8 +90,9 @@ inline const char* message(Patch_layout_error_code code)
 */
 inline Failure_kind kind(Patch_layout_error_code code)
 {
-  return static_cast<int>(code) <= static_cast<int>(Patch_layout_error_code::feature_on_edge) ? Failure_kind::bad_input
-                                                                                                 : Failure_kind::method_failed;
+  return static_cast<int>(code) <= static_cast<int>(Patch_layout_error_code::feature_on_edge)
+             ? Failure_kind::bad_input
+             : Failure_kind::method_failed;
 }
 
 /*!
@@ -94,8 +109,9 @@ public:
   */
   Patch_layout_error(Patch_layout_error_code code, const std::string& detail,
                      std::size_t feature = static_cast<std::size_t>(-1))
-    : Error(Polycube_cross_param::kind(code), std::string(Polycube_cross_param::message(code)) + (detail.empty() ? "" : ": " + detail)), code_(code),
-      feature_(feature)
+      : Error(Polycube_cross_param::kind(code), std::string(Polycube_cross_param::message(code)) +
+                                                    (detail.empty() ? "" : ": " + detail)),
+        code_(code), feature_(feature)
   {
   }
   /// \return the error code.
@@ -112,25 +128,28 @@ private:
 enum class Layout_vertex_kind {
   hard_feature,    ///< a feature pair given by the user
   corner,          ///< a polycube corner (cone angle not 2 pi)
-  plane_vertex,    ///< a flat surface vertex where three or more planes meet (a turn of a plane's boundary)
-  soft_constraint, ///< a pair of points added by the construction so that both layouts become triangulations
+  plane_vertex,    ///< a flat surface vertex where three or more planes meet (a turn of a plane's
+                   ///< boundary)
+  soft_constraint, ///< a pair of points added by the construction so that both layouts become
+                   ///< triangulations
   steiner          ///< a pair of points added by refinement
 };
 
 /// A vertex of the two layouts: one point on each polycube.
 struct Layout_vertex
 {
-  Layout_vertex_kind kind = Layout_vertex_kind::hard_feature;             ///< what it is
-  std::array<std::array<double, 3>, 2> position{};                         ///< its 3D position on polycube 0 and on polycube 1
-  std::size_t feature = static_cast<std::size_t>(-1);                      ///< the feature pair index for a hard feature
+  Layout_vertex_kind kind = Layout_vertex_kind::hard_feature; ///< what it is
+  std::array<std::array<double, 3>, 2>
+      position{}; ///< its 3D position on polycube 0 and on polycube 1
+  std::size_t feature = static_cast<std::size_t>(-1); ///< the feature pair index for a hard feature
 };
 
 /// A straight piece of a path inside one plane (3D end points on that plane).
 struct Path_piece
 {
-  std::size_t plane = 0;               ///< the plane id (the same on both polycubes)
-  std::array<double, 3> source{};      ///< first end point
-  std::array<double, 3> target{};      ///< last end point
+  std::size_t plane = 0;          ///< the plane id (the same on both polycubes)
+  std::array<double, 3> source{}; ///< first end point
+  std::array<double, 3> target{}; ///< last end point
 };
 
 /*!
@@ -139,32 +158,33 @@ one piece (inside one plane) or two (inside two adjacent planes, bending on thei
 */
 struct Layout_path
 {
-  std::size_t source = 0;                              ///< first vertex
-  std::size_t target = 0;                              ///< last vertex
-  std::array<std::vector<Path_piece>, 2> pieces;       ///< its pieces on polycube 0 and polycube 1
+  std::size_t source = 0;                        ///< first vertex
+  std::size_t target = 0;                        ///< last vertex
+  std::array<std::vector<Path_piece>, 2> pieces; ///< its pieces on polycube 0 and polycube 1
 };
 
 /// A patch: a triangle of both layouts, counterclockwise seen from outside, inside one plane.
 struct Layout_patch
 {
-  std::array<std::size_t, 3> vertices{};   ///< its corners (layout vertices)
-  std::array<std::size_t, 3> paths{};      ///< its sides: path `i` joins corner `i` to corner `i+1`
-  std::size_t plane = 0;                   ///< the plane holding it on both polycubes
+  std::array<std::size_t, 3> vertices{}; ///< its corners (layout vertices)
+  std::array<std::size_t, 3> paths{};    ///< its sides: path `i` joins corner `i` to corner `i+1`
+  std::size_t plane = 0;                 ///< the plane holding it on both polycubes
 };
 
 /// The verdict of the independent validity check (`Patch_layout::validity()`).
 struct Layout_validity
 {
-  bool valid = false;          ///< whether the two layouts are valid and compatible
-  std::string problem;         ///< the first problem found, empty when valid
-  std::size_t faces = 0;       ///< the number of faces traced from the common rotation system
+  bool valid = false;    ///< whether the two layouts are valid and compatible
+  std::string problem;   ///< the first problem found, empty when valid
+  std::size_t faces = 0; ///< the number of faces traced from the common rotation system
 };
 
 /// Where a point lies in a layout.
 struct Layout_location
 {
-  std::size_t patch = 0;                      ///< the patch holding it
-  std::array<double, 3> barycentric{{1, 0, 0}}; ///< its barycentric coordinates in the developed patch
+  std::size_t patch = 0; ///< the patch holding it
+  std::array<double, 3> barycentric{
+      {1, 0, 0}}; ///< its barycentric coordinates in the developed patch
 };
 
 /// Options of the patch layout construction.
@@ -180,6 +200,12 @@ struct Patch_layout_options
   /// passing closer than margin times their length to another vertex or leaving a vertex at an
   /// angle below margin (radians) to another path; 0 relies on exact validity alone.
   std::vector<double> clearance_margins{{1e-2, 0.0}};
+  /// After the greedy strategies, try the sounder start of ALGORITHM.md section 4 on a plane they
+  /// failed on: the features of polycube 1 placed at the canonical images of those of polycube 0
+  /// (same squarelet, same s, t), the plane triangulated, then each feature moved in a straight
+  /// line to its place on polycube 1, flipping the path it would cross when the flip is valid on
+  /// both polycubes.
+  bool canonical_start = true;
 };
 
 /// Options of the optimization of the layouts (soft-constraint relaxation and Steiner refinement).
@@ -199,9 +225,10 @@ struct Layout_optimization_options
 /// What an optimization step did: the layouts' energy before and after (`Patch_layout::energy()`).
 struct Layout_optimization_report
 {
-  double energy_before = 0;   ///< the energy before
-  double energy_after = 0;    ///< the energy after
-  std::size_t changes = 0;    ///< accepted vertex moves (relaxation) or Steiner pairs kept (refinement)
+  double energy_before = 0; ///< the energy before
+  double energy_after = 0;  ///< the energy after
+  std::size_t changes =
+      0; ///< accepted vertex moves (relaxation) or Steiner pairs kept (refinement)
 };
 
 /*!
@@ -223,8 +250,7 @@ matching faces that are not triangles until both are triangulations.
 
 \tparam GeomTraits the kernel of the polycube surfaces
 */
-template <class GeomTraits = Exact_predicates_inexact_constructions_kernel>
-class Patch_layout
+template <class GeomTraits = Exact_predicates_inexact_constructions_kernel> class Patch_layout
 {
 public:
   /// The polycube surface type.
@@ -240,7 +266,8 @@ public:
   \param options the options
   \throws Patch_layout_error with the code saying what went wrong
   */
-  Patch_layout(const Surface& surface0, const Surface& surface1, const std::vector<Polycube_point>& points0,
+  Patch_layout(const Surface& surface0, const Surface& surface1,
+               const std::vector<Polycube_point>& points0,
                const std::vector<Polycube_point>& points1,
                const std::vector<std::pair<std::size_t, std::size_t>>& features,
                const Patch_layout_options& options = Patch_layout_options())
@@ -273,12 +300,20 @@ public:
   */
   std::size_t feature_vertex(std::size_t feature) const { return feature_vertex_.at(feature); }
 
+  /*!
+  \brief returns how many planes each construction strategy triangulated.
+  \return for strategy `i` (index into `Patch_layout_options::clearance_margins`, then the
+          sounder start), the number of planes it succeeded on; strategies never used are absent
+  */
+  const std::map<std::size_t, std::size_t>& strategy_use() const { return strategy_use_; }
+
   /// \return the number of soft-constraint pairs added.
   std::size_t number_of_soft_constraints() const
   {
-    return static_cast<std::size_t>(std::count_if(vertices_.begin(), vertices_.end(), [](const Layout_vertex& v) {
-      return v.kind == Layout_vertex_kind::soft_constraint;
-    }));
+    return static_cast<std::size_t>(
+        std::count_if(vertices_.begin(), vertices_.end(), [](const Layout_vertex& v) {
+          return v.kind == Layout_vertex_kind::soft_constraint;
+        }));
   }
 
   /*!
@@ -296,8 +331,8 @@ public:
   Layout_validity validity() const
   {
     using namespace internal::Patch_layout_impl;
-    Layout_checker<Surface, Layout_vertex, Layout_path> checker({{geometry_[0].get(), geometry_[1].get()}}, vertices_,
-                                                                paths_);
+    Layout_checker<Surface, Layout_vertex, Layout_path> checker(
+        {{geometry_[0].get(), geometry_[1].get()}}, vertices_, paths_);
     const Check_result r = checker.run();
     Layout_validity out;
     out.valid = r.valid;
@@ -423,7 +458,8 @@ public:
   \param options the options (`theta`, `iterations`)
   \return the energy before and after, and the number of accepted moves
   */
-  Layout_optimization_report relax(const Layout_optimization_options& options = Layout_optimization_options())
+  Layout_optimization_report
+  relax(const Layout_optimization_options& options = Layout_optimization_options())
   {
     Layout_optimization_report r;
     r.energy_before = energy(options.theta);
@@ -431,7 +467,8 @@ public:
     const std::vector<Layout_path> pbak = paths_;
     std::vector<std::size_t> movable;
     for(std::size_t v = 0; v < vertices_.size(); ++v)
-      if(vertices_[v].kind == Layout_vertex_kind::soft_constraint || vertices_[v].kind == Layout_vertex_kind::steiner)
+      if(vertices_[v].kind == Layout_vertex_kind::soft_constraint ||
+         vertices_[v].kind == Layout_vertex_kind::steiner)
         movable.push_back(v);
     for(std::size_t it = 0; it < options.iterations; ++it)
       for(std::size_t v : movable)
@@ -458,7 +495,8 @@ public:
          the new vertex)
   \return the energy before and after, and the number of Steiner pairs kept
   */
-  Layout_optimization_report refine(const Layout_optimization_options& options = Layout_optimization_options())
+  Layout_optimization_report
+  refine(const Layout_optimization_options& options = Layout_optimization_options())
   {
     Layout_optimization_report r;
     r.energy_before = energy(options.theta);
@@ -468,12 +506,14 @@ public:
     for(std::size_t t = 0; t < patches_.size(); ++t)
       queue.push({patch_energy(t, options.theta, sc)[0], t});
     std::size_t tries = 0;
-    while(!queue.empty() && r.changes < options.steiner_budget && tries < 4 * options.steiner_budget + 4) {
+    while(!queue.empty() && r.changes < options.steiner_budget &&
+          tries < 4 * options.steiner_budget + 4) {
       const std::pair<double, std::size_t> top = queue.top();
       queue.pop();
       if(top.first < options.energy_threshold)
         break;
-      if(top.second >= patches_.size() || patch_energy(top.second, options.theta, sc)[0] != top.first)
+      if(top.second >= patches_.size() ||
+         patch_energy(top.second, options.theta, sc)[0] != top.first)
         continue; // stale entry
       ++tries;
       const std::vector<Layout_vertex> vbak = vertices_;
@@ -534,7 +574,8 @@ private:
     const Layout_patch& p = patches_[t];
     return CGAL::orientation(geometry_[k]->epoint(p.plane, vertices_[p.vertices[0]].position[k]),
                              geometry_[k]->epoint(p.plane, vertices_[p.vertices[1]].position[k]),
-                             geometry_[k]->epoint(p.plane, vertices_[p.vertices[2]].position[k])) == CGAL::LEFT_TURN;
+                             geometry_[k]->epoint(p.plane, vertices_[p.vertices[2]].position[k])) ==
+           CGAL::LEFT_TURN;
   }
 
   // {Degener energy, weight} of one patch.
@@ -552,7 +593,8 @@ private:
     const double w = 0.5 * (patch_area(t, 0) + sc * sc * patch_area(t, 1));
     if(!patch_positive(t, 0) || !patch_positive(t, 1))
       return {{std::numeric_limits<double>::infinity(), w}};
-    const std::array<double, 4> sv = triangle_map_singular_values(a[0], a[1], a[2], b[0], b[1], b[2]);
+    const std::array<double, 4> sv =
+        triangle_map_singular_values(a[0], a[1], a[2], b[0], b[1], b[2]);
     return {{degener_energy(sv[0], sv[1], theta), w}};
   }
 
@@ -560,7 +602,8 @@ private:
   {
     std::vector<std::size_t> out;
     for(std::size_t t = 0; t < patches_.size(); ++t)
-      if(patches_[t].vertices[0] == v || patches_[t].vertices[1] == v || patches_[t].vertices[2] == v)
+      if(patches_[t].vertices[0] == v || patches_[t].vertices[1] == v ||
+         patches_[t].vertices[2] == v)
         out.push_back(t);
     return out;
   }
@@ -657,7 +700,8 @@ private:
       for(int k = 0; k < 2; ++k) {
         const auto& a = vertices_[paths_[e].source].position[k];
         const auto& b = vertices_[paths_[e].target].position[k];
-        len += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+        len += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                         (a[2] - b[2]) * (a[2] - b[2]));
       }
       if(len > best_len) {
         best_len = len;
@@ -669,7 +713,8 @@ private:
     const std::size_t e = patches_[t].paths[best];
     std::size_t t2 = npos;
     for(std::size_t q = 0; q < patches_.size(); ++q)
-      if(q != t && (patches_[q].paths[0] == e || patches_[q].paths[1] == e || patches_[q].paths[2] == e))
+      if(q != t &&
+         (patches_[q].paths[0] == e || patches_[q].paths[1] == e || patches_[q].paths[2] == e))
         t2 = q;
     if(t2 == npos)
       return npos;
@@ -715,7 +760,8 @@ private:
       while(old.paths[i] != e)
         ++i;
       // Corners: x = vertices[i], y = vertices[i+1] (the split side), z = vertices[i+2].
-      const std::size_t x = old.vertices[i], y = old.vertices[(i + 1) % 3], z = old.vertices[(i + 2) % 3];
+      const std::size_t x = old.vertices[i], y = old.vertices[(i + 1) % 3],
+                        z = old.vertices[(i + 2) % 3];
       const std::size_t e_mz = new_path(mv, z);
       const std::size_t e_xm = x == a ? e : e_mb, e_my = y == b ? e_mb : e;
       Layout_patch p1, p2;
@@ -732,7 +778,8 @@ private:
   }
 
   void build(const std::vector<Polycube_point>& points0, const std::vector<Polycube_point>& points1,
-             const std::vector<std::pair<std::size_t, std::size_t>>& features, const Patch_layout_options& options)
+             const std::vector<std::pair<std::size_t, std::size_t>>& features,
+             const Patch_layout_options& options)
   {
     using namespace internal::Patch_layout_impl;
     using C = Patch_layout_error_code;
@@ -742,46 +789,66 @@ private:
       std::vector<Cell> a = s0.polycube().voxels(), b = s1.polycube().voxels();
       if(a != b)
         throw Patch_layout_error(C::different_polycubes, std::to_string(a.size()) + " and " +
-                                                           std::to_string(b.size()) + " voxels");
+                                                             std::to_string(b.size()) + " voxels");
     }
     // Features: indices, points, classification.
     const std::array<const std::vector<Polycube_point>*, 2> pts{{&points0, &points1}};
     std::array<std::set<std::size_t>, 2> used;
     std::vector<std::array<P3, 2>> fpos(features.size());
     std::vector<std::size_t> fplane(features.size());
+    std::vector<P3> canonical_image(features.size());
     for(std::size_t i = 0; i < features.size(); ++i) {
       const std::array<std::size_t, 2> idx{{features[i].first, features[i].second}};
       std::array<std::size_t, 2> plane{};
       for(int k = 0; k < 2; ++k) {
         if(idx[k] >= pts[k]->size())
-          throw Patch_layout_error(C::feature_index_out_of_range, "pair " + std::to_string(i) + " names point " +
-                                                                    std::to_string(idx[k]) + " of " +
-                                                                    std::to_string(pts[k]->size()) + " on polycube " +
-                                                                    std::to_string(k), i);
+          throw Patch_layout_error(
+              C::feature_index_out_of_range,
+              "pair " + std::to_string(i) + " names point " + std::to_string(idx[k]) + " of " +
+                  std::to_string(pts[k]->size()) + " on polycube " + std::to_string(k),
+              i);
         if(!used[k].insert(idx[k]).second)
-          throw Patch_layout_error(C::same_vertex_twice, "point " + std::to_string(idx[k]) + " of polycube " +
-                                                           std::to_string(k) + " in pair " + std::to_string(i), i);
+          throw Patch_layout_error(C::same_vertex_twice,
+                                   "point " + std::to_string(idx[k]) + " of polycube " +
+                                       std::to_string(k) + " in pair " + std::to_string(i),
+                                   i);
         const Polycube_point& q = (*pts[k])[idx[k]];
-        if(!(static_cast<std::size_t>(q.squarelet) < surface(k).number_of_squarelets()) || !(q.s >= 0 && q.s <= 1) ||
-           !(q.t >= 0 && q.t <= 1))
-          throw Patch_layout_error(C::invalid_point, "pair " + std::to_string(i) + " on polycube " + std::to_string(k), i);
+        if(!(static_cast<std::size_t>(q.squarelet) < surface(k).number_of_squarelets()) ||
+           !(q.s >= 0 && q.s <= 1) || !(q.t >= 0 && q.t <= 1))
+          throw Patch_layout_error(
+              C::invalid_point, "pair " + std::to_string(i) + " on polycube " + std::to_string(k),
+              i);
         const auto p = surface(k).point(q);
         fpos[i][k] = {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
         const Point_class c = geometry_[k]->classify(fpos[i][k]);
         if(c.kind == Point_class::grid_vertex) {
-          const auto vd = typename Surface::vertex_descriptor(static_cast<typename Surface::Mesh::size_type>(c.vertex));
+          const auto vd = typename Surface::vertex_descriptor(
+              static_cast<typename Surface::Mesh::size_type>(c.vertex));
           if(surface(k).mesh().degree(vd) != 4)
-            throw Patch_layout_error(C::feature_on_corner, "pair " + std::to_string(i) + " on polycube " + std::to_string(k), i);
-          throw Patch_layout_error(C::feature_on_edge, "pair " + std::to_string(i) + " on polycube " + std::to_string(k) +
-                                                         " lies where three planes meet", i);
+            throw Patch_layout_error(
+                C::feature_on_corner,
+                "pair " + std::to_string(i) + " on polycube " + std::to_string(k), i);
+          throw Patch_layout_error(C::feature_on_edge,
+                                   "pair " + std::to_string(i) + " on polycube " +
+                                       std::to_string(k) + " lies where three planes meet",
+                                   i);
         }
         if(c.kind != Point_class::plane_interior)
-          throw Patch_layout_error(C::feature_on_edge, "pair " + std::to_string(i) + " on polycube " + std::to_string(k), i);
+          throw Patch_layout_error(
+              C::feature_on_edge, "pair " + std::to_string(i) + " on polycube " + std::to_string(k),
+              i);
         plane[k] = c.plane;
+        if(k == 0) {
+          const auto ci = surface(1).point(q); // the same squarelet and s, t on polycube 1
+          canonical_image[i] = {
+              {CGAL::to_double(ci.x()), CGAL::to_double(ci.y()), CGAL::to_double(ci.z())}};
+        }
       }
       if(plane[0] != plane[1])
-        throw Patch_layout_error(C::feature_plane_mismatch, "pair " + std::to_string(i) + ": planes " +
-                                                              std::to_string(plane[0]) + " and " + std::to_string(plane[1]), i);
+        throw Patch_layout_error(C::feature_plane_mismatch,
+                                 "pair " + std::to_string(i) + ": planes " +
+                                     std::to_string(plane[0]) + " and " + std::to_string(plane[1]),
+                                 i);
       fplane[i] = plane[0];
     }
     for(int k = 0; k < 2; ++k) {
@@ -789,8 +856,10 @@ private:
       for(std::size_t i = 0; i < features.size(); ++i) {
         auto ins = at.emplace(fpos[i][k], i);
         if(!ins.second)
-          throw Patch_layout_error(C::coincident_features, "pairs " + std::to_string(ins.first->second) + " and " +
-                                                             std::to_string(i) + " on polycube " + std::to_string(k), i);
+          throw Patch_layout_error(C::coincident_features,
+                                   "pairs " + std::to_string(ins.first->second) + " and " +
+                                       std::to_string(i) + " on polycube " + std::to_string(k),
+                                   i);
       }
     }
     // Structure vertices (corners and flat vertices where three or more planes meet).
@@ -840,14 +909,16 @@ private:
             if(mesh.edge(c) == mesh.edge(g))
               continue;
             const auto b = between(c);
-            if((b.first == pq.first && b.second == pq.second) || (b.first == pq.second && b.second == pq.first)) {
+            if((b.first == pq.first && b.second == pq.second) ||
+               (b.first == pq.second && b.second == pq.first)) {
               nx = c;
               found = true;
               break;
             }
           }
           if(!found)
-            throw Patch_layout_error(C::construction_failed, "internal: a polycube edge ends at a flat vertex");
+            throw Patch_layout_error(C::construction_failed,
+                                     "internal: a polycube edge ends at a flat vertex");
           seen[static_cast<std::size_t>(mesh.edge(nx))] = 1;
           g = nx;
         }
@@ -875,37 +946,55 @@ private:
       // grazing a vertex, no sliver angle), then exact validity alone.
       std::vector<Plane_builder<Surface>> tried;
       bool done = false;
-      for(double margin : options.clearance_margins) {
-        Plane_builder<Surface> b(g, pl, margin);
+      // Strategy index m < margins: greedy with that margin; m == margins: the sounder start
+      // (features at their canonical images on polycube 1, triangulated, then moved into place).
+      const std::size_t nm = options.clearance_margins.size();
+      for(std::size_t m = 0; m <= nm && !done; ++m) {
+        const bool canonical = m == nm;
+        if(canonical && !options.canonical_start)
+          break;
+        Plane_builder<Surface> b(g, pl, canonical ? 0.0 : options.clearance_margins[m]);
         std::map<std::size_t, std::size_t> local;
+        std::vector<std::pair<std::size_t, P3>> targets;
         for(std::size_t v = 0; v < vertices_.size(); ++v) {
-          const bool in = vertices_[v].kind == Layout_vertex_kind::hard_feature
-                            ? fplane[vertices_[v].feature] == pl
-                            : g[0]->plane_contains(pl, vertices_[v].position[0]);
-          if(in)
-            local[v] = b.add_vertex(v, vertices_[v].position);
+          const bool feature = vertices_[v].kind == Layout_vertex_kind::hard_feature;
+          const bool in = feature ? fplane[vertices_[v].feature] == pl
+                                  : g[0]->plane_contains(pl, vertices_[v].position[0]);
+          if(!in)
+            continue;
+          std::array<P3, 2> pos = vertices_[v].position;
+          if(canonical && feature) {
+            pos[1] = canonical_image[vertices_[v].feature];
+            targets.push_back({0, vertices_[v].position[1]});
+          }
+          local[v] = b.add_vertex(v, pos);
+          if(canonical && feature)
+            targets.back().first = local[v];
         }
         for(std::size_t e = 0; e < boundary_planes_.size(); ++e)
           if(boundary_planes_[e].first == pl || boundary_planes_[e].second == pl) {
             const Layout_path& p = paths_[e];
-            const int left = g[0]->side_of_boundary(pl, vertices_[p.source].position[0], vertices_[p.target].position[0]);
+            const int left = g[0]->side_of_boundary(pl, vertices_[p.source].position[0],
+                                                    vertices_[p.target].position[0]);
             b.add_boundary_edge(local.at(p.source), local.at(p.target), e, left);
           }
         done = b.run(options.max_soft_constraints_per_plane);
+        if(done && canonical)
+          done = b.move_to_targets(targets);
         tried.push_back(std::move(b));
-        if(done)
-          break;
       }
       if(tried.empty())
         throw Patch_layout_error(C::construction_failed, "no strategy (empty clearance_margins)");
       if(!done) {
         if(options.max_soft_constraints_per_plane == 0)
           throw Patch_layout_error(C::unmatchable_cyclic_order, "plane " + std::to_string(pl));
-        throw Patch_layout_error(C::construction_failed, "plane " + std::to_string(pl) + " after " +
-                                                           std::to_string(tried.back().soft_constraints()) +
-                                                           " soft constraints");
+        throw Patch_layout_error(C::construction_failed,
+                                 "plane " + std::to_string(pl) + " after " +
+                                     std::to_string(tried.back().soft_constraints()) +
+                                     " soft constraints");
       }
       const Plane_builder<Surface>& b = tried.back();
+      ++strategy_use_[tried.size() - 1];
       // Commit: soft vertices, new paths, patches.
       std::vector<std::size_t> global(b.vertices().size());
       for(std::size_t i = 0; i < b.vertices().size(); ++i) {
@@ -967,6 +1056,7 @@ private:
   std::vector<std::size_t> feature_vertex_;
   std::vector<std::pair<std::size_t, std::size_t>> boundary_planes_;
   std::vector<std::vector<std::size_t>> patches_of_plane_;
+  std::map<std::size_t, std::size_t> strategy_use_;
 };
 
 } // namespace Polycube_cross_param

@@ -65,13 +65,12 @@ struct Check_result
   }
 };
 
-template <class Surface, class Vertex, class Path>
-class Layout_checker
+template <class Surface, class Vertex, class Path> class Layout_checker
 {
 public:
-  Layout_checker(const std::array<const Plane_geometry<Surface>*, 2>& g, const std::vector<Vertex>& vertices,
-                 const std::vector<Path>& paths)
-    : g_(g), V_(vertices), E_(paths)
+  Layout_checker(const std::array<const Plane_geometry<Surface>*, 2>& g,
+                 const std::vector<Vertex>& vertices, const std::vector<Path>& paths)
+      : g_(g), V_(vertices), E_(paths)
   {
   }
 
@@ -87,9 +86,10 @@ public:
     for(int k = 0; k < 2; ++k) {
       for(std::size_t i = 0; i < nv; ++i) {
         cls[k].push_back(g_[k]->classify(V_[i].position[k]));
-        if(cls[k].back().kind == Point_class::off_surface || cls[k].back().kind == Point_class::plane_edge) {
-          r.fail("vertex " + std::to_string(i) + " is off the surface or on a polycube edge (polycube " +
-                 std::to_string(k) + ")");
+        if(cls[k].back().kind == Point_class::off_surface ||
+           cls[k].back().kind == Point_class::plane_edge) {
+          r.fail("vertex " + std::to_string(i) +
+                 " is off the surface or on a polycube edge (polycube " + std::to_string(k) + ")");
           return r;
         }
       }
@@ -101,8 +101,8 @@ public:
       const auto& mesh = g_[k]->surface().mesh();
       for(auto v : mesh.vertices())
         if(mesh.degree(v) != 4 && !at.count(static_cast<std::size_t>(v))) {
-          r.fail("corner " + std::to_string(static_cast<std::size_t>(v)) + " is not a layout vertex (polycube " +
-                 std::to_string(k) + ")");
+          r.fail("corner " + std::to_string(static_cast<std::size_t>(v)) +
+                 " is not a layout vertex (polycube " + std::to_string(k) + ")");
           return r;
         }
     }
@@ -111,13 +111,16 @@ public:
          (cls[0][i].kind == Point_class::grid_vertex && cls[0][i].vertex != cls[1][i].vertex) ||
          (cls[0][i].kind == Point_class::plane_interior && cls[0][i].vertex != cls[1][i].vertex)) {
         // Corners must correspond; other grid vertices too (the canonical correspondence).
-        if(cls[0][i].kind == Point_class::grid_vertex || cls[1][i].kind == Point_class::grid_vertex) {
-          r.fail("vertex " + std::to_string(i) + " is a grid vertex on one polycube only, or two different ones");
+        if(cls[0][i].kind == Point_class::grid_vertex ||
+           cls[1][i].kind == Point_class::grid_vertex) {
+          r.fail("vertex " + std::to_string(i) +
+                 " is a grid vertex on one polycube only, or two different ones");
           return r;
         }
       }
     // Pieces: chained, inside their planes; registered in every plane holding them.
-    std::array<std::vector<std::vector<std::pair<std::size_t, std::size_t>>>, 2> in_plane; // (path, piece)
+    std::array<std::vector<std::vector<std::pair<std::size_t, std::size_t>>>, 2>
+        in_plane; // (path, piece)
     for(int k = 0; k < 2; ++k) {
       in_plane[k].resize(g_[k]->surface().planes().size());
       for(std::size_t e = 0; e < ne; ++e) {
@@ -131,7 +134,8 @@ public:
           r.fail("path " + std::to_string(e) + " has " + std::to_string(pc.size()) + " pieces");
           return r;
         }
-        if(pc.front().source != V_[p.source].position[k] || pc.back().target != V_[p.target].position[k]) {
+        if(pc.front().source != V_[p.source].position[k] ||
+           pc.back().target != V_[p.target].position[k]) {
           r.fail("path " + std::to_string(e) + " does not start and end at its vertices");
           return r;
         }
@@ -146,7 +150,8 @@ public:
           }
           if(pc[q].plane >= in_plane[k].size() ||
              !g_[k]->plane_contains_segment(pc[q].plane, pc[q].source, pc[q].target)) {
-            r.fail("path " + std::to_string(e) + " leaves its plane (polycube " + std::to_string(k) + ")");
+            r.fail("path " + std::to_string(e) + " leaves its plane (polycube " +
+                   std::to_string(k) + ")");
             return r;
           }
           in_plane[k][pc[q].plane].push_back({e, q});
@@ -291,13 +296,14 @@ public:
         bool ok = false;
         for(std::size_t pl : common) {
           const auto& tv = r.triangles[t];
-          if(CGAL::orientation(g_[k]->epoint(pl, V_[tv[0]].position[k]), g_[k]->epoint(pl, V_[tv[1]].position[k]),
+          if(CGAL::orientation(g_[k]->epoint(pl, V_[tv[0]].position[k]),
+                               g_[k]->epoint(pl, V_[tv[1]].position[k]),
                                g_[k]->epoint(pl, V_[tv[2]].position[k])) == CGAL::LEFT_TURN)
             ok = true;
         }
         if(!ok) {
-          r.fail("patch " + std::to_string(t) + " is not a positive triangle of one plane (polycube " +
-                 std::to_string(k) + ")");
+          r.fail("patch " + std::to_string(t) +
+                 " is not a positive triangle of one plane (polycube " + std::to_string(k) + ")");
           return r;
         }
       }
@@ -324,7 +330,8 @@ private:
     return false;
   }
 
-  bool make_key(int k, const Point_class& c, std::size_t plane, const P3& from, const P3& to, Rotation_key& key) const
+  bool make_key(int k, const Point_class& c, std::size_t plane, const P3& from, const P3& to,
+                Rotation_key& key) const
   {
     std::array<EFT, 3> d;
     for(int a = 0; a < 3; ++a)
@@ -362,7 +369,8 @@ private:
     return false;
   }
 
-  void check_plane(int k, std::size_t pl, const std::vector<std::pair<std::size_t, std::size_t>>& pieces,
+  void check_plane(int k, std::size_t pl,
+                   const std::vector<std::pair<std::size_t, std::size_t>>& pieces,
                    const std::vector<Point_class>& cls, Check_result& r) const
   {
     using ESeg = EK::Segment_2;
@@ -403,8 +411,8 @@ private:
         if(E_[e].source == v || E_[e].target == v)
           continue;
         if(seg[a].has_on(pv)) {
-          r.fail("vertex " + std::to_string(v) + " lies on path " + std::to_string(e) + " (polycube " +
-                 std::to_string(k) + ")");
+          r.fail("vertex " + std::to_string(v) + " lies on path " + std::to_string(e) +
+                 " (polycube " + std::to_string(k) + ")");
           return;
         }
       }

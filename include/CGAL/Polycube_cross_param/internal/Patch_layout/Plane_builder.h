@@ -31,27 +31,27 @@ namespace internal {
 namespace Patch_layout_impl {
 
 // One plane's local problem.
-template <class Surface>
-class Plane_builder
+template <class Surface> class Plane_builder
 {
 public:
   struct Local_vertex
   {
-    std::size_t global = npos;     // npos for a soft constraint created here
-    std::array<P3, 2> position;    // 3D positions on the two polycubes
-    std::array<EPoint2, 2> p;      // raw (u, v) plane coordinates, exact
+    std::size_t global = npos;  // npos for a soft constraint created here
+    std::array<P3, 2> position; // 3D positions on the two polycubes
+    std::array<EPoint2, 2> p;   // raw (u, v) plane coordinates, exact
   };
   struct Local_edge
   {
-    std::size_t a = 0, b = 0;       // local vertices
-    std::size_t global = npos;      // global path id (boundary paths), npos for new ones
-    int boundary_left = 0;          // +1: the plane is left of a->b, -1: right, 0: inside path
+    std::size_t a = 0, b = 0;  // local vertices
+    std::size_t global = npos; // global path id (boundary paths), npos for new ones
+    int boundary_left = 0;     // +1: the plane is left of a->b, -1: right, 0: inside path
   };
 
   // margin > 0: also reject (in floating point) paths passing closer than margin * length to
   // another vertex or leaving a vertex at an angle below margin (radians) to another path.
-  Plane_builder(const std::array<const Plane_geometry<Surface>*, 2>& g, std::size_t plane, double margin = 0)
-    : g_(g), plane_(plane), margin_(margin)
+  Plane_builder(const std::array<const Plane_geometry<Surface>*, 2>& g, std::size_t plane,
+                double margin = 0)
+      : g_(g), plane_(plane), margin_(margin)
   {
     a_ = g_[0]->axis(plane);
     u_ = (a_ + 1) % 3;
@@ -115,6 +115,18 @@ public:
 
   std::size_t soft_constraints() const { return soft_added_; }
 
+  // The sounder start: vertices added with their canonical images on polycube 1 were triangulated
+  // there; move each to its target on polycube 1 along a straight line, keeping its star positive,
+  // flipping the link edge it would cross when the flip is valid on both polycubes. Returns
+  // whether every vertex reached its target.
+  bool move_to_targets(const std::vector<std::pair<std::size_t, P3>>& targets)
+  {
+    for(const auto& tv : targets)
+      if(!move_one(tv.first, tv.second))
+        return false;
+    return true;
+  }
+
   // Inside faces as local vertex triples (counterclockwise in raw coordinates) with their edges.
   std::vector<std::pair<std::array<std::size_t, 3>, std::array<std::size_t, 3>>> triangles() const
   {
@@ -132,7 +144,10 @@ private:
     bool inside = true;
   };
 
-  EVector2 dir(int k, std::size_t from, std::size_t to) const { return V_[to].p[k] - V_[from].p[k]; }
+  EVector2 dir(int k, std::size_t from, std::size_t to) const
+  {
+    return V_[to].p[k] - V_[from].p[k];
+  }
 
   std::size_t other(std::size_t e, std::size_t v) const { return E_[e].a == v ? E_[e].b : E_[e].a; }
 
@@ -169,6 +184,142 @@ private:
     E_.pop_back();
   }
 
+  void resort(int k, std::size_t v)
+  {
+    std::vector<std::size_t>& R = rot_[k][v];
+    std::sort(R.begin(), R.end(), [&](std::size_t x, std::size_t y) {
+      return angle_less(dir(k, v, other(x, v)), dir(k, v, other(y, v)));
+    });
+  }
+
+  void set_position(int k, std::size_t v, const P3& x)
+  {
+    V_[v].position[k] = x;
+    V_[v].p[k] = EPoint2(x[u_], x[v_]);
+    resort(k, v);
+    for(std::size_t e : rot_[k][v])
+      resort(k, other(e, v));
+  }
+
+  // The star of v on polycube 1: consecutive neighbours (a, b) with (v, a, b) counterclockwise.
+  bool star_positive(int k, std::size_t v) const
+  {
+    const std::vector<std::size_t>& R = rot_[k][v];
+    if(R.size() < 3)
+      return false;
+    for(std::size_t i = 0; i < R.size(); ++i) {
+      const std::size_t a = other(R[i], v), b = other(R[(i + 1) % R.size()], v);
+      if(CGAL::orientation(V_[v].p[k], V_[a].p[k], V_[b].p[k]) != CGAL::LEFT_TURN)
+        return false;
+    }
+    return true;
+  }
+
+  std::size_t edge_between(std::size_t a, std::size_t b) const
+  {
+    for(std::size_t e : rot_[0][a])
+      if(other(e, a) == b)
+        return e;
+    return npos;
+  }
+
+  bool move_one(std::size_t f, const P3& target)
+  {
+    const int k = 1;
+    for(int iter = 0; iter < 64; ++iter) {
+      const P3 cur = V_[f].position[k];
+      if(cur == target)
+        return star_positive(k, f);
+      if(!star_positive(k, f))
+        return false;
+      // The first link edge the straight motion would reach.
+      const std::vector<std::size_t> R = rot_[k][f];
+      double tmin = 2;
+      std::size_t ea = npos, eb = npos;
+      const std::array<double, 2> c2{{cur[u_], cur[v_]}}, t2{{target[u_], target[v_]}};
+      for(std::size_t i = 0; i < R.size(); ++i) {
+        const std::size_t a = other(R[i], f), b = other(R[(i + 1) % R.size()], f);
+        const std::array<double, 2> pa = raw(k, a), pb = raw(k, b);
+        auto orient = [&](const std::array<double, 2>& q) {
+          return (pb[0] - pa[0]) * (q[1] - pa[1]) - (pb[1] - pa[1]) * (q[0] - pa[0]);
+        };
+        const double o0 = orient(c2), o1 = orient(t2);
+        if(o1 > 0)
+          continue;
+        const double t = o0 / (o0 - o1);
+        if(t < tmin) {
+          tmin = t;
+          ea = a;
+          eb = b;
+        }
+      }
+      if(tmin > 1) {
+        set_position(k, f, target);
+        if(star_positive(k, f))
+          return true;
+        set_position(k, f, cur);
+        tmin = 1; // exact and floating point disagree: approach, then flip
+        const std::vector<std::size_t> R2 = rot_[k][f];
+        for(std::size_t i = 0; i < R2.size() && ea == npos; ++i) {
+          const std::size_t a = other(R2[i], f), b = other(R2[(i + 1) % R2.size()], f);
+          if(CGAL::orientation(EPoint2(target[u_], target[v_]), V_[a].p[k], V_[b].p[k]) !=
+             CGAL::LEFT_TURN) {
+            ea = a;
+            eb = b;
+          }
+        }
+        if(ea == npos)
+          return false;
+      }
+      // Move half way to the blocking edge, then flip it.
+      P3 mid = cur;
+      mid[u_] = cur[u_] + 0.5 * tmin * (target[u_] - cur[u_]);
+      mid[v_] = cur[v_] + 0.5 * tmin * (target[v_] - cur[v_]);
+      if(mid != cur) {
+        set_position(k, f, mid);
+        if(!star_positive(k, f)) {
+          set_position(k, f, cur);
+          return false;
+        }
+      }
+      const std::size_t e = edge_between(ea, eb);
+      if(e == npos || E_[e].boundary_left != 0 || E_[e].global != npos)
+        return false; // a fixed path: the target is beyond it
+      // The vertex across (ea, eb): the common neighbour other than f.
+      std::size_t c = npos;
+      for(std::size_t x : rot_[0][ea]) {
+        const std::size_t w = other(x, ea);
+        if(w != f && w != eb && edge_between(w, eb) != npos) {
+          bool right_side = true;
+          for(int kk = 0; kk < 2; ++kk)
+            right_side = right_side && CGAL::orientation(V_[eb].p[kk], V_[ea].p[kk], V_[w].p[kk]) ==
+                                           CGAL::LEFT_TURN;
+          if(right_side)
+            c = w;
+        }
+      }
+      if(c == npos)
+        return false;
+      for(int kk = 0; kk < 2; ++kk)
+        if(CGAL::orientation(V_[f].p[kk], V_[ea].p[kk], V_[c].p[kk]) != CGAL::LEFT_TURN ||
+           CGAL::orientation(V_[f].p[kk], V_[c].p[kk], V_[eb].p[kk]) != CGAL::LEFT_TURN)
+          return false; // not flippable on one polycube
+      for(int kk = 0; kk < 2; ++kk)
+        for(std::size_t w : {ea, eb}) {
+          std::vector<std::size_t>& RR = rot_[kk][w];
+          RR.erase(std::find(RR.begin(), RR.end(), e));
+        }
+      E_[e].a = f;
+      E_[e].b = c;
+      for(int kk = 0; kk < 2; ++kk)
+        for(std::size_t w : {f, c}) {
+          rot_[kk][w].push_back(e);
+          resort(kk, w);
+        }
+    }
+    return false;
+  }
+
   // The predecessor edge (cyclically) of a new direction at v, or npos below two edges.
   std::size_t predecessor(int k, std::size_t v, const EVector2& d) const
   {
@@ -188,7 +339,8 @@ private:
         continue;
       const std::array<double, 2> q = raw(k, w);
       const double t = ((q[0] - pa[0]) * dx + (q[1] - pa[1]) * dy) / (len * len);
-      const double cx = pa[0] + (std::min)(1.0, (std::max)(0.0, t)) * dx, cy = pa[1] + (std::min)(1.0, (std::max)(0.0, t)) * dy;
+      const double cx = pa[0] + (std::min)(1.0, (std::max)(0.0, t)) * dx,
+                   cy = pa[1] + (std::min)(1.0, (std::max)(0.0, t)) * dy;
       if(std::hypot(q[0] - cx, q[1] - cy) < margin_ * len)
         return false;
     }
@@ -239,7 +391,9 @@ private:
   {
     std::vector<std::size_t> c(V_.size());
     std::iota(c.begin(), c.end(), 0);
-    std::function<std::size_t(std::size_t)> find = [&](std::size_t x) { return c[x] == x ? x : c[x] = find(c[x]); };
+    std::function<std::size_t(std::size_t)> find = [&](std::size_t x) {
+      return c[x] == x ? x : c[x] = find(c[x]);
+    };
     for(const Local_edge& e : E_)
       c[find(e.a)] = find(e.b);
     for(std::size_t i = 0; i < c.size(); ++i)
@@ -309,7 +463,8 @@ private:
         if(comp[w] == comp[a] || done[comp[w]])
           continue;
         done[comp[w]] = 1;
-        if((winding_number(poly[0][0], V_[w].p[0]) != 0) != (winding_number(poly[0][1], V_[w].p[1]) != 0))
+        if((winding_number(poly[0][0], V_[w].p[0]) != 0) !=
+           (winding_number(poly[0][1], V_[w].p[1]) != 0))
           ok = false;
       }
       if(!ok) {
@@ -406,7 +561,10 @@ private:
     return true;
   }
 
-  std::array<double, 2> raw(int k, std::size_t w) const { return {{V_[w].position[k][u_], V_[w].position[k][v_]}}; }
+  std::array<double, 2> raw(int k, std::size_t w) const
+  {
+    return {{V_[w].position[k][u_], V_[w].position[k][v_]}};
+  }
 
   P3 lift(int k, const std::array<double, 2>& q) const
   {
@@ -425,7 +583,8 @@ private:
         lo[i] = (std::min)(lo[i], q[i]);
         hi[i] = (std::max)(hi[i], q[i]);
       }
-    std::vector<std::array<double, 2>> k{{{lo[0], lo[1]}}, {{hi[0], lo[1]}}, {{hi[0], hi[1]}}, {{lo[0], hi[1]}}};
+    std::vector<std::array<double, 2>> k{
+        {{lo[0], lo[1]}}, {{hi[0], lo[1]}}, {{hi[0], hi[1]}}, {{lo[0], hi[1]}}};
     for(std::size_t i = 0; i < poly.size() && !k.empty(); ++i) {
       const auto& a = poly[i];
       const auto& b = poly[(i + 1) % poly.size()];
@@ -472,7 +631,8 @@ private:
   }
 
   // Mean value coordinates of a point strictly inside a polygon (Floater 2003), floating point.
-  static std::vector<double> mean_value(const std::vector<std::array<double, 2>>& poly, const std::array<double, 2>& x)
+  static std::vector<double> mean_value(const std::vector<std::array<double, 2>>& poly,
+                                        const std::array<double, 2>& x)
   {
     const std::size_t n = poly.size();
     std::vector<double> r(n), tanh(n), w(n, 0.0);
@@ -480,7 +640,8 @@ private:
       r[i] = std::hypot(poly[i][0] - x[0], poly[i][1] - x[1]);
     for(std::size_t i = 0; i < n; ++i) {
       const std::size_t j = (i + 1) % n;
-      const double ax = poly[i][0] - x[0], ay = poly[i][1] - x[1], bx = poly[j][0] - x[0], by = poly[j][1] - x[1];
+      const double ax = poly[i][0] - x[0], ay = poly[i][1] - x[1], bx = poly[j][0] - x[0],
+                   by = poly[j][1] - x[1];
       const double ang = std::atan2(ax * by - ay * bx, ax * bx + ay * by);
       tanh[i] = std::tan(0.5 * ang);
     }
@@ -502,7 +663,8 @@ private:
   static std::vector<std::array<double, 2>> ear_centroids(std::vector<std::array<double, 2>> poly)
   {
     std::vector<std::array<double, 2>> out;
-    auto cross = [](const std::array<double, 2>& a, const std::array<double, 2>& b, const std::array<double, 2>& c) {
+    auto cross = [](const std::array<double, 2>& a, const std::array<double, 2>& b,
+                    const std::array<double, 2>& c) {
       return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
     };
     std::size_t guard = 0;
@@ -533,7 +695,8 @@ private:
         break;
     }
     if(poly.size() == 3)
-      out.push_back({{(poly[0][0] + poly[1][0] + poly[2][0]) / 3, (poly[0][1] + poly[1][1] + poly[2][1]) / 3}});
+      out.push_back({{(poly[0][0] + poly[1][0] + poly[2][0]) / 3,
+                      (poly[0][1] + poly[1][1] + poly[2][1]) / 3}});
     return out;
   }
 

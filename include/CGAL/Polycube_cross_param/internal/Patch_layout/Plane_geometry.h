@@ -32,7 +32,8 @@ using P3 = std::array<double, 3>;
 
 inline constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
-// One quadrant (squarelet corner) around a grid vertex, in counterclockwise order seen from outside.
+// One quadrant (squarelet corner) around a grid vertex, in counterclockwise order seen from
+// outside.
 struct Quadrant
 {
   std::size_t plane = 0;
@@ -48,8 +49,7 @@ struct Point_class
   std::size_t vertex = npos; // surface vertex index for grid_vertex
 };
 
-template <class Surface>
-class Plane_geometry
+template <class Surface> class Plane_geometry
 {
 public:
   using Mesh = typename Surface::Mesh;
@@ -108,7 +108,10 @@ public:
     const Cell g = s_->grid_vertex_map()[v];
     return {{lines_[0][g[0]], lines_[1][g[1]], lines_[2][g[2]]}};
   }
-  P3 vertex_position(std::size_t v) const { return pos(vertex_descriptor(static_cast<typename Mesh::size_type>(v))); }
+  P3 vertex_position(std::size_t v) const
+  {
+    return pos(vertex_descriptor(static_cast<typename Mesh::size_type>(v)));
+  }
 
   int axis(std::size_t plane) const { return s_->planes()[plane].axis; }
   int sign(std::size_t plane) const { return s_->planes()[plane].sign; }
@@ -210,7 +213,10 @@ public:
     return c;
   }
 
-  bool has_cell(std::size_t plane, int cu, int cv) const { return cells_[plane].count({cu, cv}) != 0; }
+  bool has_cell(std::size_t plane, int cu, int cv) const
+  {
+    return cells_[plane].count({cu, cv}) != 0;
+  }
 
   // The index of the grid line of an axis at coordinate x, or -1.
   int line_index(int axis_id, double x) const
@@ -232,8 +238,10 @@ public:
     if(ia < 0 || ja < 0)
       return 0;
     const int i = ds > 0 ? ia : ia - 1;
-    const bool left = s_ax == u ? has_cell(plane, i, nsign > 0 ? ja : ja - 1) : has_cell(plane, nsign > 0 ? ja : ja - 1, i);
-    const bool right = s_ax == u ? has_cell(plane, i, nsign > 0 ? ja - 1 : ja) : has_cell(plane, nsign > 0 ? ja - 1 : ja, i);
+    const bool left = s_ax == u ? has_cell(plane, i, nsign > 0 ? ja : ja - 1)
+                                : has_cell(plane, nsign > 0 ? ja : ja - 1, i);
+    const bool right = s_ax == u ? has_cell(plane, i, nsign > 0 ? ja - 1 : ja)
+                                 : has_cell(plane, nsign > 0 ? ja - 1 : ja, i);
     if(left == right)
       return 0;
     return left ? 1 : -1;
@@ -258,7 +266,8 @@ private:
     std::vector<int> out;
     const double xd = CGAL::to_double(x);
     int i = static_cast<int>(std::lower_bound(l.begin(), l.end(), xd) - l.begin()) - 2;
-    for(i = (std::max)(i, 0); i + 1 < static_cast<int>(l.size()) && i <= static_cast<int>(l.size()); ++i) {
+    for(i = (std::max)(i, 0); i + 1 < static_cast<int>(l.size()) && i <= static_cast<int>(l.size());
+        ++i) {
       if(EFT(l[i]) > x)
         break;
       if(x <= EFT(l[i + 1]))
