@@ -1,6 +1,11 @@
 // Patch layout construction (issue 7) on generated polycube pairs: 40 feature pairs per pair of
 // polycubes (random points, their canonical images perturbed), median of 3 runs.
 // Usage: layout_table [number_of_polycube_pairs=10] [features=40]
+//        layout_table --stress SEED   (200 random configurations as in test_layout, another seed)
+//        layout_table --off DIR       (writes layout_0.off, layout_1.off, features.txt,
+//        patch_colors.txt
+//                                      for one L-shaped polycube pair with 12 features, relaxed and
+//                                      refined)
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "../test/layout/layout_test_util.h"
 
@@ -8,13 +13,82 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <map>
 #include <random>
+#include <string>
 #include <vector>
+
+namespace {
+
+// The stress sweep of test_layout with another seed: counts of valid layouts and error codes.
+int stress(unsigned seed)
+{
+  namespace PCP = CGAL::Polycube_cross_param;
+  using namespace pcp_layout_test;
+  std::mt19937 rng(seed);
+  std::size_t valid = 0, invalid = 0, soft = 0;
+  std::map<int, std::size_t> codes;
+  for(int c = 0; c < 200; ++c) {
+    const Pair pair = random_pair(rng, 2 + c % 6);
+    const std::size_t n = 3 + static_cast<std::size_t>(c * 37 % 38);
+    const Features f = random_features(rng, pair.s0, n, c % 4 == 3 ? 0.3 : 0.08, c % 4);
+    try {
+      PCP::Patch_layout_options o;
+      o.check_result = false;
+      const PCP::Patch_layout<> L(pair.s0, pair.s1, f.p0, f.p1, f.pairs, o);
+      if(L.is_valid()) {
+        ++valid;
+        soft += L.number_of_soft_constraints();
+      } else
+        ++invalid;
+    } catch(const PCP::Patch_layout_error& e) {
+      ++codes[static_cast<int>(e.code())];
+    }
+  }
+  std::printf("seed %u: %zu valid, %zu invalid, %zu soft constraints", seed, valid, invalid, soft);
+  for(const auto& kv : codes)
+    std::printf("; code %d (%s): %zu", kv.first,
+                PCP::message(static_cast<PCP::Patch_layout_error_code>(kv.first)), kv.second);
+  std::printf("\n");
+  return invalid == 0 ? 0 : 1;
+}
+
+} // namespace
 
 int main(int argc, char** argv)
 {
   namespace PCP = CGAL::Polycube_cross_param;
   using namespace pcp_layout_test;
+  if(argc > 2 && std::string(argv[1]) == "--off") {
+    std::mt19937 rng(12);
+    const std::vector<PCP::Cell> vox{{{0, 0, 0}}, {{1, 0, 0}}, {{2, 0, 0}},
+                                     {{0, 1, 0}}, {{0, 2, 0}}, {{0, 0, 1}}};
+    const Surface s0(with_random_lines(rng, vox, 0.8, 1.2)),
+        s1(with_random_lines(rng, vox, 0.4, 2.0));
+    const Features f = random_features(rng, s0, 12, 0.3, 0);
+    PCP::Patch_layout<> L(s0, s1, f.p0, f.p1, f.pairs);
+    const PCP::Layout_optimization_report r1 = L.relax(), r2 = L.refine();
+    const std::string dir = argv[2];
+    for(int k = 0; k < 2; ++k) {
+      std::ofstream out(dir + "/layout_" + std::to_string(k) + ".off");
+      L.write_off(out, k);
+    }
+    std::ofstream fp(dir + "/features.txt");
+    for(std::size_t i = 0; i < f.pairs.size(); ++i)
+      fp << L.feature_vertex(i) << '\n';
+    std::ofstream col(dir + "/patch_colors.txt");
+    for(std::size_t t = 0; t < L.patches().size(); ++t)
+      col << (t * 7919) % 23 << '\n';
+    std::printf("%zu vertices (%zu soft), %zu patches, valid %d; energy %.3f -> relaxed %.3f -> "
+                "refined %.3f (%zu Steiner)\n",
+                L.vertices().size(), L.number_of_soft_constraints(), L.patches().size(),
+                L.is_valid() ? 1 : 0, r1.energy_before, r1.energy_after, r2.energy_after,
+                r2.changes);
+    return 0;
+  }
+  if(argc > 2 && std::string(argv[1]) == "--stress")
+    return stress(static_cast<unsigned>(std::atoi(argv[2])));
   const int pairs = argc > 1 ? std::atoi(argv[1]) : 10;
   const std::size_t n = argc > 2 ? static_cast<std::size_t>(std::atoi(argv[2])) : 40;
   std::mt19937 rng(40);

@@ -16,6 +16,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <ostream>
 #include <queue>
 #include <set>
 #include <string>
@@ -421,6 +422,24 @@ public:
     const int a = surface(1 - k).planes()[plane].axis;
     p[a] = vertices_[patches_[l.patch].vertices[0]].position[1 - k][a];
     return surface(1 - k).locate(typename GeomTraits::Point_3(p[0], p[1], p[2]));
+  }
+
+  /*!
+  \brief writes one of the two layouts in OFF format: the layout vertices at their positions on
+  that polycube and one triangle per patch (the same vertex and face order for both polycubes).
+  \param out the stream
+  \param k the polycube (0 or 1)
+  \return `out`
+  */
+  std::ostream& write_off(std::ostream& out, int k) const
+  {
+    out.precision(17);
+    out << "OFF\n" << vertices_.size() << ' ' << patches_.size() << " 0\n";
+    for(const Layout_vertex& v : vertices_)
+      out << v.position[k][0] << ' ' << v.position[k][1] << ' ' << v.position[k][2] << '\n';
+    for(const Layout_patch& p : patches_)
+      out << "3 " << p.vertices[0] << ' ' << p.vertices[1] << ' ' << p.vertices[2] << '\n';
+    return out;
   }
 
   /*!
