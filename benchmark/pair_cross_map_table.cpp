@@ -66,7 +66,7 @@ int main(int argc, char** argv)
              {m + "/spot.obj", m + "/blub_cinolib.obj"}};
   }
   std::printf("%-44s %7s %7s %6s %6s %5s %5s %5s %8s %8s %6s  %s\n", "pair", "charts", "corners", "shared", "route",
-              "F_S", "F_T", "phi", "E_angle", "E_area", "proj", "seconds (align, source label, source map, target label, target map, compose)");
+              "F_S", "F_T", "phi", "E_angle", "E_area", "proj", "seconds (align, source label, source map, target label, target map, other leader, compose)");
   for(const auto& p : pairs) {
     Mesh s, t;
     const std::string name = std::filesystem::path(p.first).stem().string() + "__" +
@@ -96,7 +96,7 @@ int main(int argc, char** argv)
       secs += " " + std::to_string(st.second).substr(0, 5);
     const bool composed = r.failure.empty();
     std::printf("%-44s %7zu %7zu %6s %6s %5s %5s %5s %8.3f %8.3f %6.1e  %s\n", name.c_str(), r.charts, r.corners,
-                r.pairing.shared ? "yes" : "no", r.pairing.route.substr(0, 6).c_str(),
+                r.pairing.shared ? (r.leader == "source" ? "yes" : "yes/T") : "no", r.pairing.route.substr(0, 6).c_str(),
                 r.source_map ? (r.source_certified ? "ok" : "NO") : "-",
                 r.target_map ? (r.target_certified ? "ok" : "NO") : "-",
                 composed ? (r.charts_not_one_to_one == 0 ? "1-1" : std::to_string(r.charts_not_one_to_one).c_str()) : "-",

@@ -12,6 +12,7 @@
 #include "test_support.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -163,6 +164,18 @@ TEST(PairPolycube, AnimalPairSharesOneStructure)
   }
   ASSERT_EQ(r.target_to_source.size(), num_vertices(b));
   EXPECT_GE(r.distortion.e_angle, 1.0);
+  // The embedding repair never adds a bad triangle, and its count is the metric's flip count
+  // (triangles facing against the target surface there).
+  const pcp::Embedding_quality& q = r.source_on_target;
+  EXPECT_LE(q.flipped + q.degenerate, q.flipped_before + q.degenerate_before);
+  EXPECT_EQ(r.distortion.flipped, q.flipped);
+  EXPECT_LE(q.energy, q.energy_before * (1 + 1e-12));
+  EXPECT_GT(q.smoothing_moves, 0u);
+  std::printf("animal pair: source on target flipped %zu -> %zu, degenerate %zu -> %zu, energy %.4f -> %.4f, "
+              "moves %zu + %zu (%zu face changes); target on source flipped %zu -> %zu; leader %s\n",
+              q.flipped_before, q.flipped, q.degenerate_before, q.degenerate, q.energy_before, q.energy, q.repair_moves,
+              q.smoothing_moves, q.face_changes, r.target_on_source.flipped_before, r.target_on_source.flipped,
+              r.leader.c_str());
 }
 
 // Known failure (issue 6, open): the target's polycube map of the paired labeling has a flipped

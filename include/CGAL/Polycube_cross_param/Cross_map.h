@@ -13,6 +13,7 @@
 #include <CGAL/Polycube_cross_param/Polycube_map.h>
 #include <CGAL/Polycube_cross_param/internal/Pair_polycube/chart_embedding.h>
 #include <CGAL/Polycube_cross_param/internal/Pair_polycube/chart_map.h>
+#include <CGAL/Polycube_cross_param/internal/Pair_polycube/embedding_repair.h>
 
 #include <boost/property_map/function_property_map.hpp>
 
@@ -49,6 +50,37 @@ struct Cross_map_options
   Pair_polycube_options pairing;
   /// Options of both polycube maps.
   Polycube_map_options map;
+  /// When the source leading (its labeling carried to the target) gives no cross map or an
+  /// uncertified one, try the target leading and keep the better result.
+  bool try_both_leaders = true;
+  /// Rounds of the repair of the embedded connectivity (each vertex of a flipped or degenerate
+  /// triangle, then its rings, moved to the polycube point nearest to the mean of its neighbours
+  /// when that lowers the number of bad triangles around it); 0 disables it.
+  std::size_t embedding_repair_rounds = 30;
+  /// Sweeps of the smoothing of the embedded connectivity (every vertex a half step towards the
+  /// mean of its neighbours on the other polycube, so vertices migrate across polycube and mesh
+  /// faces; kept when no incident triangle becomes bad and their symmetric Dirichlet energy
+  /// decreases); 0 disables it.
+  std::size_t embedding_smoothing_sweeps = 5;
+};
+
+/*!
+\brief The quality of one mesh's connectivity embedded on the other by the cross map, before and
+after the repair (`compute_cross_map()`).
+*/
+struct Embedding_quality
+{
+  std::size_t flipped_before = 0;    ///< triangles facing against the other surface, before the repair
+  std::size_t degenerate_before = 0; ///< triangles of zero area, before the repair
+  std::size_t flipped = 0;           ///< triangles facing against the other surface, after the repair and smoothing
+  std::size_t degenerate = 0;        ///< triangles of zero area, after
+  /// Area-weighted mean symmetric Dirichlet energy of the other triangles (other mesh scaled to
+  /// this one's area), before the repair.
+  double energy_before = 0;
+  double energy = 0;                 ///< the same energy after the repair and smoothing
+  std::size_t repair_moves = 0;      ///< accepted 1-ring averaging moves of vertices of bad triangles
+  std::size_t smoothing_moves = 0;   ///< accepted smoothing moves
+  std::size_t face_changes = 0;      ///< accepted moves that put a vertex into another face of the other mesh
 };
 
 /*!
@@ -101,15 +133,28 @@ struct Cross_map_result
   bool target_certified = false;        ///< the target polycube map is certified bijective
   /// Both maps certified, the structures equal and every chart map one-to-one.
   bool bijective = false;
-  /// The map of the source connectivity carried onto the target (target scaled to the source's area).
+  /// The source connectivity embedded on the target: flips (triangles facing against the target
+  /// surface there) and energy before and after the repair.
+  Embedding_quality source_on_target;
+  /// The target connectivity embedded on the source.
+  Embedding_quality target_on_source;
+  /// The map of the source connectivity carried onto the target (target scaled to the source's
+  /// area; after the embedding repair). Its `flipped` counts the triangles whose image faces
+  /// against the target surface there (the sum of the unit normals of the target faces its three
+  /// vertices lie in), exactly.
   Distortion_result distortion;
   /// The distortion of the inverse (target connectivity carried onto the source).
   Distortion_result inverse_distortion;
   /// Largest distance from an image point of \f$\Phi\f$ to the target polycube, over the diagonal.
   double max_projection = 0;
+  /// The mesh whose automatic labeling was carried to the other ("source" or "target"; the
+  /// chart ids of `pairing` are those of its labeling).
+  std::string leader = "source";
   /// What stopped the computation ("" when the cross map was computed).
   std::string failure;
-  /// Wall-clock seconds per step: source_labeling, source_map, target_labeling, target_map, composition.
+  /// Wall-clock seconds per step: source_labeling, source_map, target_labeling, target_map,
+  /// other_leader (the attempt with the other mesh leading, when made and not kept; 0 otherwise),
+  /// composition, embedding_repair, metrics.
   std::vector<std::pair<std::string, double>> seconds;
 };
 
@@ -123,7 +168,8 @@ template <class TriangleMesh>
 std::vector<Surface_location> compose(const Polycube_map& from, const Polycube_map& to,
                                       const std::vector<std::size_t>& chart_to, std::size_t n_vertices,
                                       const TriangleMesh& to_mesh, std::size_t& not_one_to_one, double& max_projection,
-                                      std::vector<Polycube_map_point>& phi_of_refined)
+                                      std::vector<Polycube_map_point>& phi_of_refined,
+                                      std::vector<Exact_predicates_inexact_constructions_kernel::Point_3>& on_polycube)
 {
   using Point_3 = Exact_predicates_inexact_constructions_kernel::Point_3;
   const auto& cf = from.image().charts;
@@ -188,11 +234,13 @@ std::vector<Surface_location> compose(const Polycube_map& from, const Polycube_m
                             Point_3(to_double(d.x()), to_double(d.y()), to_double(d.z()))}});
   }
   std::vector<Surface_location> out(n_vertices);
+  on_polycube.assign(n_vertices, Point_3(0, 0, 0));
   max_projection = 0;
   for(std::size_t v = 0; v < n_vertices; ++v) {
     Point_3 q = from.image_of_original_vertex(v).point;
     if(refined_of[v] < phi_of_refined.size())
       q = phi_of_refined[refined_of[v]].point;
+    on_polycube[v] = q;
     const Polycube_map_location loc = to.locate(q);
     max_projection = std::max(max_projection, diag > 0 ? loc.distance / diag : loc.distance);
     Surface_location& s = out[v];
@@ -237,39 +285,116 @@ inline std::vector<std::size_t> carry_chart_ids(const std::vector<std::size_t>& 
   return id;
 }
 
-} // namespace pair_polycube
-} // namespace internal
-/// \endcond
 
-/*!
-\brief computes the cross map \f$C = F_T^{-1} \circ \Phi \circ F_S\f$ between two closed triangle
-meshes of the same genus, and its inverse.
-
-Steps: the target is copied and aligned with `target_to_source` (`transform_mesh()`); the source
-is labelled automatically (when the polycube of the labeling cannot be realised, each value of
-the compactness schedule is tried alone) and its polycube map \f$F_S\f$ computed (`compute_polycube_map()`, whose
-boundary smoothing may change the labeling: the map's labeling is the one paired); the aligned
-target gets a labeling with the same structure (`pair_target_labeling()`), its map \f$F_T\f$; when
-the target map's smoothing changes the structure or the map is not certified, the target map is
-recomputed without smoothing (the certified one of the two is kept); when it is still not certified
-and the target labeling came from the nearest-chart transfer, the graph-cut routes are tried and
-kept if their map is certified.
-\f$\Phi\f$ is the chart-by-chart map of `Cross_map_result`; every source vertex's image on
-\f$P_T\f$ is located on the target by the inverse evaluation of \f$F_T\f$ (`Polycube_map::locate()`),
-and likewise for the target vertices through \f$\Phi^{-1}\f$ and \f$F_S\f$.
-\tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map (e.g.
-`Surface_mesh`), copyable
-\param source the source mesh
-\param target the target mesh, in its own frame
-\param target_to_source the alignment matrix (row-major, target to source), e.g. from `align_meshes()`
-\param options the options
-\return the cross map; `failure` tells which step stopped it (then the vertex images are empty)
-\throws Polycube_map_error only for invalid input meshes (a failing map is reported in `failure`)
-*/
+// The faces of a mesh as corner points and unit normals (input face order, own frame).
 template <class TriangleMesh>
-Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMesh& target,
-                                   const Affine_matrix& target_to_source,
-                                   const Cross_map_options& options = Cross_map_options())
+void face_geometry(const TriangleMesh& tm, std::vector<std::array<Epick_point, 3>>& points,
+                   std::vector<Epick_vector>& normals)
+{
+  const auto vpm = get(CGAL::vertex_point, tm);
+  auto conv = [](const auto& p) { return Epick_point(to_double(p.x()), to_double(p.y()), to_double(p.z())); };
+  points.clear();
+  normals.clear();
+  for(auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    points.push_back({{conv(get(vpm, source(h, tm))), conv(get(vpm, target(h, tm))),
+                       conv(get(vpm, target(next(h, tm), tm)))}});
+    const auto& t = points.back();
+    const Epick_vector n = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
+    const double l = std::sqrt(n.squared_length());
+    normals.push_back(l > 0 ? n / l : Epick_vector(0, 0, 0));
+  }
+}
+
+// Per face of `from`, the direction its image on `to` must face: the sum of the unit normals of
+// the faces of `to` its three vertices lie in (cross_map.flipped of issue 6 item 9).
+template <class TriangleMesh>
+std::vector<Epick_vector> reference_normal_vector(const TriangleMesh& from, const TriangleMesh& to,
+                                                  const std::vector<Surface_location>& image)
+{
+  std::vector<std::array<Epick_point, 3>> fp;
+  std::vector<Epick_vector> fn;
+  face_geometry(to, fp, fn);
+  const auto vim = get(CGAL::vertex_index, from);
+  std::vector<Epick_vector> r;
+  for(auto f : faces(from)) {
+    Epick_vector n(0, 0, 0);
+    for(auto v : vertices_around_face(halfedge(f, from), from))
+      n = n + fn[image[std::size_t(get(vim, v))].face];
+    r.push_back(n);
+  }
+  return r;
+}
+
+// The reference normals as a face property map (shared storage).
+template <class TriangleMesh>
+auto reference_normals(const TriangleMesh& from, const TriangleMesh& to, const std::vector<Surface_location>& image)
+{
+  using F = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  auto n = std::make_shared<std::vector<Epick_vector>>(reference_normal_vector(from, to, image));
+  auto fim = get(CGAL::face_index, from);
+  return boost::make_function_property_map<F, Epick_vector>([n, fim](F f) { return (*n)[std::size_t(get(fim, f))]; });
+}
+
+// Flip check and repair of `from`'s connectivity embedded on `to` (embedding_repair.h); the
+// locations are updated.
+template <class TriangleMesh>
+Embedding_quality repair_embedding(const TriangleMesh& from, const TriangleMesh& to, const Polycube_map& to_map,
+                                   std::vector<Surface_location>& image, const std::vector<Epick_point>& on_polycube,
+                                   std::size_t rounds, std::size_t sweeps)
+{
+  std::vector<std::array<Epick_point, 3>> fp;
+  std::vector<Epick_vector> fn;
+  face_geometry(to, fp, fn);
+  const auto vim = get(CGAL::vertex_index, from);
+  const auto vpm = get(CGAL::vertex_point, from);
+  std::vector<Epick_point> pts(num_vertices(from));
+  for(auto v : vertices(from)) {
+    const auto& p = get(vpm, v);
+    pts[std::size_t(get(vim, v))] = Epick_point(to_double(p.x()), to_double(p.y()), to_double(p.z()));
+  }
+  std::vector<std::array<std::size_t, 3>> tris;
+  for(auto f : faces(from)) {
+    std::array<std::size_t, 3> t{{0, 0, 0}};
+    int k = 0;
+    for(auto v : vertices_around_face(halfedge(f, from), from))
+      if(k < 3)
+        t[std::size_t(k++)] = std::size_t(get(vim, v));
+    tris.push_back(t);
+  }
+  std::vector<Embedded_vertex> ev(image.size());
+  for(std::size_t i = 0; i < image.size(); ++i) {
+    ev[i].on_polycube = on_polycube[i];
+    ev[i].face = image[i].face;
+    ev[i].barycentric = image[i].barycentric;
+    ev[i].point = image[i].point;
+  }
+  Embedding_repair repair(tris, pts, ev, to_map, fp, fn);
+  const Embedding_repair_stats st = repair.run(rounds, sweeps);
+  for(std::size_t i = 0; i < image.size(); ++i) {
+    image[i].face = ev[i].face;
+    image[i].barycentric = ev[i].barycentric;
+    image[i].point = ev[i].point;
+  }
+  Embedding_quality q;
+  q.flipped_before = st.before.flipped;
+  q.degenerate_before = st.before.degenerate;
+  q.energy_before = st.before.energy;
+  q.flipped = st.after.flipped;
+  q.degenerate = st.after.degenerate;
+  q.energy = st.after.energy;
+  q.repair_moves = st.repair_moves;
+  q.smoothing_moves = st.smoothing_moves;
+  q.face_changes = st.face_changes;
+  return q;
+}
+
+// The leading mesh `source` is labelled and mapped, the following mesh `aligned` (in the same
+// frame) gets a labeling with the same structure and its map (compute_cross_map() steps up to
+// the composition).
+template <class TriangleMesh>
+Cross_map_result lead_and_follow(const TriangleMesh& source, const TriangleMesh& aligned,
+                                 const Cross_map_options& options)
 {
   namespace ipp = internal::pair_polycube;
   using Clock = std::chrono::steady_clock;
@@ -280,9 +405,6 @@ Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMes
     r.seconds.emplace_back(name, std::chrono::duration<double>(t1 - t0).count());
     t0 = t1;
   };
-  TriangleMesh aligned = target;
-  transform_mesh(aligned, target_to_source);
-
   // The source labeling: the automatic one; when its polycube cannot be realised, the attempts of
   // the compactness schedule one by one (the first valid labeling whose map can be built).
   std::vector<std::vector<double>> schedules{options.pairing.source_labeling.compactness};
@@ -408,6 +530,115 @@ Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMes
   }
   lap("target_map");
   r.target_certified = r.target_map->certificate().bijective;
+  return r;
+}
+
+// For every chart of one side, the chart of the other (inverse of a correspondence).
+inline std::vector<std::size_t> invert_correspondence(const std::vector<std::size_t>& to, std::size_t n)
+{
+  std::vector<std::size_t> inv(n, std::size_t(-1));
+  for(std::size_t k = 0; k < to.size(); ++k)
+    if(to[k] < n)
+      inv[to[k]] = k;
+  return inv;
+}
+
+// A result computed with the target leading, rewritten with the source first.
+inline void swap_roles(Cross_map_result& r)
+{
+  const std::size_t lead_charts = r.source_map ? r.source_map->number_of_charts() : 0;
+  std::swap(r.source_map, r.target_map);
+  std::swap(r.source_certified, r.target_certified);
+  Pair_labelings& p = r.pairing;
+  std::swap(p.source_labels, p.target_labels);
+  std::swap(p.source_chart_of_face, p.target_chart_of_face);
+  std::swap(p.source_check, p.target_check);
+  std::swap(p.seconds_source, p.seconds_target);
+  Chart_structure_comparison& c = p.structure;
+  std::swap(c.source_charts, c.target_charts);
+  std::swap(c.source_corners, c.target_corners);
+  c.target_to_source_chart = invert_correspondence(c.target_to_source_chart, lead_charts);
+  for(auto& s : r.seconds) {
+    if(s.first.compare(0, 7, "source_") == 0)
+      s.first = "target_" + s.first.substr(7);
+    else if(s.first.compare(0, 7, "target_") == 0)
+      s.first = "source_" + s.first.substr(7);
+  }
+  std::stable_sort(r.seconds.begin(), r.seconds.end(), [](const auto& a, const auto& b) {
+    return a.first.compare(0, 7, "source_") == 0 && b.first.compare(0, 7, "source_") != 0;
+  });
+  r.leader = "target";
+}
+} // namespace pair_polycube
+} // namespace internal
+/// \endcond
+
+/*!
+\brief computes the cross map \f$C = F_T^{-1} \circ \Phi \circ F_S\f$ between two closed triangle
+meshes of the same genus, and its inverse.
+
+Steps: the target is copied and aligned with `target_to_source` (`transform_mesh()`); the source
+is labelled automatically (when the polycube of the labeling cannot be realised, each value of
+the compactness schedule is tried alone) and its polycube map \f$F_S\f$ computed (`compute_polycube_map()`, whose
+boundary smoothing may change the labeling: the map's labeling is the one paired); the aligned
+target gets a labeling with the same structure (`pair_target_labeling()`), its map \f$F_T\f$; when
+the target map's smoothing changes the structure or the map is not certified, the target map is
+recomputed without smoothing (the certified one of the two is kept); when it is still not certified
+and the target labeling came from the nearest-chart transfer, the graph-cut routes are tried and
+kept if their map is certified. When this gives no cross map or an uncertified one and
+`Cross_map_options::try_both_leaders` is set, the same steps are run with the roles exchanged (the
+aligned target labelled automatically, the source labelled with its structure) and the result with
+more certified maps is kept (`Cross_map_result::leader`).
+\f$\Phi\f$ is the chart-by-chart map of `Cross_map_result`; every source vertex's image on
+\f$P_T\f$ is located on the target by the inverse evaluation of \f$F_T\f$ (`Polycube_map::locate()`),
+and likewise for the target vertices through \f$\Phi^{-1}\f$ and \f$F_S\f$.
+\tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map (e.g.
+`Surface_mesh`), copyable
+\param source the source mesh
+\param target the target mesh, in its own frame
+\param target_to_source the alignment matrix (row-major, target to source), e.g. from `align_meshes()`
+\param options the options
+\return the cross map; `failure` tells which step stopped it (then the vertex images are empty)
+\throws Polycube_map_error only for invalid input meshes (a failing map is reported in `failure`)
+*/
+template <class TriangleMesh>
+Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMesh& target,
+                                   const Affine_matrix& target_to_source,
+                                   const Cross_map_options& options = Cross_map_options())
+{
+  namespace ipp = internal::pair_polycube;
+  using Clock = std::chrono::steady_clock;
+  auto t0 = Clock::now();
+  TriangleMesh aligned = target;
+  transform_mesh(aligned, target_to_source);
+  // The source leads (its labeling is carried to the target); when that gives no cross map, or
+  // an uncertified one, the aligned target leads and the better of the two is kept.
+  auto score = [](const Cross_map_result& x) {
+    if(!x.failure.empty() || !x.source_map || !x.target_map)
+      return 0;
+    return 1 + int(x.source_certified) + int(x.target_certified);
+  };
+  Cross_map_result r = ipp::lead_and_follow(source, aligned, options);
+  double seconds_other = 0;
+  if(options.try_both_leaders && score(r) < 3) {
+    const auto ta = Clock::now();
+    Cross_map_result b = ipp::lead_and_follow(aligned, source, options);
+    seconds_other = std::chrono::duration<double>(Clock::now() - ta).count();
+    if(score(b) > score(r)) {
+      ipp::swap_roles(b);
+      std::swap(r, b);
+    } else if(score(r) == 0)
+      r.failure += "; with the target leading: " + b.failure;
+  }
+  r.seconds.emplace_back("other_leader", seconds_other);
+  if(score(r) == 0)
+    return r;
+  t0 = Clock::now();
+  auto lap = [&](const char* name) {
+    const auto t1 = Clock::now();
+    r.seconds.emplace_back(name, std::chrono::duration<double>(t1 - t0).count());
+    t0 = t1;
+  };
 
   const std::vector<std::size_t>& t2s = r.pairing.structure.target_to_source_chart;
   r.source_to_target_chart.assign(r.source_map->number_of_charts(), std::size_t(-1));
@@ -416,10 +647,18 @@ Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMes
       r.source_to_target_chart[t2s[k]] = k;
   std::size_t bad_forward = 0, bad_backward = 0;
   double proj_forward = 0, proj_backward = 0;
+  std::vector<Exact_predicates_inexact_constructions_kernel::Point_3> forward_on_polycube, backward_on_polycube;
   r.source_to_target = ipp::compose(*r.source_map, *r.target_map, r.source_to_target_chart, num_vertices(source),
-                                    target, bad_forward, proj_forward, r.phi_of_source_refined_vertex);
+                                    target, bad_forward, proj_forward, r.phi_of_source_refined_vertex,
+                                    forward_on_polycube);
   r.target_to_source = ipp::compose(*r.target_map, *r.source_map, t2s, num_vertices(target), source, bad_backward,
-                                    proj_backward, r.phi_inverse_of_target_refined_vertex);
+                                    proj_backward, r.phi_inverse_of_target_refined_vertex, backward_on_polycube);
+  lap("composition");
+  r.source_on_target = ipp::repair_embedding(source, target, *r.target_map, r.source_to_target, forward_on_polycube,
+                                             options.embedding_repair_rounds, options.embedding_smoothing_sweeps);
+  r.target_on_source = ipp::repair_embedding(target, source, *r.source_map, r.target_to_source, backward_on_polycube,
+                                             options.embedding_repair_rounds, options.embedding_smoothing_sweeps);
+  lap("embedding_repair");
   r.charts_not_one_to_one = std::max(bad_forward, bad_backward);
   r.max_projection = std::max(proj_forward, proj_backward);
   r.bijective = r.source_certified && r.target_certified && r.charts_not_one_to_one == 0;
@@ -432,9 +671,10 @@ Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMes
       [&](SV v) { return r.source_to_target[std::size_t(get(svim, v))].point; });
   auto backward = boost::make_function_property_map<SV, Point_3>(
       [&](SV v) { return r.target_to_source[std::size_t(get(tvim, v))].point; });
-  r.distortion = distortion_of_map(source, forward);
-  r.inverse_distortion = distortion_of_map(target, backward);
-  lap("composition");
+  r.distortion = distortion_of_map_with_normals(source, forward, ipp::reference_normals(source, target, r.source_to_target));
+  r.inverse_distortion =
+      distortion_of_map_with_normals(target, backward, ipp::reference_normals(target, source, r.target_to_source));
+  lap("metrics");
   return r;
 }
 
