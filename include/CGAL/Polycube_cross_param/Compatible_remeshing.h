@@ -1,0 +1,561 @@
+// Copyright (c) 2026 The Polycube_cross_param authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_POLYCUBE_CROSS_PARAM_COMPATIBLE_REMESHING_H
+#define CGAL_POLYCUBE_CROSS_PARAM_COMPATIBLE_REMESHING_H
+
+/*!
+\file Compatible_remeshing.h
+\brief The compatible remeshing of a pair (ALGORITHM.md section 6, issue 6 item 5): a
+semi-regular mesh sampled on the source polycube, with one position on the source and one on the
+target for every sample (two meshes with one connectivity), and the two-sided Hausdorff distance
+of each to its original.
+*/
+
+#include <CGAL/Polycube_cross_param/Cross_map.h>
+#include <CGAL/Polycube_cross_param/Error.h>
+#include <CGAL/Polycube_cross_param/Hausdorff_distance.h>
+#include <CGAL/Polycube_cross_param/Polycube_map.h>
+#include <CGAL/Polycube_cross_param/Polycube_surface.h>
+#include <CGAL/Polycube_cross_param/Shape_interpolation.h>
+#include <CGAL/Polycube_cross_param/internal/Compatible_remeshing/sampling.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Polycube_cross_param {
+
+/*!
+\brief The reasons why a compatible remeshing cannot be computed.
+
+Every code has its own message, given by `message(Compatible_remeshing_error_code)`.
+*/
+enum class Compatible_remeshing_error_code : int {
+  invalid_options = 1, ///< `Compatible_remeshing_options::samples` is 0
+  no_cross_map,        ///< the cross map failed or lacks a polycube map or the chart correspondence
+  no_voxel_polycube,   ///< the source polycube map has no voxel form to sample (`Polycube_map::polycube()`)
+  mesh_mismatch        ///< a mesh is not the one the cross map was computed on (face or vertex count)
+};
+
+/*!
+\brief returns the message of a compatible remeshing error code.
+\param code the error code
+\return a short, human-readable sentence describing the code
+*/
+inline const char* message(Compatible_remeshing_error_code code)
+{
+  switch(code) {
+  case Compatible_remeshing_error_code::invalid_options: return "invalid compatible remeshing options";
+  case Compatible_remeshing_error_code::no_cross_map: return "no cross map to remesh with";
+  case Compatible_remeshing_error_code::no_voxel_polycube: return "the source polycube has no voxel form";
+  case Compatible_remeshing_error_code::mesh_mismatch: return "the mesh is not the one of the cross map";
+  }
+  return "unknown compatible remeshing error";
+}
+
+/*!
+\brief Exception thrown by `compatible_remeshing()`.
+
+Its kind is `Failure_kind::bad_input` for `invalid_options` and `mesh_mismatch`, and
+`Failure_kind::method_failed` for the others (an earlier stage did not deliver what the
+remeshing needs).
+*/
+class Compatible_remeshing_error : public Error
+{
+public:
+  /*!
+  \brief constructs a compatible remeshing error.
+  \param code the error code
+  \param detail what and where, appended to the code's message
+  */
+  Compatible_remeshing_error(Compatible_remeshing_error_code code, const std::string& detail)
+      : Error(code == Compatible_remeshing_error_code::invalid_options ||
+                      code == Compatible_remeshing_error_code::mesh_mismatch
+                  ? Failure_kind::bad_input
+                  : Failure_kind::method_failed,
+              std::string(message(code)) + (detail.empty() ? "" : ": " + detail)),
+        code_(code)
+  {
+  }
+
+  /// \return the error code.
+  Compatible_remeshing_error_code code() const noexcept { return code_; }
+
+private:
+  Compatible_remeshing_error_code code_;
+};
+
+/*!
+\brief Options of the compatible remeshing, with their defaults.
+*/
+struct Compatible_remeshing_options
+{
+  /// Samples per squarelet edge (at least 1): every squarelet becomes `samples` x `samples`
+  /// quads, each split into two triangles.
+  std::size_t samples = 4;
+  /// Passes of flip repair on the source side (0 disables it): every vertex of a triangle whose
+  /// normal opposes the source's normal is moved to the centroid of its neighbours' source
+  /// positions, projected onto the source and carried to both polycubes and the target; a move is
+  /// kept only when it lowers the flipped triangles around the vertex (source side first, then
+  /// target side) and flips none on the polycube.
+  std::size_t repair_passes = 20;
+};
+
+/*!
+\brief Two compatible meshes (one connectivity, a position on the source and one on the target
+for every vertex), with where each vertex lies on both originals and on the source polycube.
+
+Vertex `i` is a point of the source polycube, `polycube_points[i]` (a sample of the regular grid,
+or where the flip repair moved it); `source_locations[i]` is its
+preimage by \f$F_S\f$ and `target_locations[i]` its image by the cross map
+\f$F_T^{-1} \circ \Phi\f$. Orientation counts compare every triangle's normal (its vertices in
+the order of `triangles`) with the surface normal there: the sum of the unit normals of the
+original faces holding its three vertices (on the polycube: the squarelet's outward normal),
+decided with the exact orientation predicate; a degenerate triangle counts as flipped.
+*/
+struct Compatible_meshes
+{
+  /// The connectivity: counterclockwise seen from outside (outward normals), shared by both meshes.
+  std::vector<Index_triangle> triangles;
+  /// The positions on the source (its own coordinates).
+  std::vector<Exact_predicates_inexact_constructions_kernel::Point_3> source_points;
+  /// The positions on the target (its own coordinates, not those of the aligned copy).
+  std::vector<Exact_predicates_inexact_constructions_kernel::Point_3> target_points;
+  /// Where each vertex lies on the source: face (order of `faces(source)`) and barycentric coordinates.
+  std::vector<Surface_location> source_locations;
+  /// Where each vertex lies on the target: face (order of `faces(target)`) and barycentric coordinates.
+  std::vector<Surface_location> target_locations;
+  /// Where each vertex lies on the source polycube (the chart of the source map's triangle holding it).
+  std::vector<Polycube_map_point> polycube_points;
+  /// For every triangle, the squarelet of the source polycube it samples (a face index of
+  /// `Polycube_surface::mesh()` built on `Polycube_map::polycube()`).
+  std::vector<std::size_t> triangle_squarelet;
+  std::size_t squarelets = 0;       ///< squarelets of the source polycube
+  std::size_t samples = 0;          ///< samples per squarelet edge used
+  std::size_t polycube_flipped = 0; ///< triangles not positively oriented on the polycube (0 by construction)
+  std::size_t source_flipped = 0;   ///< source-side triangles whose normal opposes the source's normal there
+  std::size_t target_flipped = 0;   ///< target-side triangles whose normal opposes the target's normal there
+  std::size_t source_flipped_before_repair = 0; ///< `source_flipped` of the regular grid, before the flip repair
+  std::size_t target_flipped_before_repair = 0; ///< `target_flipped` of the regular grid, before the flip repair
+  std::size_t repaired_vertices = 0; ///< vertices moved off the regular grid by the flip repair
+  std::vector<std::size_t> source_flipped_triangles; ///< the triangles counted in `source_flipped`
+  std::vector<std::size_t> target_flipped_triangles; ///< the triangles counted in `target_flipped`
+  /// Largest distance from a sample's image \f$\Phi(p)\f$ to the target polycube, over the
+  /// target's refined bounding-box diagonal (0 up to rounding when \f$\Phi\f$ lands on \f$P_T\f$).
+  double max_projection = 0;
+  double seconds = 0; ///< wall-clock seconds of `compatible_remeshing()`
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+namespace compatible_remeshing {
+
+// The three corners of every face, in the order of faces(tm) and halfedge(f).
+template <class TriangleMesh>
+std::vector<std::array<Point_3, 3>> face_corners(const TriangleMesh& tm)
+{
+  std::vector<std::array<Point_3, 3>> r;
+  const auto vpm = get(CGAL::vertex_point, tm);
+  for(auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    std::array<Point_3, 3> t;
+    const auto& a = get(vpm, source(h, tm));
+    const auto& b = get(vpm, target(h, tm));
+    const auto& c = get(vpm, target(next(h, tm), tm));
+    t[0] = Point_3(to_double(a.x()), to_double(a.y()), to_double(a.z()));
+    t[1] = Point_3(to_double(b.x()), to_double(b.y()), to_double(b.z()));
+    t[2] = Point_3(to_double(c.x()), to_double(c.y()), to_double(c.z()));
+    r.push_back(t);
+  }
+  return r;
+}
+
+// A location of the input mesh from a map location: barycentric coordinates clamped into the
+// face (rounding, or a flipped image triangle of an uncertified map), the point from the corners.
+inline Surface_location to_surface_location(const Polycube_map_location& loc,
+                                            const std::vector<std::array<Point_3, 3>>& corners)
+{
+  Surface_location s;
+  s.face = loc.original_face;
+  double sum = 0;
+  for(std::size_t k = 0; k < 3; ++k) {
+    s.barycentric[k] = std::max(0.0, loc.original_barycentric[k]);
+    sum += s.barycentric[k];
+  }
+  for(std::size_t k = 0; k < 3; ++k)
+    s.barycentric[k] = sum > 0 ? s.barycentric[k] / sum : 1.0 / 3;
+  const auto& t = corners[s.face];
+  const auto& b = s.barycentric;
+  s.point = Point_3(b[0] * t[0].x() + b[1] * t[1].x() + b[2] * t[2].x(),
+                    b[0] * t[0].y() + b[1] * t[1].y() + b[2] * t[2].y(),
+                    b[0] * t[0].z() + b[1] * t[1].z() + b[2] * t[2].z());
+  return s;
+}
+
+inline std::array<double, 3> unit_normal(const std::array<Point_3, 3>& t)
+{
+  const auto n = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
+  const double l = std::sqrt(n.squared_length());
+  if(!(l > 0))
+    return {{0, 0, 0}};
+  return {{n.x() / l, n.y() / l, n.z() / l}};
+}
+
+// Triangles whose orientation opposes the normal `n` (exact predicate on the rounded points
+// a, b, c, a + n; a zero normal or a degenerate triangle counts).
+inline bool flipped(const Point_3& a, const Point_3& b, const Point_3& c, const std::array<double, 3>& n)
+{
+  if(n[0] == 0 && n[1] == 0 && n[2] == 0)
+    return true;
+  const double scale = std::sqrt(std::max({(b - a).squared_length(), (c - a).squared_length(), 1e-300}));
+  const Point_3 d(a.x() + scale * n[0], a.y() + scale * n[1], a.z() + scale * n[2]);
+  return CGAL::orientation(a, b, c, d) != CGAL::POSITIVE;
+}
+
+// Barycentric coordinates of a point (in the triangle's plane) in a triangle.
+inline std::array<double, 3> barycentric(const Point_3& a, const Point_3& b, const Point_3& c, const Point_3& p)
+{
+  const auto n = CGAL::cross_product(b - a, c - a);
+  const double nn = n.squared_length();
+  if(!(nn > 0))
+    return {{1.0 / 3, 1.0 / 3, 1.0 / 3}};
+  std::array<double, 3> r{{CGAL::cross_product(b - p, c - p) * n / nn, CGAL::cross_product(c - p, a - p) * n / nn, 0}};
+  r[2] = 1 - r[0] - r[1];
+  return r;
+}
+
+} // namespace compatible_remeshing
+} // namespace internal
+/// \endcond
+
+/*!
+\brief computes two compatible meshes of a pair: the semi-regular mesh sampled on the source
+polycube, placed on the source and, through the cross map, on the target.
+
+Every squarelet of the source polycube (the voxel form of the source map, `Polycube_map::polycube()`,
+whose surface is the image of \f$F_S\f$) is split into `samples` x `samples` quads, each into two
+triangles (counterclockwise seen from outside); samples on squarelet edges and corners are
+shared, so the result is a closed mesh with the polycube's genus, with
+\f$V_P + (n-1) E_P + (n-1)^2 F_P\f$ vertices and \f$2 n^2 F_P\f$ triangles (\f$V_P, E_P, F_P\f$ the
+vertices, edges and squarelets of the polycube surface, \f$n\f$ = `samples`). Each sample \f$p\f$
+is located on the source by the inverse evaluation of \f$F_S\f$ (`Polycube_map::locate()`: a
+triangle of the refined mesh, then the input face and barycentric coordinates). \f$\Phi\f$ is
+affine on that image triangle (`Cross_map_result`), so \f$\Phi(p)\f$ is the barycentric
+combination of \f$\Phi\f$ at its three vertices (the same chart maps as `compute_cross_map()`);
+\f$\Phi(p)\f$ is then located on the target by the inverse evaluation of \f$F_T\f$ (built on the
+aligned target; the face and barycentric coordinates give the point in the target's own
+coordinates).
+
+Where the polycube map is strongly anisotropic, the straight triangle through three surface
+points can oppose the surface normal although the map itself is one-to-one (the image of a small
+grid triangle bends across an edge of the map's triangulation). Such flips are repaired on the
+source side by moving vertices off the grid (`Compatible_remeshing_options::repair_passes`): the
+connectivity is unchanged, every vertex stays a point of \f$P_S\f$ with its images on both
+meshes, and the counts before and after are reported.
+\tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map (e.g. `Surface_mesh`)
+\param source the source mesh of `cross`
+\param target the target mesh of `cross`, in its own frame (as given to `compute_cross_map()`)
+\param cross the cross map of the pair (`compute_cross_map()`)
+\param options the options
+\return the compatible meshes, with orientation counts and the time taken
+\throws Compatible_remeshing_error when `samples` is 0, when `cross` has no computed cross map or
+its source map no voxel form, or when the meshes are not those of `cross`
+*/
+template <class TriangleMesh>
+Compatible_meshes compatible_remeshing(const TriangleMesh& source, const TriangleMesh& target,
+                                       const Cross_map_result& cross,
+                                       const Compatible_remeshing_options& options = Compatible_remeshing_options())
+{
+  namespace icr = internal::compatible_remeshing;
+  using Point_3 = Exact_predicates_inexact_constructions_kernel::Point_3;
+  using Code = Compatible_remeshing_error_code;
+  const auto t0 = std::chrono::steady_clock::now();
+  if(options.samples < 1)
+    throw Compatible_remeshing_error(Code::invalid_options, "samples = 0 (at least 1 per squarelet edge)");
+  if(!cross.failure.empty())
+    throw Compatible_remeshing_error(Code::no_cross_map, cross.failure);
+  if(!cross.source_map || !cross.target_map)
+    throw Compatible_remeshing_error(Code::no_cross_map, "a polycube map is missing");
+  const Polycube_map& fs = *cross.source_map;
+  const Polycube_map& ft = *cross.target_map;
+  if(cross.source_to_target_chart.size() != fs.number_of_charts())
+    throw Compatible_remeshing_error(Code::no_cross_map, "no chart correspondence");
+  if(!fs.polycube())
+    throw Compatible_remeshing_error(Code::no_voxel_polycube, fs.polycube_problem());
+  const std::size_t source_faces = std::size_t(std::distance(faces(source).begin(), faces(source).end()));
+  const std::size_t target_faces = std::size_t(std::distance(faces(target).begin(), faces(target).end()));
+  if(cross.source_to_target.size() != num_vertices(source) || cross.target_to_source.size() != num_vertices(target) ||
+     fs.labels().size() != source_faces || ft.labels().size() != target_faces)
+    throw Compatible_remeshing_error(Code::mesh_mismatch,
+                                     "source " + std::to_string(num_vertices(source)) + " vertices / " +
+                                         std::to_string(source_faces) + " faces, target " +
+                                         std::to_string(num_vertices(target)) + " vertices / " +
+                                         std::to_string(target_faces) + " faces");
+
+  if(cross.phi_of_source_refined_vertex.size() != fs.refined_mesh().number_of_vertices())
+    throw Compatible_remeshing_error(Code::no_cross_map, "Phi is not stored at the source map's refined vertices");
+
+  const Polycube_surface<> surface(*fs.polycube());
+  const icr::Squarelet_grid grid = icr::sample_squarelets(surface, options.samples);
+  const auto source_corners = icr::face_corners(source);
+  const auto target_corners = icr::face_corners(target);
+  const Polycube_map_image& image = fs.image();
+  const std::vector<Polycube_map_point>& phi = cross.phi_of_source_refined_vertex;
+  double diag = 0;
+  {
+    const auto bb = CGAL::bbox_3(ft.refined_mesh().points().begin(), ft.refined_mesh().points().end());
+    diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
+                     CGAL::square(bb.zmax() - bb.zmin()));
+  }
+
+  // One point of P_S: its preimage on the source, and on the target through Phi, which is affine on
+  // the image triangle holding it (the same barycentric combination of its vertex images).
+  struct Sample
+  {
+    Polycube_map_point polycube;
+    Surface_location source, target;
+    double projection = 0;
+  };
+  auto evaluate = [&](const Point_3& p) {
+    Sample x;
+    const Polycube_map_location ls = fs.locate(p);
+    const std::size_t tri = ls.face;
+    const std::size_t c = image.triangle_chart[tri];
+    const auto fa = chart_frame_axes(image.charts[c].axis, image.charts[c].sign);
+    x.polycube = Polycube_map_point{p, c, Exact_predicates_inexact_constructions_kernel::Point_2(
+                                             p.cartesian(fa[0]), p.cartesian(fa[1]))};
+    x.source = icr::to_surface_location(ls, source_corners);
+    std::array<double, 3> q{{0, 0, 0}};
+    for(std::size_t k = 0; k < 3; ++k) {
+      const Point_3& v = phi[image.triangles[tri][k]].point;
+      for(int i = 0; i < 3; ++i)
+        q[std::size_t(i)] += ls.barycentric[k] * v.cartesian(i);
+    }
+    const Polycube_map_location lt = ft.locate(Point_3(q[0], q[1], q[2]));
+    x.projection = diag > 0 ? lt.distance / diag : lt.distance;
+    x.target = icr::to_surface_location(lt, target_corners);
+    return x;
+  };
+
+  Compatible_meshes r;
+  r.squarelets = surface.number_of_squarelets();
+  r.samples = options.samples;
+  const std::size_t n = grid.points.size();
+  std::vector<Sample> samples;
+  samples.reserve(n);
+  for(const Point_3& p : grid.points)
+    samples.push_back(evaluate(p));
+  r.triangles.reserve(grid.triangles.size());
+  for(const auto& t : grid.triangles)
+    r.triangles.push_back(Index_triangle{{t[0], t[1], t[2]}});
+  r.triangle_squarelet = grid.triangle_squarelet;
+
+  std::vector<std::array<double, 3>> source_normals, target_normals;
+  for(const auto& t : source_corners)
+    source_normals.push_back(icr::unit_normal(t));
+  for(const auto& t : target_corners)
+    target_normals.push_back(icr::unit_normal(t));
+  // Orientation of one triangle on each side, against the normals of the faces its vertices lie in.
+  auto side_flipped = [&](std::size_t f, bool target_side) {
+    const Index_triangle& t = r.triangles[f];
+    std::array<double, 3> nn{{0, 0, 0}};
+    for(std::size_t v : t) {
+      const Surface_location& l = target_side ? samples[v].target : samples[v].source;
+      const auto& fn = (target_side ? target_normals : source_normals)[l.face];
+      for(std::size_t k = 0; k < 3; ++k)
+        nn[k] += fn[k];
+    }
+    auto P = [&](std::size_t v) { return target_side ? samples[v].target.point : samples[v].source.point; };
+    return icr::flipped(P(t[0]), P(t[1]), P(t[2]), nn);
+  };
+  auto polycube_flipped = [&](std::size_t f) {
+    const Index_triangle& t = r.triangles[f];
+    return icr::flipped(samples[t[0]].polycube.point, samples[t[1]].polycube.point, samples[t[2]].polycube.point,
+                        grid.triangle_normal[f]);
+  };
+  for(std::size_t f = 0; f < r.triangles.size(); ++f) {
+    r.source_flipped_before_repair += side_flipped(f, false) ? 1 : 0;
+    r.target_flipped_before_repair += side_flipped(f, true) ? 1 : 0;
+  }
+
+  // Flip repair: the vertices of flipped source triangles move to the centroid of their
+  // neighbours on the source, projected onto the refined source mesh and mapped to P_S by F_S.
+  if(options.repair_passes > 0 && r.source_flipped_before_repair > 0) {
+    using Refined = Polycube_map::Mesh;
+    using Primitive = AABB_face_graph_triangle_primitive<Refined>;
+    using Tree = AABB_tree<AABB_traits<Exact_predicates_inexact_constructions_kernel, Primitive>>;
+    const Refined& rm = fs.refined_mesh();
+    Tree tree(faces(rm).first, faces(rm).second, rm);
+    tree.accelerate_distance_queries();
+    std::vector<std::vector<std::size_t>> incident(n);
+    std::vector<std::set<std::size_t>> neighbours(n);
+    for(std::size_t f = 0; f < r.triangles.size(); ++f)
+      for(std::size_t k = 0; k < 3; ++k) {
+        incident[r.triangles[f][k]].push_back(f);
+        neighbours[r.triangles[f][k]].insert(r.triangles[f][(k + 1) % 3]);
+        neighbours[r.triangles[f][k]].insert(r.triangles[f][(k + 2) % 3]);
+      }
+    std::vector<char> moved(n, 0);
+    auto count_around = [&](std::size_t v, std::array<std::size_t, 3>& c) {
+      c = {{0, 0, 0}};
+      for(std::size_t f : incident[v]) {
+        c[0] += polycube_flipped(f) ? 1 : 0;
+        c[1] += side_flipped(f, false) ? 1 : 0;
+        c[2] += side_flipped(f, true) ? 1 : 0;
+      }
+    };
+    for(std::size_t pass = 0; pass < options.repair_passes; ++pass) {
+      std::set<std::size_t> todo;
+      for(std::size_t f = 0; f < r.triangles.size(); ++f)
+        if(side_flipped(f, false))
+          todo.insert(r.triangles[f].begin(), r.triangles[f].end());
+      if(todo.empty())
+        break;
+      bool any = false;
+      for(std::size_t v : todo) {
+        std::array<std::size_t, 3> before, after;
+        count_around(v, before);
+        if(before[1] == 0)
+          continue;
+        std::array<double, 3> c{{0, 0, 0}};
+        for(std::size_t w : neighbours[v])
+          for(int i = 0; i < 3; ++i)
+            c[std::size_t(i)] += samples[w].source.point.cartesian(i) / double(neighbours[v].size());
+        const Sample old = samples[v];
+        // The centroid, else points between the vertex and it, projected onto the source.
+        for(double step : {1.0, 0.5, 0.25}) {
+          std::array<double, 3> x;
+          for(int i = 0; i < 3; ++i)
+            x[std::size_t(i)] = (1 - step) * old.source.point.cartesian(i) + step * c[std::size_t(i)];
+          const auto hit = tree.closest_point_and_primitive(Point_3(x[0], x[1], x[2]));
+          const std::size_t f = std::size_t(hit.second);
+          // Barycentric coordinates of the projection in the refined triangle, then its image.
+          const auto& tv = image.triangles[f];
+          const Point_3 a = rm.point(Refined::Vertex_index(static_cast<Refined::size_type>(tv[0])));
+          const Point_3 b = rm.point(Refined::Vertex_index(static_cast<Refined::size_type>(tv[1])));
+          const Point_3 d = rm.point(Refined::Vertex_index(static_cast<Refined::size_type>(tv[2])));
+          const std::array<double, 3> bc = icr::barycentric(a, b, d, hit.first);
+          std::array<double, 2> uv{{0, 0}};
+          for(std::size_t k = 0; k < 3; ++k)
+            for(std::size_t i = 0; i < 2; ++i)
+              uv[i] += bc[k] * image.triangle_coordinates[f][k][i];
+          const auto sp = internal::polycube_map::to_space(image.charts[image.triangle_chart[f]], uv);
+          samples[v] = evaluate(Point_3(sp[0], sp[1], sp[2]));
+          count_around(v, after);
+          const bool better =
+              after[0] <= before[0] && (after[1] < before[1] || (after[1] == before[1] && after[2] < before[2]));
+          if(better) {
+            moved[v] = 1;
+            any = true;
+            break;
+          }
+          samples[v] = old;
+        }
+      }
+      if(!any)
+        break;
+    }
+    r.repaired_vertices = std::size_t(std::count(moved.begin(), moved.end(), char(1)));
+  }
+
+  r.source_points.reserve(n);
+  r.target_points.reserve(n);
+  r.source_locations.reserve(n);
+  r.target_locations.reserve(n);
+  r.polycube_points.reserve(n);
+  for(const Sample& x : samples) {
+    r.polycube_points.push_back(x.polycube);
+    r.source_locations.push_back(x.source);
+    r.target_locations.push_back(x.target);
+    r.source_points.push_back(x.source.point);
+    r.target_points.push_back(x.target.point);
+    r.max_projection = std::max(r.max_projection, x.projection);
+  }
+  for(std::size_t f = 0; f < r.triangles.size(); ++f) {
+    r.polycube_flipped += polycube_flipped(f) ? 1 : 0;
+    if(side_flipped(f, false))
+      r.source_flipped_triangles.push_back(f);
+    if(side_flipped(f, true))
+      r.target_flipped_triangles.push_back(f);
+  }
+  r.source_flipped = r.source_flipped_triangles.size();
+  r.target_flipped = r.target_flipped_triangles.size();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+/*!
+\brief builds one side of a compatible pair as a mesh.
+\tparam TriangleMesh a model of `MutableFaceGraph` with an internal vertex point map whose points
+are constructible from three `double` (e.g. `Surface_mesh`)
+\param meshes the compatible meshes
+\param target_side `false` for the positions on the source, `true` for those on the target
+\return the mesh, with the vertices in the order of `meshes` and the faces of `meshes.triangles`
+*/
+template <class TriangleMesh>
+TriangleMesh compatible_mesh(const Compatible_meshes& meshes, bool target_side)
+{
+  using Point = typename boost::property_traits<
+      typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type;
+  const auto& src = target_side ? meshes.target_points : meshes.source_points;
+  std::vector<Point> points;
+  points.reserve(src.size());
+  for(const auto& p : src)
+    points.emplace_back(p.x(), p.y(), p.z());
+  std::vector<std::vector<std::size_t>> polygons;
+  polygons.reserve(meshes.triangles.size());
+  for(const Index_triangle& t : meshes.triangles)
+    polygons.push_back({t[0], t[1], t[2]});
+  TriangleMesh tm;
+  Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, tm);
+  return tm;
+}
+
+/*!
+\brief The two-sided Hausdorff distances of the two compatible meshes to their originals.
+*/
+struct Remeshing_hausdorff
+{
+  Hausdorff_distance source; ///< the source-side mesh against the source (percent of the source's diagonal)
+  Hausdorff_distance target; ///< the target-side mesh against the target (percent of the target's diagonal)
+};
+
+/*!
+\brief measures the two-sided Hausdorff distance of each compatible mesh to its original, in
+percent of the original's bounding-box diagonal (`two_sided_Hausdorff_distance()`).
+\tparam TriangleMesh a model of `MutableFaceGraph` and `FaceListGraph` with an internal vertex
+point map (e.g. `Surface_mesh`)
+\param source the source mesh
+\param target the target mesh, in its own frame
+\param meshes the compatible meshes of the pair (`compatible_remeshing()`)
+\param samples_per_face the average number of random samples per face on each side
+\return the distances of both sides
+\throws Cross_parameterization_error as `two_sided_Hausdorff_distance()`
+*/
+template <class TriangleMesh>
+Remeshing_hausdorff remeshing_hausdorff(const TriangleMesh& source, const TriangleMesh& target,
+                                        const Compatible_meshes& meshes, double samples_per_face = 4)
+{
+  Remeshing_hausdorff h;
+  h.source = two_sided_Hausdorff_distance(compatible_mesh<TriangleMesh>(meshes, false), source, samples_per_face);
+  h.target = two_sided_Hausdorff_distance(compatible_mesh<TriangleMesh>(meshes, true), target, samples_per_face);
+  return h;
+}
+
+} // namespace Polycube_cross_param
+} // namespace CGAL
+
+#endif // CGAL_POLYCUBE_CROSS_PARAM_COMPATIBLE_REMESHING_H

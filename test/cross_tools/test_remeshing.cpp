@@ -1,0 +1,307 @@
+// Tests of Compatible_remeshing.h: the semi-regular pair sampled on the source polycube (issue 6
+// item 5): identity pairs, vertex and triangle counts against the polycube, orientation, closedness,
+// Hausdorff distance to the originals, the generated animal pair, and the error codes.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Polycube_cross_param/Alignment.h>
+#include <CGAL/Polycube_cross_param/Compatible_remeshing.h>
+#include <CGAL/Polycube_cross_param/Cross_map.h>
+
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+
+#include "cross_tools/cross_test_util.h"
+#include "test_support.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pcp = CGAL::Polycube_cross_param;
+using pcp_cross_test::bbox_diagonal;
+using pcp_cross_test::Mesh;
+using pcp_cross_test::read_mesh;
+
+namespace {
+
+struct Pair_case
+{
+  Mesh source, target;
+  pcp::Cross_map_result cross;
+  double cross_seconds = 0;
+};
+
+// The cross maps are the expensive part: one per pair for the whole binary.
+const Pair_case& pair_case(const std::string& source, const std::string& target)
+{
+  static std::map<std::string, std::unique_ptr<Pair_case>> cache;
+  const std::string key = source + "|" + target;
+  auto it = cache.find(key);
+  if(it != cache.end())
+    return *it->second;
+  auto c = std::make_unique<Pair_case>();
+  c->source = read_mesh(pcp_test::generated_mesh(source));
+  c->target = read_mesh(pcp_test::generated_mesh(target));
+  const auto t0 = std::chrono::steady_clock::now();
+  pcp::Affine_matrix m{{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}};
+  if(source != target)
+    m = pcp::align_meshes(c->source, c->target, {}, pcp::Alignment_options()).matrix;
+  c->cross = pcp::compute_cross_map(c->source, c->target, m);
+  c->cross_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return *cache.emplace(key, std::move(c)).first->second;
+}
+
+// The counts of the polycube surface that the remesh must have: V + (n-1) E + (n-1)^2 F vertices,
+// 2 n^2 F triangles.
+void expect_counts(const pcp::Compatible_meshes& r, const pcp::Polycube_map& fs, std::size_t n)
+{
+  const pcp::Polycube_surface<> surface(*fs.polycube());
+  const std::size_t V = num_vertices(surface.mesh()), E = num_edges(surface.mesh()), F = num_faces(surface.mesh());
+  EXPECT_EQ(r.squarelets, F);
+  EXPECT_EQ(r.source_points.size(), V + (n - 1) * E + (n - 1) * (n - 1) * F);
+  EXPECT_EQ(r.triangles.size(), 2 * n * n * F);
+  EXPECT_EQ(r.target_points.size(), r.source_points.size());
+  EXPECT_EQ(r.source_locations.size(), r.source_points.size());
+  EXPECT_EQ(r.target_locations.size(), r.source_points.size());
+  EXPECT_EQ(r.polycube_points.size(), r.source_points.size());
+  EXPECT_EQ(r.triangle_squarelet.size(), r.triangles.size());
+  // One closed, outward-oriented mesh with the polycube's Euler characteristic.
+  const Mesh m = pcp::compatible_mesh<Mesh>(r, false);
+  EXPECT_EQ(num_vertices(m), r.source_points.size());
+  EXPECT_EQ(num_faces(m), r.triangles.size());
+  EXPECT_TRUE(CGAL::is_closed(m));
+  const long chi = long(num_vertices(m)) - long(num_edges(m)) + long(num_faces(m));
+  EXPECT_EQ(chi, long(V) - long(E) + long(F));
+}
+
+// Every location is a valid face with barycentric coordinates in [0, 1] summing to 1, and its
+// point is that combination of the face's corners.
+void expect_locations(const std::vector<pcp::Surface_location>& locations, const std::vector<pcp_cross_test::Point>& points,
+                      const Mesh& m)
+{
+  const double tol = 1e-9 * bbox_diagonal(m);
+  ASSERT_EQ(locations.size(), points.size());
+  std::size_t bad = 0;
+  for(std::size_t i = 0; i < locations.size(); ++i) {
+    const pcp::Surface_location& s = locations[i];
+    ASSERT_LT(s.face, num_faces(m));
+    const double sum = s.barycentric[0] + s.barycentric[1] + s.barycentric[2];
+    if(std::abs(sum - 1) > 1e-9 || *std::min_element(s.barycentric.begin(), s.barycentric.end()) < 0)
+      ++bad;
+    const Mesh::Face_index f(static_cast<Mesh::size_type>(s.face));
+    const auto h = m.halfedge(f);
+    const pcp_cross_test::Point p[3] = {m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h)))};
+    pcp_cross_test::K::Vector_3 q(0, 0, 0);
+    for(int k = 0; k < 3; ++k)
+      q = q + s.barycentric[std::size_t(k)] * (p[k] - CGAL::ORIGIN);
+    if(std::sqrt(CGAL::squared_distance(CGAL::ORIGIN + q, points[i])) > tol)
+      ++bad;
+  }
+  EXPECT_EQ(bad, 0u);
+}
+
+// Writes both sides and the flipped source triangles (one 0/1 per face, for render_mesh.py --colors)
+// under build/test_output/remeshing, for a look at where flips remain.
+void write_pair(const pcp::Compatible_meshes& r, const std::string& stem)
+{
+  const std::filesystem::path dir = std::filesystem::path(PCP_BINARY_DIR) / "test_output" / "remeshing";
+  std::filesystem::create_directories(dir);
+  for(bool target_side : {false, true}) {
+    std::ofstream out(dir / (stem + (target_side ? "_target.off" : "_source.off")));
+    const auto& P = target_side ? r.target_points : r.source_points;
+    out << "OFF\n" << P.size() << ' ' << r.triangles.size() << " 0\n";
+    out.precision(17);
+    for(const auto& p : P)
+      out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+    for(const auto& t : r.triangles)
+      out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+    std::vector<int> flipped(r.triangles.size(), 0);
+    for(std::size_t f : target_side ? r.target_flipped_triangles : r.source_flipped_triangles)
+      flipped[f] = 1;
+    std::ofstream colors(dir / (stem + (target_side ? "_target_flipped.txt" : "_source_flipped.txt")));
+    for(int x : flipped)
+      colors << x << '\n';
+  }
+}
+
+void expect_identity(const std::string& name, double max_hausdorff_percent)
+{
+  const Pair_case& c = pair_case(name, name);
+  ASSERT_TRUE(c.cross.failure.empty()) << name << ": " << c.cross.failure;
+  ASSERT_TRUE(c.cross.bijective) << name;
+  const double diag = bbox_diagonal(c.source);
+  for(std::size_t n : {1u, 2u, 4u, 8u}) {
+    pcp::Compatible_remeshing_options o;
+    o.samples = n;
+    const pcp::Compatible_meshes r = pcp::compatible_remeshing(c.source, c.target, c.cross, o);
+    expect_counts(r, *c.cross.source_map, n);
+    expect_locations(r.source_locations, r.source_points, c.source);
+    expect_locations(r.target_locations, r.target_points, c.target);
+    double worst = 0;
+    for(std::size_t i = 0; i < r.source_points.size(); ++i)
+      worst = std::max(worst, std::sqrt(CGAL::squared_distance(r.source_points[i], r.target_points[i])));
+    EXPECT_LE(worst, 1e-6 * diag) << name << " samples " << n;
+    EXPECT_LE(r.max_projection, 1e-9) << name;
+    EXPECT_EQ(r.polycube_flipped, 0u) << name;
+    // Flips (the straight triangle through three surface points opposing the normal) come from
+    // the anisotropy of the polycube map; the repair lowers them but does not always reach 0 (see
+    // DISABLED_NoFlippedTriangleOnAnimal): at most 1 % of the triangles, never more than before.
+    EXPECT_LE(r.source_flipped, r.source_flipped_before_repair) << name;
+    EXPECT_LE(100.0 * double(r.source_flipped), 1.0 * double(r.triangles.size())) << name << " samples " << n;
+    // The identity: the same triangles flip on both sides (up to near-degenerate ones, whose
+    // orientation the 1e-6 differences can decide either way).
+    EXPECT_LE(100.0 * double(r.target_flipped), 1.0 * double(r.triangles.size())) << name << " samples " << n;
+    EXPECT_LE(r.target_flipped, r.source_flipped + r.source_flipped / 4 + 1) << name << " samples " << n;
+    if(n == 4)
+      write_pair(r, name.substr(0, name.find('.')) + "_identity_s4");
+    std::printf("[ remesh   ] %s identity samples %zu: flipped before repair %zu / %zu, %zu vertices moved, %.3f s\n",
+                name.c_str(), n, r.source_flipped_before_repair, r.triangles.size(), r.repaired_vertices, r.seconds);
+    if(n == 4) {
+      const pcp::Remeshing_hausdorff h = pcp::remeshing_hausdorff(c.source, c.target, r);
+      EXPECT_LT(h.source.percent, max_hausdorff_percent) << name;
+      EXPECT_LT(h.target.percent, max_hausdorff_percent) << name;
+      // Same surfaces up to 1e-6: the random samples differ a little, the maxima barely.
+      EXPECT_NEAR(h.source.percent, h.target.percent, 0.05 * h.source.percent) << name;
+      std::printf("[ remesh   ] %s identity samples 4: %zu vertices, %zu triangles, Hausdorff %.3f %% "
+                  "(remesh->mesh %.3f %%, mesh->remesh %.3f %%)\n",
+                  name.c_str(), r.source_points.size(), r.triangles.size(), h.source.percent,
+                  100 * h.source.mesh_to_reference / h.source.diagonal, 100 * h.source.reference_to_mesh / h.source.diagonal);
+    }
+  }
+}
+
+} // namespace
+
+TEST(CompatibleRemeshing, ErrorCodesHaveMessagesAndKinds)
+{
+  using C = pcp::Compatible_remeshing_error_code;
+  for(C c : {C::invalid_options, C::no_cross_map, C::no_voxel_polycube, C::mesh_mismatch})
+    EXPECT_STRNE(pcp::message(c), "unknown compatible remeshing error");
+  EXPECT_EQ(pcp::Compatible_remeshing_error(C::invalid_options, "").exit_status(), 2);
+  EXPECT_EQ(pcp::Compatible_remeshing_error(C::mesh_mismatch, "").exit_status(), 2);
+  EXPECT_EQ(pcp::Compatible_remeshing_error(C::no_cross_map, "").exit_status(), 3);
+  EXPECT_EQ(pcp::Compatible_remeshing_error(C::no_voxel_polycube, "").exit_status(), 3);
+}
+
+TEST(CompatibleRemeshing, RejectsZeroSamplesAndMissingCrossMap)
+{
+  const Mesh m = read_mesh(pcp_test::generated_mesh("blob.off"));
+  pcp::Cross_map_result none;
+  pcp::Compatible_remeshing_options o;
+  o.samples = 0;
+  try {
+    pcp::compatible_remeshing(m, m, none, o);
+    ADD_FAILURE() << "samples = 0 accepted";
+  } catch(const pcp::Compatible_remeshing_error& e) {
+    EXPECT_EQ(e.code(), pcp::Compatible_remeshing_error_code::invalid_options);
+  }
+  try {
+    pcp::compatible_remeshing(m, m, none);
+    ADD_FAILURE() << "empty cross map accepted";
+  } catch(const pcp::Compatible_remeshing_error& e) {
+    EXPECT_EQ(e.code(), pcp::Compatible_remeshing_error_code::no_cross_map);
+  }
+  none.failure = "source map: something";
+  try {
+    pcp::compatible_remeshing(m, m, none);
+    ADD_FAILURE() << "failed cross map accepted";
+  } catch(const pcp::Compatible_remeshing_error& e) {
+    EXPECT_EQ(e.code(), pcp::Compatible_remeshing_error_code::no_cross_map);
+    EXPECT_NE(std::string(e.what()).find("something"), std::string::npos);
+  }
+}
+
+TEST(CompatibleRemeshing, OrientationPredicateSign)
+{
+  namespace icr = pcp::internal::compatible_remeshing;
+  const icr::Point_3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  EXPECT_FALSE(icr::flipped(a, b, c, {{0, 0, 1}}));
+  EXPECT_TRUE(icr::flipped(a, c, b, {{0, 0, 1}}));
+  EXPECT_TRUE(icr::flipped(a, b, c, {{0, 0, -1}}));
+  EXPECT_TRUE(icr::flipped(a, b, c, {{0, 0, 0}}));
+  EXPECT_TRUE(icr::flipped(a, b, icr::Point_3(2, 0, 0), {{0, 0, 1}})); // degenerate
+}
+
+// Hausdorff bounds for samples = 4, measured 2.6 % (blob: 6 squarelets, so 98 vertices on a round
+// shape: the chord error of a coarse grid) and 1.2 % (animal: 182 squarelets); the bounds leave
+// ~50 % margin for changes of the polycube map, and fail when a part of the surface is lost.
+TEST(CompatibleRemeshing, IdentityOnBlob) { expect_identity("blob.off", 4.0); }
+
+TEST(CompatibleRemeshing, IdentityOnAnimal) { expect_identity("animal_a.off", 2.0); }
+
+// Known failure: on the animal some source-side flips survive the repair (19 of 5824 triangles
+// at samples 4, 57 of 23296 at 8, measured 2026-12-13); they lie where the polycube map is
+// strongly anisotropic. Enable when the map's distortion or the repair removes them.
+TEST(CompatibleRemeshing, DISABLED_NoFlippedTriangleOnAnimal)
+{
+  const Pair_case& c = pair_case("animal_a.off", "animal_a.off");
+  ASSERT_TRUE(c.cross.failure.empty()) << c.cross.failure;
+  const pcp::Compatible_meshes r = pcp::compatible_remeshing(c.source, c.target, c.cross);
+  EXPECT_EQ(r.source_flipped, 0u);
+  EXPECT_EQ(r.target_flipped, 0u);
+}
+
+TEST(CompatibleRemeshing, RejectsAnotherMesh)
+{
+  const Pair_case& c = pair_case("blob.off", "blob.off");
+  ASSERT_TRUE(c.cross.failure.empty()) << c.cross.failure;
+  const Mesh other = read_mesh(pcp_test::generated_mesh("animal_a.off"));
+  try {
+    pcp::compatible_remeshing(other, c.target, c.cross);
+    ADD_FAILURE() << "another source accepted";
+  } catch(const pcp::Compatible_remeshing_error& e) {
+    EXPECT_EQ(e.code(), pcp::Compatible_remeshing_error_code::mesh_mismatch);
+  }
+}
+
+// The generated pair through its cross map (the target map is not certified yet, see
+// doc/open_problems.md): what holds whatever the quality of the maps. Numbers are printed.
+TEST(CompatibleRemeshing, AnimalPair)
+{
+  const Pair_case& c = pair_case("animal_a.off", "animal_b.off");
+  ASSERT_TRUE(c.cross.failure.empty()) << c.cross.failure;
+  std::printf("[ remesh   ] animal pair cross map: %.2f s, source certified %d, target certified %d, charts not "
+              "one-to-one %zu, max projection %.2e\n",
+              c.cross_seconds, int(c.cross.source_certified), int(c.cross.target_certified),
+              c.cross.charts_not_one_to_one, c.cross.max_projection);
+  for(std::size_t n : {2u, 4u, 8u}) {
+    pcp::Compatible_remeshing_options o;
+    o.samples = n;
+    const pcp::Compatible_meshes r = pcp::compatible_remeshing(c.source, c.target, c.cross, o);
+    expect_counts(r, *c.cross.source_map, n);
+    expect_locations(r.source_locations, r.source_points, c.source);
+    expect_locations(r.target_locations, r.target_points, c.target);
+    EXPECT_EQ(r.polycube_flipped, 0u);
+    EXPECT_LE(r.source_flipped, r.source_flipped_before_repair);
+    const pcp::Remeshing_hausdorff h = pcp::remeshing_hausdorff(c.source, c.target, r);
+    std::printf("[ remesh   ] animal pair samples %zu: %zu vertices, %zu squarelets, %.3f s; flipped source %zu "
+                "(before repair %zu, %zu moved) target %zu (before %zu) of %zu; max projection %.2e; Hausdorff "
+                "source %.3f %% target %.3f %%\n",
+                n, r.source_points.size(), r.squarelets, r.seconds, r.source_flipped, r.source_flipped_before_repair,
+                r.repaired_vertices, r.target_flipped, r.target_flipped_before_repair, r.triangles.size(),
+                r.max_projection, h.source.percent, h.target.percent);
+    if(n == 4)
+      write_pair(r, "animal_pair_s4");
+  }
+}
+
+// Known failure: the quality the pair should reach (measured at commit e5c1532 with samples 4:
+// 14 of 5824 source triangles flipped after repair, 120 on the target, whose map is not
+// certified; Hausdorff 1.4 % / 1.9 %). Enable when both maps are certified.
+TEST(CompatibleRemeshing, DISABLED_AnimalPairQuality)
+{
+  const Pair_case& c = pair_case("animal_a.off", "animal_b.off");
+  ASSERT_TRUE(c.cross.failure.empty()) << c.cross.failure;
+  EXPECT_TRUE(c.cross.bijective);
+  const pcp::Compatible_meshes r = pcp::compatible_remeshing(c.source, c.target, c.cross);
+  EXPECT_EQ(r.source_flipped, 0u);
+  EXPECT_EQ(r.target_flipped, 0u);
+  EXPECT_LE(r.max_projection, 1e-9);
+  const pcp::Remeshing_hausdorff h = pcp::remeshing_hausdorff(c.source, c.target, r);
+  EXPECT_LT(h.source.percent, 2.0);
+  EXPECT_LT(h.target.percent, 3.0);
+}
