@@ -2,7 +2,8 @@
 // (--compactness C: only that value instead of the default schedule). 'misfit' is the
 // area-weighted mean of 1 - n.d (face normal against its label's direction).
 // Automatic six-direction polycube labeling (normals, Potts graph cut, validity repair) of each
-// mesh; prints a table: faces, charts after each step, repair rounds, validity, times. With no
+// mesh; prints a table: faces, charts after each step, repair rounds, validity (the violation
+// counts per code, degenerate_edge included), times. With no
 // mesh, runs the generated shapes (PCP_GENERATED_DIR) and a few real meshes (PCP_MESH_DIR).
 // --out DIR writes DIR/<mesh>.labels (one label per face) for rendering.
 // SPDX-License-Identifier: GPL-3.0-or-later
@@ -42,11 +43,12 @@ int main(int argc, char** argv)
   if(files.empty()) {
     const char* env = std::getenv("PCP_MESH_DIR");
     const fs::path mesh_dir = (env && *env) ? fs::path(env) : fs::path(PCP_MESH_DIR_DEFAULT);
-    for(const char* g : {"blob.off", "torus.off", "genus2.off", "animal_a.off", "animal_b.off"})
+    for(const char* g : {"blob.off", "torus.off", "genus2.off", "tanglecube.off", "animal_a.off", "animal_b.off"})
       if(fs::exists(fs::path(PCP_GENERATED_DIR) / g))
         files.push_back((fs::path(PCP_GENERATED_DIR) / g).string());
     for(const char* m : {"camel_closed_cgal.off", "horse_closed_vhacd.off", "bunny_libigl.off", "spot.obj",
-                         "cow_libigl.off", "torus_cinolib.obj"})
+                         "cow_libigl.off", "torus_cinolib.obj", "donut_jsb.obj", "eight_cgal.off", "eight_766v_cfwen.off",
+                         "kitten_euclid.off", "bob_small_gc.ply"})
       if(fs::exists(mesh_dir / m))
         files.push_back((mesh_dir / m).string());
   }

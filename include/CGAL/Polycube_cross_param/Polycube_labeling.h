@@ -218,7 +218,8 @@ enum class Labeling_violation_code : int {
   opposite_charts_adjacent = 2, ///< two charts of opposite directions share an edge
   impossible_corner = 3,      ///< at a vertex where three or more charts meet, the directions cannot form a polycube vertex
   wrong_turning_number = 4,   ///< the boundary of a disk chart does not turn by one full turn (too few corners, or turning back)
-  mesh_border = 5             ///< a face has no neighbour across an edge (the mesh is not closed)
+  mesh_border = 5,            ///< a face has no neighbour across an edge (the mesh is not closed)
+  degenerate_edge = 6         ///< a chart boundary arc, along axis c, has end corners on one plane of axis c (a polycube edge of length zero)
 };
 
 /*!
@@ -239,6 +240,8 @@ inline std::string labeling_violation_name(Labeling_violation_code code)
     return "wrong_turning_number";
   case Labeling_violation_code::mesh_border:
     return "mesh_border";
+  case Labeling_violation_code::degenerate_edge:
+    return "degenerate_edge";
   }
   return "unknown";
 }
@@ -258,6 +261,25 @@ struct Labeling_violation
 };
 
 /*!
+\brief One polycube edge of a labeling: a boundary arc between two disk charts, with the direction
+the polycube gives it along its axis.
+*/
+struct Labeling_edge
+{
+  std::size_t chart_a;      ///< the chart walking the arc forward (the smaller chart index)
+  std::size_t chart_b;      ///< the chart on the other side
+  std::size_t first_vertex; ///< the corner where the arc starts, walking the boundary of `chart_a` with the chart on the left
+  std::size_t last_vertex;  ///< the corner where it ends
+  int axis;                 ///< the axis the edge runs along (0, 1, 2 for X, Y, Z), orthogonal to both charts
+  /// +1 when the edge runs from `first_vertex` to `last_vertex` along the positive axis, -1 along the negative one.
+  int direction;
+  /// Whether the mesh leaves the direction open (the displacement of the end corners along the
+  /// axis is below 0.2 times the arc's length): the direction is then the one chosen so that
+  /// both charts and all others turn by four quarter turns.
+  bool free;
+};
+
+/*!
 \brief The result of checking a labeling: every violation, and a summary of its charts.
 */
 struct Labeling_check
@@ -270,8 +292,11 @@ struct Labeling_check
   std::vector<int> chart_labels;
   std::size_t charts = 0;  ///< number of charts
   std::size_t corners = 0; ///< number of vertices where three or more charts meet
+  /// The polycube edges between disk charts, with one direction each, consistent between the two
+  /// charts of every edge (see `check_polycube_labeling()`).
+  std::vector<Labeling_edge> edges;
   /// Number of violations per code (index: the code's integer value; 0 unused).
-  std::array<std::size_t, 6> count{{0, 0, 0, 0, 0, 0}};
+  std::array<std::size_t, 7> count{{0, 0, 0, 0, 0, 0, 0}};
 
   /// \return whether the labeling has no violation.
   bool valid() const { return violations.empty(); }
@@ -281,7 +306,7 @@ struct Labeling_check
   {
     std::string s = (valid() ? "valid, " : "INVALID, ") + std::to_string(charts) + " charts, " +
                      std::to_string(corners) + " corners";
-    for(int c = 1; c <= 5; ++c)
+    for(int c = 1; c <= 6; ++c)
       if(count[std::size_t(c)] > 0)
         s += ", " + std::to_string(count[std::size_t(c)]) + " " +
              labeling_violation_name(static_cast<Labeling_violation_code>(c));
@@ -367,6 +392,37 @@ inline Labeling_check check(const Face_graph& g, const std::vector<int>& labels)
             std::to_string(chart.arcs.size()) + " arcs), a polycube face needs 4";
     add(Labeling_violation_code::wrong_turning_number, c, chart.faces.front(), npos, chart_text(c) + ": " + why);
   }
+  {
+    const Edge_directions dirs = edge_directions(s);
+    for(const Edge_direction& e : dirs.edges)
+      r.edges.push_back(Labeling_edge{e.chart_a, e.chart_b, e.first, e.last, e.axis, e.direction, e.free});
+    if(dirs.cycle_edge != no_index) {
+      static const char* names[3] = {"X", "Y", "Z"};
+      const Edge_direction& e = dirs.edges[dirs.cycle_edge];
+      add(Labeling_violation_code::degenerate_edge, e.chart_a, s.charts[e.chart_a].faces.front(), e.first,
+          "the directions of " + std::to_string(dirs.cycle.size()) + " polycube edges along " + names[e.axis] +
+              " order their planes in a cycle, so one of them has no positive length, e.g. the edge between " +
+              chart_text(e.chart_a) + " and " + chart_text(e.chart_b) + " from vertex " + std::to_string(e.first) +
+              " to vertex " + std::to_string(e.last));
+    }
+    for(std::size_t c : dirs.inconsistent_charts)
+      add(Labeling_violation_code::wrong_turning_number, c, s.charts[c].faces.front(), npos,
+          chart_text(c) + ": its boundary turns by four quarter turns only with directions of the arcs the mesh "
+                          "leaves free that its neighbours cannot share (" +
+              std::to_string(s.charts[c].arcs.size()) + " arcs)");
+  }
+  static const char* axis_names[3] = {"X", "Y", "Z"};
+  for(const Degenerate_arc& d : degenerate_arcs(s, g.num_vertices())) {
+    const std::string ax = axis_names[d.axis];
+    const std::string why = d.end_chart_first == d.end_chart_last
+                                ? "both touch " + chart_text(d.end_chart_first)
+                                : "they touch " + chart_text(d.end_chart_first) + " and " + chart_text(d.end_chart_last) +
+                                      ", which lie on one " + ax + " plane (joined through corners)";
+    add(Labeling_violation_code::degenerate_edge, d.chart_a, s.charts[d.chart_a].faces.front(), d.first,
+        "the polycube edge between " + chart_text(d.chart_a) + " and " + chart_text(d.chart_b) + ", from vertex " +
+            std::to_string(d.first) + " to vertex " + std::to_string(d.last) + " along " + ax +
+            ", has no length: its end corners must lie on two different " + ax + " planes, but " + why);
+  }
   return r;
 }
 
@@ -391,11 +447,21 @@ when
   as the boundary of a polycube face does; this also rejects charts with fewer than four corners.
   An arc's direction is the sign of the net displacement of its end points along its axis; when
   that displacement is below 0.2 times the arc's length (the mesh does not extend the arc along
-  its axis, e.g. the end of a thin step) both directions are tried, chart by chart.
+  its axis, e.g. the end of a thin step) both directions are tried, with one direction per arc
+  shared by its two charts (a search over these free directions; `Labeling_check::edges` gives the
+  chosen ones);
+- every polycube edge has a length: the charts of one axis meeting at a corner lie on one plane,
+  and so do, transitively, all charts joined by such corners; the two end corners of an arc
+  (between charts of axes a and b, running along the third axis c) must touch charts of axis c on
+  two different planes, and the directions of the edges must order the planes of each axis
+  without a cycle (`Labeling_violation_code::degenerate_edge`; the order cycle is checked when
+  the directions the mesh decides have none on their own, otherwise the map stage reverses the
+  weakest of them).
 
-The first three conditions are combinatorial; the last one uses the positions of the arc end
-points, and is a necessary condition (the free directions are not made consistent between the
-two charts of an arc).
+The first three conditions and the last one are combinatorial; the turning number uses the
+positions of the arc end points, and is a necessary condition (the free directions are made
+consistent between the two charts of an arc, but the acyclicity of the plane order they imply is
+not checked).
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam NamedParameters a sequence of named parameters
 \param tm a closed triangle mesh
@@ -433,7 +499,7 @@ struct Labeling_options
   /// Weights of the Potts smoothness term per edge (edge length over mean edge length), relative
   /// to the data term per face (area over mean area times the fidelity cost), tried in order (each
   /// with every `absorb_ratios` value) until the repaired labeling is valid; the result is the
-  /// first valid one, else the one with the fewest violations. Larger: fewer, more compact charts.
+  /// first valid one, else the one with the lowest weighted violation count of the repair. Larger: fewer, more compact charts.
   std::vector<double> compactness = {1.0, 2.0, 0.5, 3.0};
   /// Width of the Gaussian fidelity cost \f$1 - \exp(-\frac12((n\cdot d - 1)/\sigma)^2)\f$ of
   /// giving a face of unit normal \f$n\f$ the direction \f$d\f$.
@@ -488,8 +554,12 @@ direction closest to its normal, a Potts graph cut (`CGAL::alpha_expansion_graph
 `CGAL::Alpha_expansion_MaxFlow_tag`) makes the charts compact, and a greedy repair loop edits the
 labels around each violation of `check_polycube_labeling()` (absorbing small charts, bands along
 opposite contacts relabelled with an orthogonal direction, strips cutting charts with several
-boundary loops, relabelled corner neighbourhoods), keeping an edit only when it lowers a weighted
-count of violations.
+boundary loops, relabelled corner neighbourhoods; for a degenerate edge, a strip cutting the chart
+both its ends touch into two, so that a step cutting a ring gets its partner on the other side,
+or the end chart grown over a short edge; for a cycle of the plane order, a chart of the cycle
+flipped to the opposite direction), keeping an edit only when it lowers a weighted count of
+violations. When no single edit helps, the few best rejected edits are each followed by a second
+edit around their violations (a two-edit look-ahead).
 
 The result is checked independently; it may still be invalid (see `Labeling_result::check`).
 \tparam TriangleMesh a model of `FaceListGraph`
@@ -512,6 +582,7 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
     throw Labeling_error(Labeling_error_code::not_a_triangle_mesh, "a face is not a triangle");
   Labeling_result best;
   bool have_best = false;
+  double best_score = std::numeric_limits<double>::infinity();
   const std::vector<int> by_normals = il::normal_labeling(g);
   const std::size_t charts_by_normals = il::analyse_charts(g, by_normals).charts.size();
   std::vector<double> schedule = options.compactness;
@@ -551,7 +622,11 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
     seconds_graph_cut += std::chrono::duration<double>(t1 - t0).count();
     seconds_repair += std::chrono::duration<double>(t2 - t1).count();
     ++best.attempts;
-    if(!have_best || r.check.violations.size() < best.check.violations.size()) {
+    // Among invalid attempts, the lowest weighted violation count (the repair's objective): one
+    // chart covering a whole genus-2 surface is one violation, but far from a polycube.
+    const double r_score = il::score(g, r.labels, options.repair_fidelity_weight).score;
+    if(!have_best || (r.check.valid() && !best.check.valid()) || (r.check.valid() == best.check.valid() && r_score < best_score)) {
+      best_score = r_score;
       const std::size_t attempts = best.attempts;
       best = std::move(r);
       best.attempts = attempts;

@@ -97,6 +97,9 @@ inline void graph_cut(const Face_graph& g, std::vector<int>& labels, double comp
 struct Scored
 {
   Chart_structure s;
+  std::vector<Degenerate_arc> degenerate;
+  std::vector<std::size_t> inconsistent; // disk charts whose free arc directions clash with the neighbours'
+  std::vector<std::size_t> cycle_charts; // the charts of the edges of a cycle of the plane order
   double score = 0;
   std::size_t violations = 0;
 };
@@ -132,10 +135,24 @@ inline Scored score(const Face_graph& g, const std::vector<int>& labels, double 
   for(const Corner_vertex& cv : r.s.corners)
     if(!corner_is_possible(cv))
       ++bad_corner;
-  r.violations = opposite_pairs + non_disk + bad_corner + bad_turn;
+  {
+    const Edge_directions dirs = edge_directions(r.s);
+    r.inconsistent = dirs.inconsistent_charts;
+    bad_turn += r.inconsistent.size();
+    for(std::size_t e : dirs.cycle) {
+      r.cycle_charts.push_back(dirs.edges[e].chart_a);
+      r.cycle_charts.push_back(dirs.edges[e].chart_b);
+    }
+    std::sort(r.cycle_charts.begin(), r.cycle_charts.end());
+    r.cycle_charts.erase(std::unique(r.cycle_charts.begin(), r.cycle_charts.end()), r.cycle_charts.end());
+  }
+  r.degenerate = degenerate_arcs(r.s, g.num_vertices());
+  const std::size_t cyclic = r.cycle_charts.empty() ? 0 : 1;
+  r.violations = opposite_pairs + non_disk + bad_corner + bad_turn + r.degenerate.size() + cyclic;
   // Opposite contacts weigh per edge too, so that shrinking a bad boundary counts as progress.
   r.score = 4.0 * double(opposite_pairs) + 0.05 * double(r.s.opposite_edges.size()) + 2.0 * non_disk_defect +
-            1.0 * double(bad_corner) + 2.0 * double(bad_turn) + 0.001 * double(r.s.charts.size());
+            1.0 * double(bad_corner) + 2.0 * double(bad_turn) + 1.0 * double(r.degenerate.size() + cyclic) +
+            0.001 * double(r.s.charts.size());
   // Fidelity: the area fraction of misaligned normals, so that edits repair locally instead of
   // merging large parts of the surface into one chart.
   double misfit_sum = 0;
@@ -370,6 +387,83 @@ inline void strip_edits(const Face_graph& g, const Chart_structure& s, std::size
   }
 }
 
+// Cut a disk chart in two by a strip of faces joining the middles of the two parts of its
+// boundary between vertices p and q, so that p and q end on different pieces: a degenerate arc
+// whose end corners both touch this chart then joins two charts that can lie on two planes (the
+// cut of a ring's top that makes a step needs a second cut on the other side).
+inline void split_edits(const Face_graph& g, const Chart_structure& s, std::size_t t, std::size_t p, std::size_t q,
+                        std::vector<Edit>& out)
+{
+  const Chart& chart = s.charts[t];
+  if(!chart.disk() || p == q)
+    return;
+  const std::vector<Half>& loop = chart.loops.front();
+  const std::size_t n = loop.size();
+  std::size_t ip = no_index, iq = no_index;
+  for(std::size_t k = 0; k < n; ++k) {
+    const std::size_t v = g.vertices[loop[k].f][std::size_t(loop[k].i)];
+    if(v == p)
+      ip = k;
+    if(v == q)
+      iq = k;
+  }
+  if(ip == no_index || iq == no_index)
+    return;
+  // The halfedge at half the length of the boundary from `from` to `to` (cyclic, `to` excluded).
+  auto middle = [&](std::size_t from, std::size_t to) {
+    double total = 0;
+    for(std::size_t k = from; k != to; k = (k + 1) % n)
+      total += g.edge_length(loop[k].f, loop[k].i);
+    double run = 0;
+    for(std::size_t k = from; k != to; k = (k + 1) % n) {
+      run += g.edge_length(loop[k].f, loop[k].i);
+      if(run >= 0.5 * total)
+        return k;
+    }
+    return from;
+  };
+  const Half& a = loop[middle(ip, iq)];
+  const Half& b = loop[middle(iq, ip)];
+  std::vector<std::size_t> parent(g.num_faces(), no_index);
+  std::deque<std::size_t> queue(1, a.f);
+  parent[a.f] = a.f;
+  while(!queue.empty() && parent[b.f] == no_index) {
+    const std::size_t f = queue.front();
+    queue.pop_front();
+    for(int i = 0; i < 3; ++i) {
+      const std::size_t x = g.neighbor[f][std::size_t(i)];
+      if(x != no_index && s.chart_of_face[x] == t && parent[x] == no_index) {
+        parent[x] = f;
+        queue.push_back(x);
+      }
+    }
+  }
+  if(parent[b.f] == no_index)
+    return;
+  std::vector<std::size_t> path;
+  for(std::size_t f = b.f;; f = parent[f]) {
+    path.push_back(f);
+    if(parent[f] == f)
+      break;
+  }
+  const std::size_t wall_face = g.neighbor[a.f][std::size_t(a.i)];
+  const std::size_t wall = wall_face == no_index ? no_index : s.chart_of_face[wall_face];
+  for(int rings : {1, 0, 2}) {
+    const std::vector<std::size_t> strip = grow(g, s, t, path, rings);
+    std::vector<int> labels = orthogonal_labels(g, strip, chart.label);
+    if(wall != no_index && axis_of(s.charts[wall].label) != axis_of(chart.label)) {
+      const int ax = third_axis(axis_of(chart.label), axis_of(s.charts[wall].label));
+      std::stable_partition(labels.begin(), labels.end(), [&](int l) { return axis_of(l) == ax; });
+    }
+    for(int l : labels) {
+      Edit e;
+      for(std::size_t f : strip)
+        e.emplace_back(f, l);
+      out.push_back(std::move(e));
+    }
+  }
+}
+
 // Relabel the faces of the smaller side of an opposite contact with orthogonal directions.
 inline void opposite_edits(const Face_graph& g, const Chart_structure& s, std::size_t f, int i, std::vector<Edit>& out)
 {
@@ -449,6 +543,127 @@ inline void corner_edits(const Face_graph& g, const Chart_structure& s, const Co
   absorb_edits(g, s, smallest, out);
 }
 
+// Candidate edits around every violation of a scored labeling, grouped per violation, the groups
+// of the smallest charts first.
+inline std::vector<std::pair<double, std::vector<Edit>>> candidate_edits(const Face_graph& g, const Scored& cur,
+                                                                       double max_absorbed_ratio)
+{
+  std::vector<std::pair<double, std::vector<Edit>>> groups;
+  const Chart_structure& s = cur.s;
+  {
+    std::vector<std::pair<std::size_t, std::size_t>> seen_pairs;
+    for(const auto& e : s.opposite_edges) {
+      std::size_t a = s.chart_of_face[e.first], b = s.chart_of_face[g.neighbor[e.first][std::size_t(e.second)]];
+      if(a > b)
+        std::swap(a, b);
+      if(std::find(seen_pairs.begin(), seen_pairs.end(), std::make_pair(a, b)) != seen_pairs.end())
+        continue;
+      seen_pairs.emplace_back(a, b);
+      std::vector<Edit> edits;
+      opposite_edits(g, s, e.first, e.second, edits);
+      groups.emplace_back((std::min)(s.charts[a].area, s.charts[b].area), std::move(edits));
+    }
+  }
+  for(std::size_t c = 0; c < s.charts.size(); ++c) {
+    const Chart& chart = s.charts[c];
+    std::vector<Edit> edits;
+    if(!chart.disk()) {
+      // Islands: neighbours whose only neighbour is this chart are absorbed into it.
+      for(std::size_t n : chart.neighbors)
+        if(s.charts[n].neighbors.size() == 1) {
+          Edit e;
+          for(std::size_t f : s.charts[n].faces)
+            e.emplace_back(f, chart.label);
+          edits.push_back(std::move(e));
+        }
+      strip_edits(g, s, c, edits);
+      absorb_edits(g, s, c, edits);
+    } else {
+      int t, l, r, rev;
+      if(chart_turning(chart, s.charts, t, l, r, rev) &&
+         std::find(cur.inconsistent.begin(), cur.inconsistent.end(), c) == cur.inconsistent.end())
+        continue;
+      absorb_edits(g, s, c, edits);
+      dissolve_edit(g, s, c, edits);
+      boundary_move_edits(g, s, c, edits);
+      // Or absorb a neighbour that is not much larger (large merges wreck the fidelity).
+      for(std::size_t n : chart.neighbors) {
+        if(s.charts[n].area > max_absorbed_ratio * chart.area)
+          continue;
+        Edit e;
+        for(std::size_t f : s.charts[n].faces)
+          e.emplace_back(f, chart.label);
+        edits.push_back(std::move(e));
+      }
+    }
+    if(!edits.empty())
+      groups.emplace_back(chart.area, std::move(edits));
+  }
+  for(const Degenerate_arc& d : cur.degenerate) {
+    std::vector<Edit> edits;
+    if(d.end_chart_first == d.end_chart_last)
+      split_edits(g, s, d.end_chart_first, d.first, d.last, edits);
+    // The end chart grows over a short arc: the faces of the arc's two charts around its end
+    // corners take its label (the arc disappears into the end chart).
+    if(d.end_chart_first == d.end_chart_last) {
+      const int label = s.charts[d.end_chart_first].label;
+      std::vector<std::size_t> seeds;
+      for(std::size_t v : {d.first, d.last})
+        for(std::size_t k = g.fan_offsets[v]; k < g.fan_offsets[v + 1]; ++k) {
+          const std::size_t f = g.fan_faces[k];
+          if(s.chart_of_face[f] == d.chart_a || s.chart_of_face[f] == d.chart_b)
+            seeds.push_back(f);
+        }
+      for(int rings : {0, 1, 2}) {
+        Edit e;
+        for(std::size_t c : {d.chart_a, d.chart_b})
+          for(std::size_t f : grow(g, s, c, seeds, rings))
+            e.emplace_back(f, label);
+        if(!e.empty())
+          edits.push_back(std::move(e));
+      }
+    }
+    // Relabelling around an end corner moves it off the plane it shares with the other end.
+    for(const Corner_vertex& cv : s.corners)
+      if(cv.vertex == d.first || cv.vertex == d.last)
+        corner_edits(g, s, cv, edits);
+    for(std::size_t c : {d.chart_a, d.chart_b}) {
+      absorb_edits(g, s, c, edits);
+      dissolve_edit(g, s, c, edits);
+      boundary_move_edits(g, s, c, edits);
+    }
+    groups.emplace_back((std::min)(s.charts[d.chart_a].area, s.charts[d.chart_b].area), std::move(edits));
+  }
+  if(!cur.cycle_charts.empty()) {
+    // A cycle of the plane order: a step the wrong way round (flip a chart to the opposite
+    // direction, typically one of the strips cutting a ring), or a chart to remove.
+    std::vector<Edit> edits;
+    double a = std::numeric_limits<double>::max();
+    for(std::size_t c : cur.cycle_charts) {
+      Edit e;
+      for(std::size_t f : s.charts[c].faces)
+        e.emplace_back(f, opposite_of(s.charts[c].label));
+      edits.push_back(std::move(e));
+      a = (std::min)(a, s.charts[c].area);
+    }
+    for(std::size_t c : cur.cycle_charts)
+      absorb_edits(g, s, c, edits);
+    groups.emplace_back(a, std::move(edits));
+  }
+  for(const Corner_vertex& cv : s.corners) {
+    if(corner_is_possible(cv))
+      continue;
+    std::vector<Edit> edits;
+    corner_edits(g, s, cv, edits);
+    double a = std::numeric_limits<double>::max();
+    for(std::size_t c : cv.sector_charts)
+      a = (std::min)(a, s.charts[c].area);
+    groups.emplace_back(a, std::move(edits));
+  }
+  std::stable_sort(groups.begin(), groups.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  return groups;
+}
+
 struct Repair_statistics
 {
   std::size_t iterations = 0;
@@ -475,6 +690,10 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
                                        e.empty() ? 0 : std::size_t(e.front().second)}};
   };
   const std::size_t tabu_rounds = 8;
+  // Two-edit look-ahead when no single edit helps: the best few rejected trials within this much
+  // score of the current one, each followed by up to this many second edits.
+  const double lookahead_margin = 3.0;
+  const std::size_t lookahead_width = 4, lookahead_trials = 60;
   Scored cur = score(g, labels, fidelity_weight);
   // Tiny charts first: absorbed into a neighbour whenever that does not make things worse.
   {
@@ -511,70 +730,10 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
     }
   }
   for(; st.iterations < max_rounds && cur.violations > 0; ++st.iterations) {
-    // Collect candidate edits, violations of the smallest charts first.
-    std::vector<std::pair<double, std::vector<Edit>>> groups;
-    const Chart_structure& s = cur.s;
-    {
-      std::vector<std::pair<std::size_t, std::size_t>> seen_pairs;
-      for(const auto& e : s.opposite_edges) {
-        std::size_t a = s.chart_of_face[e.first], b = s.chart_of_face[g.neighbor[e.first][std::size_t(e.second)]];
-        if(a > b)
-          std::swap(a, b);
-        if(std::find(seen_pairs.begin(), seen_pairs.end(), std::make_pair(a, b)) != seen_pairs.end())
-          continue;
-        seen_pairs.emplace_back(a, b);
-        std::vector<Edit> edits;
-        opposite_edits(g, s, e.first, e.second, edits);
-        groups.emplace_back((std::min)(s.charts[a].area, s.charts[b].area), std::move(edits));
-      }
-    }
-    for(std::size_t c = 0; c < s.charts.size(); ++c) {
-      const Chart& chart = s.charts[c];
-      std::vector<Edit> edits;
-      if(!chart.disk()) {
-        // Islands: neighbours whose only neighbour is this chart are absorbed into it.
-        for(std::size_t n : chart.neighbors)
-          if(s.charts[n].neighbors.size() == 1) {
-            Edit e;
-            for(std::size_t f : s.charts[n].faces)
-              e.emplace_back(f, chart.label);
-            edits.push_back(std::move(e));
-          }
-        strip_edits(g, s, c, edits);
-        absorb_edits(g, s, c, edits);
-      } else {
-        int t, l, r, rev;
-        if(chart_turning(chart, s.charts, t, l, r, rev))
-          continue;
-        absorb_edits(g, s, c, edits);
-        dissolve_edit(g, s, c, edits);
-        boundary_move_edits(g, s, c, edits);
-        // Or absorb a neighbour that is not much larger (large merges wreck the fidelity).
-        for(std::size_t n : chart.neighbors) {
-          if(s.charts[n].area > max_absorbed_ratio * chart.area)
-            continue;
-          Edit e;
-          for(std::size_t f : s.charts[n].faces)
-            e.emplace_back(f, chart.label);
-          edits.push_back(std::move(e));
-        }
-      }
-      if(!edits.empty())
-        groups.emplace_back(chart.area, std::move(edits));
-    }
-    for(const Corner_vertex& cv : s.corners) {
-      if(corner_is_possible(cv))
-        continue;
-      std::vector<Edit> edits;
-      corner_edits(g, s, cv, edits);
-      double a = std::numeric_limits<double>::max();
-      for(std::size_t c : cv.sector_charts)
-        a = (std::min)(a, s.charts[c].area);
-      groups.emplace_back(a, std::move(edits));
-    }
-    std::stable_sort(groups.begin(), groups.end(),
-                     [](const auto& x, const auto& y) { return x.first < y.first; });
+    const std::vector<std::pair<double, std::vector<Edit>>> groups = candidate_edits(g, cur, max_absorbed_ratio);
     bool improved = false;
+    // The rejected trials closest to an improvement, for a second edit when no single one helps.
+    std::vector<std::pair<double, std::vector<int>>> near;
     std::size_t trials = 0;
     for(const auto& grp : groups) {
       for(const Edit& e : grp.second) {
@@ -587,8 +746,15 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
         Scored sc = score(g, trial, fidelity_weight);
         ++st.trials;
         ++trials;
-        if(!(sc.score < cur.score - 1e-9))
+        if(!(sc.score < cur.score - 1e-9)) {
           failed[sig] = st.iterations;
+          if(sc.violations <= cur.violations + 1 && sc.score < cur.score + lookahead_margin) {
+            near.emplace_back(sc.score, trial);
+            std::sort(near.begin(), near.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+            if(near.size() > lookahead_width)
+              near.pop_back();
+          }
+        }
         if(sc.score < cur.score - 1e-9) {
           labels.swap(trial);
           cur = std::move(sc);
@@ -601,6 +767,31 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
       }
       if(improved || trials >= max_trials_per_round)
         break;
+    }
+    // Look two edits ahead: from the best rejected trials, the first second edit (around the
+    // violations of the trial) that ends below the current score.
+    for(std::size_t k = 0; k < near.size() && !improved; ++k) {
+      const Scored mid = score(g, near[k].second, fidelity_weight);
+      std::size_t second_trials = 0;
+      for(const auto& grp : candidate_edits(g, mid, max_absorbed_ratio)) {
+        for(const Edit& e : grp.second) {
+          std::vector<int> trial = near[k].second;
+          apply(trial, e);
+          Scored sc = score(g, trial, fidelity_weight);
+          ++st.trials;
+          if(sc.score < cur.score - 1e-9) {
+            labels.swap(trial);
+            cur = std::move(sc);
+            st.edits += 2;
+            improved = true;
+            break;
+          }
+          if(++second_trials >= lookahead_trials)
+            break;
+        }
+        if(improved || second_trials >= lookahead_trials)
+          break;
+      }
     }
     if(!improved)
       break;

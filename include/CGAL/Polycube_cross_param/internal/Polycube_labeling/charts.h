@@ -12,6 +12,8 @@
 #include <cmath>
 #include <array>
 #include <cstddef>
+#include <deque>
+#include <functional>
 #include <map>
 #include <set>
 #include <utility>
@@ -240,6 +242,84 @@ inline Chart_structure analyse_charts(const Face_graph& g, const std::vector<int
   return s;
 }
 
+// An arc whose polycube edge has no length: the charts of the arc's axis at its two end corners
+// lie on one plane.
+struct Degenerate_arc
+{
+  std::size_t chart_a, chart_b;   // the two charts of the arc (chart_a < chart_b)
+  std::size_t first, last;        // its end corners
+  int axis;                       // the axis the arc runs along
+  std::size_t end_chart_first;    // the chart of that axis at `first`
+  std::size_t end_chart_last;     // the chart of that axis at `last`
+};
+
+// Plane groups: charts of one axis meeting at a corner lie on one plane; the groups are the
+// connected components of that relation over all corners (as the map stage builds them).
+inline std::vector<std::size_t> plane_groups(const Chart_structure& s)
+{
+  std::vector<std::size_t> parent(s.charts.size());
+  for(std::size_t c = 0; c < parent.size(); ++c)
+    parent[c] = c;
+  auto find = [&](std::size_t x) {
+    while(parent[x] != x)
+      x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for(const Corner_vertex& cv : s.corners)
+    for(std::size_t i = 0; i < cv.sector_charts.size(); ++i)
+      for(std::size_t j = i + 1; j < cv.sector_charts.size(); ++j) {
+        const std::size_t a = cv.sector_charts[i], b = cv.sector_charts[j];
+        if(a != b && axis_of(s.charts[a].label) == axis_of(s.charts[b].label))
+          parent[find(a)] = find(b);
+      }
+  for(std::size_t c = 0; c < parent.size(); ++c)
+    parent[c] = find(c);
+  return parent;
+}
+
+// Every arc between two disk charts of different axes whose end corners touch one plane group
+// along the arc's axis (its polycube edge would have zero length), once per arc.
+inline std::vector<Degenerate_arc> degenerate_arcs(const Chart_structure& s, std::size_t num_vertices)
+{
+  std::vector<Degenerate_arc> out;
+  if(s.corners.empty())
+    return out;
+  const std::vector<std::size_t> group = plane_groups(s);
+  std::vector<std::size_t> corner_of(num_vertices, no_index);
+  for(std::size_t k = 0; k < s.corners.size(); ++k)
+    corner_of[s.corners[k].vertex] = k;
+  auto chart_of_axis = [&](std::size_t v, int axis) {
+    if(corner_of[v] == no_index)
+      return no_index;
+    for(std::size_t c : s.corners[corner_of[v]].sector_charts)
+      if(axis_of(s.charts[c].label) == axis)
+        return c;
+    return no_index;
+  };
+  std::set<std::array<std::size_t, 4>> seen;
+  for(std::size_t c = 0; c < s.charts.size(); ++c) {
+    const Chart& chart = s.charts[c];
+    if(!chart.disk() || chart.arcs.size() < 2)
+      continue;
+    for(const Chart_arc& arc : chart.arcs) {
+      const std::size_t n = arc.neighbor_chart;
+      if(n == no_index || axis_of(s.charts[n].label) == axis_of(chart.label))
+        continue;
+      const int ax = third_axis(axis_of(s.charts[n].label), axis_of(chart.label));
+      const std::size_t cp = chart_of_axis(arc.first_vertex, ax), cq = chart_of_axis(arc.last_vertex, ax);
+      if(cp == no_index || cq == no_index || group[cp] != group[cq])
+        continue;
+      const std::array<std::size_t, 4> key{{(std::min)(c, n), (std::max)(c, n),
+                                            (std::min)(arc.first_vertex, arc.last_vertex),
+                                            (std::max)(arc.first_vertex, arc.last_vertex)}};
+      if(!seen.insert(key).second)
+        continue;
+      out.push_back(Degenerate_arc{key[0], key[1], arc.first_vertex, arc.last_vertex, ax, cp, cq});
+    }
+  }
+  return out;
+}
+
 // A polycube vertex can have this cyclic sequence of boundary edges: the edge axes pair up two by
 // two, leaving nothing or one edge of each axis, and use at least two axes (Mestrallet et al. 2025).
 inline bool corner_is_possible(const Corner_vertex& cv)
@@ -319,6 +399,274 @@ inline bool chart_turning(const Chart& chart, const std::vector<Chart>& charts, 
     }
   }
   return false;
+}
+
+// Directions of the polycube edges. Every arc between two disk charts is one polycube edge, walked
+// forward by one chart and backward by the other; its direction along its axis is one value for
+// both. The mesh decides it where the displacement of the arc's ends is at least `free_ratio`
+// times its length; the other (free) directions are searched so that every disk chart turns by
+// four quarter turns without reversal with the same values as its neighbours.
+struct Edge_direction
+{
+  std::size_t chart_a, chart_b; // chart_a < chart_b
+  std::size_t first, last;      // as walked along the boundary of chart_a (chart_a on the left)
+  int axis = 0;
+  int direction = 0;            // +1: from first to last along +axis; -1: along -axis
+  bool free = false;            // the mesh leaves the direction open
+};
+
+struct Edge_directions
+{
+  std::vector<Edge_direction> edges;
+  // Disk charts whose boundary turns wrongly with the chosen directions although some choice of
+  // their own free directions would be right (the choices of two charts disagree on an edge).
+  std::vector<std::size_t> inconsistent_charts;
+  bool complete = true; // false when the search ran out of budget (then no chart is blamed)
+  // An edge on a cycle of the plane order the directions imply (no plane coordinates can give
+  // every edge a positive length), or no_index. Only searched and reported when the directions
+  // the mesh decides have no cycle on their own (the map stage reverses the weakest then).
+  std::size_t cycle_edge = no_index;
+  std::vector<std::size_t> cycle; // the edges of that cycle
+};
+
+inline Edge_directions edge_directions(const Chart_structure& s, double free_ratio = 0.2, std::size_t budget = 20000)
+{
+  Edge_directions r;
+  const std::size_t nc = s.charts.size();
+  // Per chart: (edge, +1 if the chart walks it from first to last) in boundary order; empty when
+  // the chart is not a disk or has an arc that cannot be a polycube edge.
+  std::vector<std::vector<std::pair<std::size_t, int>>> walk(nc);
+  std::map<std::array<std::size_t, 4>, std::size_t> index;
+  for(std::size_t c = 0; c < nc; ++c) {
+    const Chart& chart = s.charts[c];
+    if(!chart.disk() || chart.arcs.size() < 2)
+      continue;
+    bool ok = true;
+    for(const Chart_arc& arc : chart.arcs)
+      if(arc.neighbor_chart == no_index || axis_of(s.charts[arc.neighbor_chart].label) == axis_of(chart.label))
+        ok = false;
+    if(!ok)
+      continue;
+    for(const Chart_arc& arc : chart.arcs) {
+      const std::size_t n = arc.neighbor_chart;
+      const bool forward = c < n;
+      const std::array<std::size_t, 4> key{{forward ? c : n, forward ? n : c, forward ? arc.first_vertex : arc.last_vertex,
+                                            forward ? arc.last_vertex : arc.first_vertex}};
+      auto it = index.find(key);
+      if(it == index.end()) {
+        Edge_direction e;
+        e.chart_a = key[0];
+        e.chart_b = key[1];
+        e.first = key[2];
+        e.last = key[3];
+        e.axis = third_axis(axis_of(s.charts[n].label), axis_of(chart.label));
+        const double d = forward ? arc.displacement : -arc.displacement;
+        e.direction = d >= 0 ? 1 : -1;
+        e.free = std::abs(arc.displacement) < free_ratio * arc.length;
+        it = index.emplace(key, r.edges.size()).first;
+        r.edges.push_back(e);
+      }
+      walk[c].emplace_back(it->second, forward ? 1 : -1);
+    }
+  }
+  auto turns_right = [&](std::size_t c, const std::vector<int>& value) {
+    const int n = s.charts[c].label;
+    std::array<int, 3> nv{{0, 0, 0}};
+    nv[std::size_t(axis_of(n))] = sign_of(n);
+    int q = 0;
+    const auto& w = walk[c];
+    for(std::size_t k = 0; k < w.size(); ++k) {
+      std::array<int, 3> a{{0, 0, 0}}, b{{0, 0, 0}};
+      const std::size_t e = w[k].first, f = w[(k + 1) % w.size()].first;
+      a[std::size_t(r.edges[e].axis)] = value[e] * w[k].second;
+      b[std::size_t(r.edges[f].axis)] = value[f] * w[(k + 1) % w.size()].second;
+      const int cross[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+      const int turn = cross[0] * nv[0] + cross[1] * nv[1] + cross[2] * nv[2];
+      if(turn == 0 && a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < 0)
+        return false;
+      q += turn;
+    }
+    return q == 4;
+  };
+  std::vector<int> value(r.edges.size());
+  for(std::size_t e = 0; e < r.edges.size(); ++e)
+    value[e] = r.edges[e].direction;
+  // Plane groups at the two ends of every edge, along its axis.
+  const std::vector<std::size_t> group = plane_groups(s);
+  std::map<std::size_t, std::size_t> corner_index;
+  for(std::size_t k = 0; k < s.corners.size(); ++k)
+    corner_index.emplace(s.corners[k].vertex, k);
+  auto end_group = [&](std::size_t v, int axis) {
+    const auto it = corner_index.find(v);
+    if(it != corner_index.end())
+      for(std::size_t c : s.corners[it->second].sector_charts)
+        if(axis_of(s.charts[c].label) == axis)
+          return group[c];
+    return no_index;
+  };
+  std::vector<std::size_t> group_first(r.edges.size()), group_last(r.edges.size());
+  for(std::size_t e = 0; e < r.edges.size(); ++e) {
+    group_first[e] = end_group(r.edges[e].first, r.edges[e].axis);
+    group_last[e] = end_group(r.edges[e].last, r.edges[e].axis);
+  }
+  // A cycle of "lower plane -> higher plane" over the edges marked in `use`; its edges, or empty.
+  auto find_cycle = [&](const std::vector<char>& use) {
+    std::vector<std::vector<std::pair<std::size_t, std::size_t>>> out_edges(nc); // (to, edge)
+    for(std::size_t e = 0; e < r.edges.size(); ++e) {
+      if(!use[e] || group_first[e] == no_index || group_last[e] == no_index || group_first[e] == group_last[e])
+        continue;
+      if(value[e] > 0)
+        out_edges[group_first[e]].emplace_back(group_last[e], e);
+      else
+        out_edges[group_last[e]].emplace_back(group_first[e], e);
+    }
+    std::vector<int> state(nc, 0);
+    std::vector<std::size_t> via(nc, no_index), cycle;
+    std::function<bool(std::size_t)> dfs = [&](std::size_t x) {
+      state[x] = 1;
+      for(const auto& te : out_edges[x]) {
+        if(state[te.first] == 1) {
+          cycle.push_back(te.second);
+          for(std::size_t y = x; y != te.first && via[y] != no_index; ) {
+            const std::size_t e = via[y];
+            cycle.push_back(e);
+            y = value[e] > 0 ? group_first[e] : group_last[e];
+          }
+          return true;
+        }
+        if(state[te.first] == 0) {
+          via[te.first] = te.second;
+          if(dfs(te.first))
+            return true;
+        }
+      }
+      state[x] = 2;
+      return false;
+    };
+    for(std::size_t x = 0; x < nc; ++x)
+      if(state[x] == 0 && dfs(x))
+        break;
+    return cycle;
+  };
+  std::vector<char> decided(r.edges.size());
+  for(std::size_t e = 0; e < r.edges.size(); ++e)
+    decided[e] = !r.edges[e].free;
+  const bool mesh_order_cyclic = !find_cycle(decided).empty();
+  // Charts that can turn right on their own (the others are reported by the turning check).
+  std::vector<char> solvable(nc, 0);
+  std::vector<std::vector<std::size_t>> free_of(nc);
+  for(std::size_t c = 0; c < nc; ++c) {
+    if(walk[c].empty())
+      continue;
+    for(const auto& we : walk[c])
+      if(r.edges[we.first].free && free_of[c].size() < 12)
+        free_of[c].push_back(we.first);
+    std::vector<int> v = value;
+    for(std::size_t mask = 0; mask < (std::size_t(1) << free_of[c].size()) && !solvable[c]; ++mask) {
+      for(std::size_t k = 0; k < free_of[c].size(); ++k)
+        v[free_of[c][k]] = (mask >> k) & 1 ? -r.edges[free_of[c][k]].direction : r.edges[free_of[c][k]].direction;
+      solvable[c] = turns_right(c, v);
+    }
+  }
+  // Depth-first search over the solvable charts with free edges, one connected component of the
+  // chart adjacency at a time, in breadth-first order (neighbours constrain each other early).
+  std::vector<std::vector<std::size_t>> components;
+  {
+    std::vector<char> queued(nc, 0);
+    for(std::size_t c0 = 0; c0 < nc; ++c0) {
+      if(queued[c0] || !solvable[c0])
+        continue;
+      components.emplace_back();
+      std::deque<std::size_t> queue(1, c0);
+      queued[c0] = 1;
+      while(!queue.empty()) {
+        const std::size_t c = queue.front();
+        queue.pop_front();
+        components.back().push_back(c);
+        for(std::size_t n : s.charts[c].neighbors)
+          if(!queued[n] && solvable[n]) {
+            queued[n] = 1;
+            queue.push_back(n);
+          }
+      }
+    }
+  }
+  std::vector<char> assigned(r.edges.size(), 0);
+  for(std::size_t e = 0; e < r.edges.size(); ++e)
+    assigned[e] = !r.edges[e].free;
+  auto sign_for = [&](std::size_t e, std::size_t mask, std::size_t bit) {
+    return (mask >> bit) & 1 ? -r.edges[e].direction : r.edges[e].direction;
+  };
+  for(const std::vector<std::size_t>& order : components) {
+    std::size_t nodes = 0;
+    std::function<bool(std::size_t)> search = [&](std::size_t k) -> bool {
+      if(k == order.size())
+        return mesh_order_cyclic || find_cycle(assigned).empty();
+      if(++nodes > budget)
+        return false;
+      const std::size_t c = order[k];
+      std::vector<std::size_t> open;
+      for(std::size_t e : free_of[c])
+        if(!assigned[e])
+          open.push_back(e);
+      for(std::size_t e : open)
+        assigned[e] = 1;
+      for(std::size_t mask = 0; mask < (std::size_t(1) << open.size()); ++mask) {
+        for(std::size_t i = 0; i < open.size(); ++i)
+          value[open[i]] = sign_for(open[i], mask, i);
+        if(turns_right(c, value) && search(k + 1))
+          return true;
+        if(++nodes > budget) // every evaluation counts: a chart may have 2^12 choices
+          break;
+      }
+      for(std::size_t e : open) {
+        assigned[e] = 0;
+        value[e] = r.edges[e].direction;
+      }
+      return false;
+    };
+    if(search(0))
+      continue;
+    const bool complete = nodes <= budget;
+    r.complete = r.complete && complete;
+    // No consistent choice: chart by chart in the same order, each keeping the choices already
+    // made; the charts that then turn wrongly are the inconsistent ones.
+    for(std::size_t c : order)
+      for(std::size_t e : free_of[c])
+        if(r.edges[e].free) {
+          assigned[e] = 0;
+          value[e] = r.edges[e].direction;
+        }
+    for(std::size_t c : order) {
+      std::vector<std::size_t> open;
+      for(std::size_t e : free_of[c])
+        if(!assigned[e])
+          open.push_back(e);
+      bool ok = false;
+      for(std::size_t mask = 0; mask < (std::size_t(1) << open.size()) && !ok; ++mask) {
+        for(std::size_t i = 0; i < open.size(); ++i)
+          value[open[i]] = sign_for(open[i], mask, i);
+        ok = turns_right(c, value);
+      }
+      if(!ok) {
+        for(std::size_t e : open)
+          value[e] = r.edges[e].direction;
+        if(complete)
+          r.inconsistent_charts.push_back(c);
+      }
+      for(std::size_t e : open)
+        assigned[e] = 1;
+    }
+  }
+  if(!mesh_order_cyclic) {
+    std::vector<char> all(r.edges.size(), 1);
+    r.cycle = find_cycle(all);
+    if(!r.cycle.empty())
+      r.cycle_edge = r.cycle.front();
+  }
+  for(std::size_t e = 0; e < r.edges.size(); ++e)
+    r.edges[e].direction = value[e];
+  return r;
 }
 
 } // namespace labeling
