@@ -109,6 +109,30 @@ TEST(PatchLayout, BoxWithFeaturesLandsExactly)
   independent_checks(L, f, rng);
 }
 
+// A ring of 8 voxels (genus 1; its top and bottom planes are annuli): the plane graphs start
+// with two components each, and V - E + F must be 0.
+TEST(PatchLayout, RingGenusOne)
+{
+  std::vector<PCP::Cell> v;
+  for(int i = 0; i < 3; ++i)
+    for(int j = 0; j < 3; ++j)
+      if(i != 1 || j != 1)
+        v.push_back({{i, j, 0}});
+  std::mt19937 rng(8);
+  const Surface s0(with_random_lines(rng, v, 0.5, 1.5)), s1(with_random_lines(rng, v, 0.4, 2.0));
+  ASSERT_EQ(s0.genus(), 1);
+  for(std::size_t n : {0u, 5u, 20u}) {
+    const Features f = random_features(rng, s0, n, 0.2, 0);
+    const Layout L(s0, s1, f.p0, f.p1, f.pairs);
+    const PCP::Layout_validity val = L.validity();
+    EXPECT_TRUE(val.valid) << val.problem;
+    EXPECT_EQ(static_cast<long>(L.vertices().size()) - static_cast<long>(L.paths().size()) +
+                  static_cast<long>(L.patches().size()),
+              0);
+    independent_checks(L, f, rng);
+  }
+}
+
 // The checker is not a rubber stamp: breaking a valid layout is detected.
 TEST(PatchLayout, CheckerRejectsBrokenLayouts)
 {
