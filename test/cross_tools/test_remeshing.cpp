@@ -277,6 +277,7 @@ TEST(CompatibleRemeshing, AnimalPair)
     expect_locations(r.target_locations, r.target_points, c.target);
     EXPECT_EQ(r.polycube_flipped, 0u);
     EXPECT_LE(r.source_flipped, r.source_flipped_before_repair);
+    EXPECT_LE(r.target_flipped, r.target_flipped_before_repair);
     const pcp::Remeshing_hausdorff h = pcp::remeshing_hausdorff(c.source, c.target, r);
     std::printf("[ remesh   ] animal pair samples %zu: %zu vertices, %zu squarelets, %.3f s; flipped source %zu "
                 "(before repair %zu, %zu moved) target %zu (before %zu) of %zu; max projection %.2e; Hausdorff "

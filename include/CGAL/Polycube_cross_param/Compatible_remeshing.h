@@ -106,11 +106,14 @@ struct Compatible_remeshing_options
   /// Samples per squarelet edge (at least 1): every squarelet becomes `samples` x `samples`
   /// quads, each split into two triangles.
   std::size_t samples = 4;
-  /// Passes of flip repair on the source side (0 disables it): every vertex of a triangle whose
-  /// normal opposes the source's normal is moved to the centroid of its neighbours' source
-  /// positions, projected onto the source and carried to both polycubes and the target; a move is
-  /// kept only when it lowers the flipped triangles around the vertex (source side first, then
-  /// target side) and flips none on the polycube.
+  /// Passes of flip repair on each side (0 disables it). Source side first: every vertex of a
+  /// triangle whose normal opposes the source's normal is moved towards the centroid of its
+  /// neighbours' source positions (full step, half, quarter), projected onto the source and carried
+  /// to both polycubes and the target; a move is kept when it lowers the flipped triangles around
+  /// the vertex (on the source; or as many there and fewer on the target) and flips none on the
+  /// polycube. Then the target side likewise, in the target's metric (through \f$F_T\f$ and
+  /// \f$\Phi^{-1}\f$, `Cross_map_result::phi_inverse_of_target_refined_vertex`), a move being kept
+  /// when it lowers the target flips around the vertex without adding any on the source or polycube.
   std::size_t repair_passes = 20;
 };
 
@@ -261,8 +264,8 @@ coordinates).
 
 Where the polycube map is strongly anisotropic, the straight triangle through three surface
 points can oppose the surface normal although the map itself is one-to-one (the image of a small
-grid triangle bends across an edge of the map's triangulation). Such flips are repaired on the
-source side by moving vertices off the grid (`Compatible_remeshing_options::repair_passes`): the
+grid triangle bends across an edge of the map's triangulation). Such flips are repaired, on the
+source side then on the target side, by moving vertices off the grid (`Compatible_remeshing_options::repair_passes`): the
 connectivity is unchanged, every vertex stays a point of \f$P_S\f$ with its images on both
 meshes, and the counts before and after are reported.
 \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map (e.g. `Surface_mesh`)
@@ -327,6 +330,7 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
   {
     Polycube_map_point polycube;
     Surface_location source, target;
+    Point_3 aligned;  // the target point on the target map's refined mesh (aligned frame)
     double projection = 0;
   };
   auto evaluate = [&](const Point_3& p) {
@@ -347,6 +351,14 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
     const Polycube_map_location lt = ft.locate(Point_3(q[0], q[1], q[2]));
     x.projection = diag > 0 ? lt.distance / diag : lt.distance;
     x.target = icr::to_surface_location(lt, target_corners);
+    std::array<double, 3> al{{0, 0, 0}};
+    for(std::size_t k = 0; k < 3; ++k) {
+      const Point_3 v = ft.refined_mesh().point(
+          Polycube_map::Mesh::Vertex_index(static_cast<Polycube_map::Mesh::size_type>(ft.image().triangles[lt.face][k])));
+      for(int i = 0; i < 3; ++i)
+        al[std::size_t(i)] += lt.barycentric[k] * v.cartesian(i);
+    }
+    x.aligned = Point_3(al[0], al[1], al[2]);
     return x;
   };
 
@@ -391,15 +403,17 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
     r.target_flipped_before_repair += side_flipped(f, true) ? 1 : 0;
   }
 
-  // Flip repair: the vertices of flipped source triangles move to the centroid of their
-  // neighbours on the source, projected onto the refined source mesh and mapped to P_S by F_S.
-  if(options.repair_passes > 0 && r.source_flipped_before_repair > 0) {
+  // Flip repair, source side then target side: the vertices of flipped triangles move towards the
+  // centroid of their neighbours on that mesh, projected onto its polycube map's refined mesh and
+  // carried to P_S (by F_S, or by F_T and Phi^-1 on the target side, which is affine on the target
+  // map's image triangles), then evaluated again on both meshes.
+  const std::vector<Polycube_map_point>& phi_inverse = cross.phi_inverse_of_target_refined_vertex;
+  const bool target_repair = phi_inverse.size() == ft.refined_mesh().number_of_vertices();
+  if(options.repair_passes > 0 &&
+     (r.source_flipped_before_repair > 0 || (target_repair && r.target_flipped_before_repair > 0))) {
     using Refined = Polycube_map::Mesh;
     using Primitive = AABB_face_graph_triangle_primitive<Refined>;
     using Tree = AABB_tree<AABB_traits<Exact_predicates_inexact_constructions_kernel, Primitive>>;
-    const Refined& rm = fs.refined_mesh();
-    Tree tree(faces(rm).first, faces(rm).second, rm);
-    tree.accelerate_distance_queries();
     std::vector<std::vector<std::size_t>> incident(n);
     std::vector<std::set<std::size_t>> neighbours(n);
     for(std::size_t f = 0; f < r.triangles.size(); ++f)
@@ -417,56 +431,79 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
         c[2] += side_flipped(f, true) ? 1 : 0;
       }
     };
-    for(std::size_t pass = 0; pass < options.repair_passes; ++pass) {
-      std::set<std::size_t> todo;
-      for(std::size_t f = 0; f < r.triangles.size(); ++f)
-        if(side_flipped(f, false))
-          todo.insert(r.triangles[f].begin(), r.triangles[f].end());
-      if(todo.empty())
+    for(int side = 0; side < 2; ++side) {
+      const bool on_target = side == 1;
+      if(on_target && !target_repair)
         break;
-      bool any = false;
-      for(std::size_t v : todo) {
-        std::array<std::size_t, 3> before, after;
-        count_around(v, before);
-        if(before[1] == 0)
-          continue;
-        std::array<double, 3> c{{0, 0, 0}};
-        for(std::size_t w : neighbours[v])
-          for(int i = 0; i < 3; ++i)
-            c[std::size_t(i)] += samples[w].source.point.cartesian(i) / double(neighbours[v].size());
-        const Sample old = samples[v];
-        // The centroid, else points between the vertex and it, projected onto the source.
-        for(double step : {1.0, 0.5, 0.25}) {
-          std::array<double, 3> x;
-          for(int i = 0; i < 3; ++i)
-            x[std::size_t(i)] = (1 - step) * old.source.point.cartesian(i) + step * c[std::size_t(i)];
-          const auto hit = tree.closest_point_and_primitive(Point_3(x[0], x[1], x[2]));
-          const std::size_t f = std::size_t(hit.second);
-          // Barycentric coordinates of the projection in the refined triangle, then its image.
-          const auto& tv = image.triangles[f];
-          const Point_3 a = rm.point(Refined::Vertex_index(static_cast<Refined::size_type>(tv[0])));
-          const Point_3 b = rm.point(Refined::Vertex_index(static_cast<Refined::size_type>(tv[1])));
-          const Point_3 d = rm.point(Refined::Vertex_index(static_cast<Refined::size_type>(tv[2])));
-          const std::array<double, 3> bc = icr::barycentric(a, b, d, hit.first);
+      const Polycube_map& map = on_target ? ft : fs;
+      const Refined& rm = map.refined_mesh();
+      const Polycube_map_image& im = map.image();
+      Tree tree(faces(rm).first, faces(rm).second, rm);
+      tree.accelerate_distance_queries();
+      // The point of P_S of a point of the refined mesh of `map` (face f, barycentric bc).
+      auto to_source_polycube = [&](std::size_t f, const std::array<double, 3>& bc) {
+        std::array<double, 3> x{{0, 0, 0}};
+        if(on_target) {
+          for(std::size_t k = 0; k < 3; ++k)
+            for(int i = 0; i < 3; ++i)
+              x[std::size_t(i)] += bc[k] * phi_inverse[im.triangles[f][k]].point.cartesian(i);
+        } else {
           std::array<double, 2> uv{{0, 0}};
           for(std::size_t k = 0; k < 3; ++k)
             for(std::size_t i = 0; i < 2; ++i)
-              uv[i] += bc[k] * image.triangle_coordinates[f][k][i];
-          const auto sp = internal::polycube_map::to_space(image.charts[image.triangle_chart[f]], uv);
-          samples[v] = evaluate(Point_3(sp[0], sp[1], sp[2]));
-          count_around(v, after);
-          const bool better =
-              after[0] <= before[0] && (after[1] < before[1] || (after[1] == before[1] && after[2] < before[2]));
-          if(better) {
-            moved[v] = 1;
-            any = true;
-            break;
-          }
-          samples[v] = old;
+              uv[i] += bc[k] * im.triangle_coordinates[f][k][i];
+          x = internal::polycube_map::to_space(im.charts[im.triangle_chart[f]], uv);
         }
+        return Point_3(x[0], x[1], x[2]);
+      };
+      auto position = [&](std::size_t v) { return on_target ? samples[v].aligned : samples[v].source.point; };
+      const std::size_t key = on_target ? 2 : 1;
+      for(std::size_t pass = 0; pass < options.repair_passes; ++pass) {
+        std::set<std::size_t> todo;
+        for(std::size_t f = 0; f < r.triangles.size(); ++f)
+          if(side_flipped(f, on_target))
+            todo.insert(r.triangles[f].begin(), r.triangles[f].end());
+        if(todo.empty())
+          break;
+        bool any = false;
+        for(std::size_t v : todo) {
+          std::array<std::size_t, 3> before, after;
+          count_around(v, before);
+          if(before[key] == 0)
+            continue;
+          std::array<double, 3> c{{0, 0, 0}};
+          for(std::size_t w : neighbours[v])
+            for(int i = 0; i < 3; ++i)
+              c[std::size_t(i)] += position(w).cartesian(i) / double(neighbours[v].size());
+          const Sample old = samples[v];
+          const Point_3 o = position(v);
+          // The centroid, else points between the vertex and it, projected onto the mesh.
+          for(double step : {1.0, 0.5, 0.25}) {
+            std::array<double, 3> x;
+            for(int i = 0; i < 3; ++i)
+              x[std::size_t(i)] = (1 - step) * o.cartesian(i) + step * c[std::size_t(i)];
+            const auto hit = tree.closest_point_and_primitive(Point_3(x[0], x[1], x[2]));
+            const std::size_t f = std::size_t(hit.second);
+            const auto& tv = im.triangles[f];
+            auto P = [&](std::size_t k) { return rm.point(Refined::Vertex_index(static_cast<Refined::size_type>(tv[k]))); };
+            samples[v] = evaluate(to_source_polycube(f, icr::barycentric(P(0), P(1), P(2), hit.first)));
+            count_around(v, after);
+            // Kept when it flips nothing more on the polycube and on the side already repaired,
+            // and fewer on this side (the source side: or as many, and fewer on the target).
+            const bool better = after[0] <= before[0] &&
+                                (on_target ? after[1] <= before[1] && after[2] < before[2]
+                                           : after[1] < before[1] || (after[1] == before[1] && after[2] < before[2]));
+            if(better) {
+              moved[v] = 1;
+              any = true;
+              break;
+            }
+            samples[v] = old;
+          }
+        }
+        if(!any)
+          break;
       }
-      if(!any)
-        break;
     }
     r.repaired_vertices = std::size_t(std::count(moved.begin(), moved.end(), char(1)));
   }
