@@ -290,9 +290,10 @@ TEST(CompatibleRemeshing, AnimalPair)
   }
 }
 
-// Known failure: the quality the pair should reach (measured at commit e5c1532 with samples 4:
-// 14 of 5824 source triangles flipped after repair, 120 on the target, whose map is not
-// certified; Hausdorff 1.4 % / 1.9 %). Enable when both maps are certified.
+// Known failure: the quality the pair should reach (measured 2026-12-13 with samples 4: 14 of 5824
+// triangles flipped on the source after repair, 74 on the target, gathered at the neck where 4
+// chart maps of Phi are not one-to-one; Hausdorff 1.4 % / 2.0 %). Enable when the cross map is
+// bijective and the flips are gone.
 TEST(CompatibleRemeshing, DISABLED_AnimalPairQuality)
 {
   const Pair_case& c = pair_case("animal_a.off", "animal_b.off");
