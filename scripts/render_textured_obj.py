@@ -1,7 +1,10 @@
 # Renders a textured OBJ (with its MTL and image) headlessly with Blender (Debian's `blender`),
 # and prints what Blender read: vertex, face and UV-layer counts and the image of each material.
 # usage: blender -b --python scripts/render_textured_obj.py -- MESH.obj OUT.png [--size W H]
-#        [--samples N] [--view x y z]   (view: direction from the object's centre to the camera)
+#        [--samples N] [--view x y z] [--distance D] [--y-up] [--also MESH2.obj ...]
+#   view: direction from the objects' centre to the camera, at D times their bounding radius
+#   (default 3.2); --y-up: the files are +Y up (imported
+#   with Blender's Y-up conversion); --also: more meshes, placed side by side along +X.
 # SPDX-License-Identifier: GPL-3.0-or-later
 import math
 import sys
@@ -15,6 +18,7 @@ if len(argv) < 2:
     sys.exit(2)
 obj_path, out_png = argv[0], argv[1]
 width, height, samples, view = 900, 700, 32, Vector((1.0, -1.3, 0.9))
+y_up, extra, distance = False, [], 3.2
 i = 2
 while i < len(argv):
     if argv[i] == '--size':
@@ -23,13 +27,38 @@ while i < len(argv):
         samples = int(argv[i + 1]); i += 2
     elif argv[i] == '--view':
         view = Vector((float(argv[i + 1]), float(argv[i + 2]), float(argv[i + 3]))); i += 4
+    elif argv[i] == '--distance':
+        distance = float(argv[i + 1]); i += 2
+    elif argv[i] == '--y-up':
+        y_up = True; i += 1
+    elif argv[i] == '--also':
+        i += 1
+        while i < len(argv) and not argv[i].startswith('--'):
+            extra.append(argv[i]); i += 1
     else:
         print('unknown option', argv[i]); sys.exit(2)
 
 bpy.ops.wm.read_factory_settings(use_empty=True)
-# Keep the file's axes (our OBJ files are in the mesh's own coordinates, any axis up).
-bpy.ops.wm.obj_import(filepath=obj_path, forward_axis='Y', up_axis='Z')
-objects = [o for o in bpy.context.scene.objects if o.type == 'MESH']
+# Keep the file's axes (our OBJ files are in the mesh's own coordinates, any axis up), or turn
+# +Y up into Blender's +Z up.
+objects = []
+for k, path in enumerate([obj_path] + extra):
+    before = set(bpy.context.scene.objects)
+    if y_up:
+        bpy.ops.wm.obj_import(filepath=path, forward_axis='NEGATIVE_Z', up_axis='Y')
+    else:
+        bpy.ops.wm.obj_import(filepath=path, forward_axis='Y', up_axis='Z')
+    new = [o for o in bpy.context.scene.objects if o not in before and o.type == 'MESH']
+    if k > 0 and objects and new:
+        # Side by side: to the right of everything imported so far, with a 10% gap.
+        bpy.context.view_layer.update()
+        right = max((o.matrix_world @ Vector(c)).x for o in objects for c in o.bound_box)
+        left = min((o.matrix_world @ Vector(c)).x for o in new for c in o.bound_box)
+        width_so_far = right - min((o.matrix_world @ Vector(c)).x for o in objects for c in o.bound_box)
+        for o in new:
+            o.location.x += right - left + 0.1 * width_so_far
+        bpy.context.view_layer.update()
+    objects += new
 if not objects:
     print('IMPORT FAILED: no mesh'); sys.exit(3)
 for ob in objects:
@@ -53,7 +82,7 @@ cam_data.lens = 50
 cam = bpy.data.objects.new('camera', cam_data)
 scene.collection.objects.link(cam)
 d = view.normalized()
-cam.location = centre + d * radius * 3.2
+cam.location = centre + d * radius * distance
 cam.rotation_euler = (-d).to_track_quat('-Z', 'Y').to_euler()
 scene.camera = cam
 sun_data = bpy.data.lights.new('sun', 'SUN')

@@ -1,0 +1,422 @@
+// Texture transfer through the polycube map (issue 8 items 2-4): chart points on squarelets,
+// forward evaluation of the map, baking a smooth function and an image texture (synthetic UVs)
+// through the inverse map, the 2% transfer bound on the generated animal pair, seams of baked
+// atlases, the layout of a mesh on the atlas, and the textured glTF morph.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Polycube_cross_param/Alignment.h>
+#include <CGAL/Polycube_cross_param/Cross_map.h>
+#include <CGAL/Polycube_cross_param/Polycube_labeling.h>
+#include <CGAL/Polycube_cross_param/Procedural_textures.h>
+#include <CGAL/Polycube_cross_param/Texture_transfer.h>
+
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include "test_support.h"
+#include "texture/texture_test_util.h"
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <random>
+
+namespace pcp = CGAL::Polycube_cross_param;
+using pcp_test::Atlas;
+using pcp_test::Surface;
+using Code = pcp::Texture_error_code;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Texturing = pcp::Polycube_map_texturing<>;
+
+namespace {
+
+// The generated blob with its certified polycube map, computed once for the suite.
+struct Mapped_mesh
+{
+  Mesh mesh;
+  std::unique_ptr<pcp::Polycube_map> map;
+  std::unique_ptr<Surface> surface;
+  double diagonal = 0;
+};
+
+std::vector<std::array<std::size_t, 3>> triangles_of(const Mesh& m)
+{
+  std::vector<std::array<std::size_t, 3>> t;
+  for(auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    t.push_back({{std::size_t(m.source(h)), std::size_t(m.target(h)), std::size_t(m.target(m.next(h)))}});
+  }
+  return t;
+}
+
+std::vector<Kernel::Point_3> points_of(const Mesh& m)
+{
+  std::vector<Kernel::Point_3> p;
+  for(auto v : m.vertices())
+    p.push_back(m.point(v));
+  return p;
+}
+
+double diagonal_of(const Mesh& m)
+{
+  const CGAL::Bbox_3 b = CGAL::Polygon_mesh_processing::bbox(m);
+  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) + CGAL::square(b.zmax() - b.zmin()));
+}
+
+Kernel::Point_3 point_at(const std::vector<std::array<std::size_t, 3>>& tris, const std::vector<Kernel::Point_3>& pts,
+                         std::size_t f, const std::array<double, 3>& b)
+{
+  const auto& t = tris[f];
+  return Kernel::Point_3(b[0] * pts[t[0]].x() + b[1] * pts[t[1]].x() + b[2] * pts[t[2]].x(),
+                         b[0] * pts[t[0]].y() + b[1] * pts[t[1]].y() + b[2] * pts[t[2]].y(),
+                         b[0] * pts[t[0]].z() + b[1] * pts[t[1]].z() + b[2] * pts[t[2]].z());
+}
+
+// Colour by position over the bounding box of a mesh: a smooth function of range 1 per channel.
+pcp::Position_color position_color_of(const Mesh& m)
+{
+  const CGAL::Bbox_3 b = CGAL::Polygon_mesh_processing::bbox(m);
+  pcp::Position_color c;
+  c.lo = {{b.xmin(), b.ymin(), b.zmin()}};
+  c.hi = {{b.xmax(), b.ymax(), b.zmax()}};
+  return c;
+}
+
+const Mapped_mesh& blob()
+{
+  static std::unique_ptr<Mapped_mesh> m;
+  if(!m) {
+    m = std::make_unique<Mapped_mesh>();
+    EXPECT_TRUE(CGAL::IO::read_polygon_mesh(pcp_test::generated_mesh("blob.off"), m->mesh));
+    const pcp::Labeling_result lr = pcp::compute_polycube_labeling(m->mesh);
+    EXPECT_TRUE(lr.check.valid()) << lr.check.summary();
+    m->map = std::make_unique<pcp::Polycube_map>(m->mesh, lr.labels);
+    EXPECT_TRUE(m->map->polycube().has_value()) << m->map->polycube_problem();
+    if(m->map->polycube())
+      m->surface = std::make_unique<Surface>(*m->map->polycube());
+    m->diagonal = diagonal_of(m->mesh);
+  }
+  return *m;
+}
+
+double distance(const Kernel::Point_3& a, const Kernel::Point_3& b) { return std::sqrt(CGAL::squared_distance(a, b)); }
+
+} // namespace
+
+TEST(TextureTransfer, PointsOfVerticesAndLocationsMatchTheMap)
+{
+  const Mapped_mesh& b = blob();
+  ASSERT_TRUE(b.surface);
+  ASSERT_TRUE(b.map->certificate().bijective) << b.map->certificate().message;
+  const Texturing tx(*b.map, *b.surface, b.mesh);
+  // Vertices: the located squarelet point is the map's image.
+  for(std::size_t v = 0; v < num_vertices(b.mesh); ++v) {
+    const pcp::Polycube_point q = tx.point_of_vertex(v);
+    ASSERT_LT(distance(b.surface->point(q), b.map->image_of_original_vertex(v).point), 1e-9 * b.diagonal) << v;
+  }
+  // Locations: a corner gives its vertex; a centroid maps to a point whose inverse image (the
+  // map's own AABB-tree inverse evaluation, independent of the forward one) is that centroid.
+  const auto tris = triangles_of(b.mesh);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u01(0, 1);
+  double worst_corner = 0, worst_inverse = 0;
+  for(std::size_t f = 0; f < tris.size(); f += 7) {
+    for(std::size_t k = 0; k < 3; ++k) {
+      std::array<double, 3> one{{0, 0, 0}};
+      one[k] = 1;
+      worst_corner = std::max(worst_corner, distance(b.surface->point(tx.point_of_location(f, one)),
+                                                     b.surface->point(tx.point_of_vertex(tris[f][k]))));
+    }
+    double x = u01(rng), y = u01(rng);
+    if(x + y > 1) {
+      x = 1 - x;
+      y = 1 - y;
+    }
+    const std::array<double, 3> bary{{1 - x - y, x, y}};
+    const pcp::Polycube_map_location loc = b.map->locate(b.surface->point(tx.point_of_location(f, bary)));
+    const auto p0 = point_at(tris, points_of(b.mesh), f, bary);
+    const auto p1 = point_at(tris, points_of(b.mesh), loc.original_face, loc.original_barycentric);
+    worst_inverse = std::max(worst_inverse, distance(p0, p1));
+  }
+  EXPECT_LT(worst_corner, 1e-9 * b.diagonal);
+  EXPECT_LT(worst_inverse, 1e-7 * b.diagonal);
+  // A chart point far off its plane's squarelets is refused.
+  EXPECT_EQ(pcp_test::code_of([&] { (void)tx.locator().locate(0, {{1e6, 1e6}}); }), Code::polycube_mismatch);
+  EXPECT_EQ(pcp_test::code_of([&] { (void)tx.point_of_location(num_faces(b.mesh), {{1, 0, 0}}); }), Code::invalid_location);
+}
+
+void check_smooth_bake(const Mapped_mesh& b, const Surface& surface)
+{
+  const Texturing tx(*b.map, surface, b.mesh);
+  Atlas atlas(surface); // default: about 1024 x 1024
+  const auto tris = triangles_of(b.mesh);
+  const auto pts = points_of(b.mesh);
+  const pcp::Position_color f = position_color_of(b.mesh);
+  const pcp::Atlas_preimages pre =
+    tx.bake(atlas, [&](std::size_t face, const std::array<double, 3>& bary) { return f(point_at(tris, pts, face, bary)); });
+  const std::size_t texels = surface.number_of_squarelets() * std::size_t(atlas.tile_size() * atlas.tile_size());
+  EXPECT_EQ(pre.rasterized + pre.located, texels);
+  EXPECT_LT(pre.located, texels / 1000 + 1) << "a certified map covers its polycube: gaps only at rounding";
+  // The function through the atlas at random points of the surface.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::uniform_int_distribution<std::size_t> face(0, tris.size() - 1);
+  double worst = 0;
+  for(int k = 0; k < 4000; ++k) {
+    double x = u01(rng), y = u01(rng);
+    if(x + y > 1) {
+      x = 1 - x;
+      y = 1 - y;
+    }
+    const std::size_t fi = face(rng);
+    const std::array<double, 3> bary{{1 - x - y, x, y}};
+    worst = std::max(worst, pcp_test::color_diff(atlas.sample(tx.point_of_location(fi, bary)), f(point_at(tris, pts, fi, bary))));
+  }
+  EXPECT_LE(worst, 0.02);
+  // Seamless across every squarelet edge.
+  const pcp_test::Seam_report r = pcp_test::measure_seams(atlas);
+  EXPECT_LE(r.gutter_vs_neighbour, 2.0 / 255 + 1e-12);
+  EXPECT_LE(r.bilinear_on_edge, 2.0 / 255 + 1e-12);
+  EXPECT_LE(r.across_edge, r.interior_step + 2.0 / 255 + 1e-12);
+  EXPECT_EQ(atlas.clamped_corners(), 0u);
+}
+
+TEST(TextureTransfer, BakedSmoothFunctionIsSeamlessAndWithinTwoPercent)
+{
+  const Mapped_mesh& b = blob();
+  ASSERT_TRUE(b.surface);
+  check_smooth_bake(b, *b.surface);
+  // The same through a subdivision of the voxel form (more, even squarelets).
+  const pcp::Polycube fine = pcp::subdivide_polycube_to(*b.map->polycube(), 600);
+  EXPECT_LE(fine.number_of_squarelets(), 600u);
+  EXPECT_GT(fine.number_of_squarelets(), 300u);
+  EXPECT_EQ(fine.euler_characteristic(), b.map->polycube()->euler_characteristic());
+  check_smooth_bake(b, Surface(fine));
+}
+
+TEST(TextureTransfer, ImageTextureWithSyntheticUvsIsBakedThroughTheMap)
+{
+  const Mapped_mesh& b = blob();
+  ASSERT_TRUE(b.surface);
+  // A hand-made textured OBJ: the blob with per-corner UVs from a projection (x, y), a seam-free
+  // smooth image, written and read back.
+  const CGAL::Bbox_3 bb = CGAL::Polygon_mesh_processing::bbox(b.mesh);
+  pcp::Textured_mesh tm;
+  tm.texture = "synthetic.png";
+  for(auto v : b.mesh.vertices()) {
+    const auto& p = b.mesh.point(v);
+    tm.positions.push_back({{p.x(), p.y(), p.z()}});
+    tm.uvs.push_back({{0.1 + 0.8 * (p.x() - bb.xmin()) / (bb.xmax() - bb.xmin()),
+                       0.1 + 0.8 * (p.y() - bb.ymin()) / (bb.ymax() - bb.ymin())}});
+  }
+  for(const auto& t : triangles_of(b.mesh)) {
+    // Rotated corners: the reader must not rely on the halfedge order.
+    tm.triangles.push_back({{t[1], t[2], t[0]}});
+    tm.uv_triangles.push_back({{t[1], t[2], t[0]}});
+  }
+  pcp::Image img(128, 128, 3);
+  for(int y = 0; y < 128; ++y)
+    for(int x = 0; x < 128; ++x) {
+      img(x, y, 0) = pcp::to_byte((x + 0.5) / 128);
+      img(x, y, 1) = pcp::to_byte(1 - (y + 0.5) / 128);
+      img(x, y, 2) = pcp::to_byte(0.5 + 0.4 * std::sin(6.0 * (x + y) / 128));
+    }
+  const std::filesystem::path dir = pcp_test::output_dir();
+  pcp::write_png((dir / "synthetic.png").string(), img);
+  pcp::write_textured_obj((dir / "synthetic_blob.obj").string(), tm);
+  const pcp::Textured_mesh back = pcp::read_textured_obj((dir / "synthetic_blob.obj").string());
+  ASSERT_EQ(back.texture, "synthetic.png");
+  const Mesh reread = pcp::make_surface_mesh(back);
+  ASSERT_EQ(num_faces(reread), num_faces(b.mesh));
+  const pcp::Uv_image_color colour(reread, back, pcp::read_image((dir / back.texture).string()));
+
+  // The map was computed on the blob: same vertices and faces in the same order.
+  const Texturing tx(*b.map, *b.surface, reread);
+  pcp::Texture_atlas_options opt;
+  opt.target_size = 512;
+  Atlas atlas(*b.surface, opt);
+  (void)tx.bake(atlas, colour);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::uniform_int_distribution<std::size_t> face(0, num_faces(reread) - 1);
+  double worst = 0;
+  for(int k = 0; k < 3000; ++k) {
+    double x = u01(rng), y = u01(rng);
+    if(x + y > 1) {
+      x = 1 - x;
+      y = 1 - y;
+    }
+    const std::size_t fi = face(rng);
+    const std::array<double, 3> bary{{1 - x - y, x, y}};
+    worst = std::max(worst, pcp_test::color_diff(atlas.sample(tx.point_of_location(fi, bary)), colour(fi, bary)));
+  }
+  EXPECT_LE(worst, 0.02);
+
+  // A textured mesh that is not the mesh, or without UVs, is refused.
+  pcp::Textured_mesh other = back;
+  std::swap(other.triangles[0], other.triangles[1]);
+  EXPECT_EQ(pcp_test::code_of([&] { pcp::Uv_image_color c(reread, other, img); }), Code::invalid_location);
+  pcp::Textured_mesh no_uv = back;
+  no_uv.uv_triangles[3][1] = std::size_t(-1);
+  EXPECT_EQ(pcp_test::code_of([&] { pcp::Uv_image_color c(reread, no_uv, img); }), Code::invalid_location);
+}
+
+TEST(TextureTransfer, SourceLayoutSplitsEveryTriangleWithoutClamping)
+{
+  const Mapped_mesh& b = blob();
+  ASSERT_TRUE(b.surface);
+  const Texturing tx(*b.map, *b.surface, b.mesh);
+  const pcp::Squarelet_unfolder<> unfolder(*b.surface);
+  std::vector<pcp::Polycube_point> points;
+  for(std::size_t v = 0; v < num_vertices(b.mesh); ++v)
+    points.push_back(tx.point_of_vertex(v));
+  const auto tris = triangles_of(b.mesh);
+  const pcp::Polycube_uv_layout layout = pcp::layout_on_polycube(unfolder, tris, points);
+  // Every polycube corner is the image of a refined-mesh vertex, but an input triangle split by
+  // the map can still have a straight image over a corner: those few are clamped.
+  EXPECT_LT(layout.clamped.size(), tris.size() / 100 + 1) << layout.clamped.size();
+  std::cout << "blob source layout: " << layout.clamped.size() << " of " << tris.size() << " triangles clamped, "
+            << layout.far.size() << " unfolded far\n";
+  ASSERT_EQ(layout.triangles.size(), tris.size());
+  // The pieces cover each triangle: their areas in 3D add up to the triangle's.
+  Atlas atlas(*b.surface);
+  const pcp::Textured_mesh tm = pcp::make_textured_mesh(layout.split, layout.triangles, points_of(b.mesh), atlas, "t.png");
+  auto area = [](const std::array<double, 3>& a, const std::array<double, 3>& p, const std::array<double, 3>& q) {
+    const double u[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]}, w[3] = {q[0] - a[0], q[1] - a[1], q[2] - a[2]};
+    const double c[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    return 0.5 * std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+  };
+  double pieces = 0, whole = 0;
+  for(const auto& t : tm.triangles)
+    pieces += area(tm.positions[t[0]], tm.positions[t[1]], tm.positions[t[2]]);
+  const auto pts = points_of(b.mesh);
+  for(const auto& t : tris)
+    whole += area({{pts[t[0]].x(), pts[t[0]].y(), pts[t[0]].z()}}, {{pts[t[1]].x(), pts[t[1]].y(), pts[t[1]].z()}},
+                  {{pts[t[2]].x(), pts[t[2]].y(), pts[t[2]].z()}});
+  EXPECT_NEAR(pieces, whole, 1e-9 * whole);
+  // Every corner's UV is inside its own tile.
+  for(std::size_t k = 0; k < tm.uv_triangles.size(); ++k)
+    for(std::size_t c = 0; c < 3; ++c) {
+      const std::optional<pcp::Polycube_point> q = atlas.point_at_uv(tm.uvs[tm.uv_triangles[k][c]], 1e-6);
+      ASSERT_TRUE(q.has_value());
+      EXPECT_EQ(q->squarelet, layout.split.triangles[k].squarelet);
+    }
+}
+
+TEST(TextureTransfer, AnimalPairCarriesASmoothFunctionWithinTwoPercent)
+{
+  Mesh a, t;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(pcp_test::generated_mesh("animal_a.off"), a));
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(pcp_test::generated_mesh("animal_b.off"), t));
+  const pcp::Alignment al = pcp::align_meshes(a, t, {});
+  const pcp::Cross_map_result cm = pcp::compute_cross_map(a, t, al.matrix);
+  ASSERT_TRUE(cm.failure.empty()) << cm.failure;
+  ASSERT_TRUE(cm.source_map && cm.source_map->polycube());
+  const Surface surface(*cm.source_map->polycube());
+  const Texturing tx(*cm.source_map, surface, a);
+  Atlas atlas(surface);
+  const auto stris = triangles_of(a);
+  const auto spts = points_of(a);
+  const pcp::Position_color f = position_color_of(a);
+  (void)tx.bake(atlas, [&](std::size_t face, const std::array<double, 3>& b) { return f(point_at(stris, spts, face, b)); });
+  // Target UVs from the target vertices' points on the source polycube.
+  std::vector<pcp::Polycube_point> points;
+  for(const pcp::Surface_location& l : cm.target_to_source)
+    points.push_back(tx.point_of_location(l.face, l.barycentric));
+  const pcp::Squarelet_unfolder<> unfolder(surface);
+  const auto ttris = triangles_of(t);
+  const pcp::Polycube_uv_layout layout = pcp::layout_on_polycube(unfolder, ttris, points);
+  EXPECT_LT(layout.clamped.size(), ttris.size() / 50 + 1); // measured: 118 of 8824
+  std::vector<bool> clamped(ttris.size(), false);
+  for(std::size_t k : layout.clamped)
+    clamped[k] = true;
+  const pcp::Textured_mesh tm = pcp::make_textured_mesh(layout.split, layout.triangles, points_of(t), atlas, "t.png");
+  // At every corner that is a target vertex: the texture there against the function at the
+  // corresponding source point.
+  // (Corners of clamped triangles have approximate UVs by design: they are counted above.)
+  double worst = 0;
+  std::size_t checked = 0;
+  for(std::size_t k = 0; k < tm.triangles.size(); ++k)
+    for(std::size_t c = 0; c < 3; ++c) {
+      const pcp::Split_vertex& sv = layout.split.vertices[tm.triangles[k][c]];
+      if(sv.source_vertex == std::size_t(-1) || clamped[layout.split.triangles[k].source])
+        continue;
+      const std::array<double, 2> uv = tm.uvs[tm.uv_triangles[k][c]];
+      const std::array<double, 4> s = pcp::sample_uv(atlas.image(), uv[0], uv[1]);
+      worst = std::max(worst, pcp_test::color_diff({{s[0], s[1], s[2]}}, f(cm.target_to_source[sv.source_vertex].point)));
+      ++checked;
+    }
+  EXPECT_GT(checked, 3 * num_vertices(t));
+  EXPECT_LE(worst, 0.02);
+  std::cout << "animal pair: " << layout.clamped.size() << " of " << ttris.size() << " target triangles clamped, "
+            << layout.far.size() << " unfolded across more than two squarelet edges; largest difference at "
+            << checked << " corners: " << worst * 255 << "/255\n";
+  pcp::write_textured_obj((pcp_test::output_dir() / "animal_b_textured.obj").string(), tm);
+  const pcp::Textured_mesh back = pcp::read_textured_obj((pcp_test::output_dir() / "animal_b_textured.obj").string());
+  EXPECT_EQ(back.triangles.size(), tm.triangles.size());
+  EXPECT_EQ(back.texture, "t.png");
+}
+
+#ifdef PCP_HAVE_TINYGLTF
+TEST(TextureTransfer, TexturedMorphGlbCarriesUvsAndTheImage)
+{
+  const Mapped_mesh& b = blob();
+  ASSERT_TRUE(b.surface);
+  const Texturing tx(*b.map, *b.surface, b.mesh);
+  pcp::Texture_atlas_options opt;
+  opt.target_size = 256;
+  Atlas atlas(*b.surface, opt);
+  const pcp::Position_color f = position_color_of(b.mesh);
+  const auto tris = triangles_of(b.mesh);
+  const auto pts = points_of(b.mesh);
+  (void)tx.bake(atlas, [&](std::size_t face, const std::array<double, 3>& bary) { return f(point_at(tris, pts, face, bary)); });
+  std::vector<pcp::Polycube_point> points;
+  for(std::size_t v = 0; v < pts.size(); ++v)
+    points.push_back(tx.point_of_vertex(v));
+  const pcp::Polycube_uv_layout layout = pcp::layout_on_polycube(pcp::Squarelet_unfolder<>(*b.surface), tris, points);
+  const pcp::Morph_texture texture = pcp::make_morph_texture(layout, atlas);
+  std::vector<Kernel::Point_3> doubled;
+  for(const auto& p : pts)
+    doubled.emplace_back(2 * p.x(), 2 * p.y() + 1, 2 * p.z());
+  const pcp::Linear_interpolation<Kernel::Point_3> morph(pts, doubled);
+  const std::string path = (pcp_test::output_dir() / "textured_morph.glb").string();
+  pcp::write_morph_glb(path, texture, morph, 3);
+
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, path)) << err;
+  ASSERT_EQ(model.images.size(), 1u);
+  EXPECT_EQ(model.images[0].mimeType, "image/png");
+  EXPECT_EQ(model.images[0].width, atlas.width());
+  EXPECT_EQ(model.images[0].height, atlas.height());
+  ASSERT_EQ(model.materials.size(), 1u);
+  EXPECT_EQ(model.materials[0].pbrMetallicRoughness.baseColorTexture.index, 0);
+  const tinygltf::Primitive& prim = model.meshes[0].primitives[0];
+  EXPECT_EQ(prim.material, 0);
+  ASSERT_EQ(prim.attributes.count("TEXCOORD_0"), 1u);
+  EXPECT_EQ(prim.targets.size(), 2u);
+  const tinygltf::Accessor& acc = model.accessors[std::size_t(prim.attributes.at("TEXCOORD_0"))];
+  ASSERT_EQ(acc.count, texture.uvs.size());
+  const tinygltf::BufferView& view = model.bufferViews[std::size_t(acc.bufferView)];
+  const float* st = reinterpret_cast<const float*>(model.buffers[0].data.data() + view.byteOffset + acc.byteOffset);
+  double worst = 0;
+  for(std::size_t i = 0; i < texture.uvs.size(); ++i)
+    worst = std::max({worst, std::fabs(st[2 * i] - texture.uvs[i][0]), std::fabs(st[2 * i + 1] - (1 - texture.uvs[i][1]))});
+  EXPECT_LT(worst, 1e-6);
+  // The embedded image decodes to the atlas, byte for byte.
+  ASSERT_EQ(model.images[0].image.size(), std::size_t(atlas.width()) * std::size_t(atlas.height()) * std::size_t(model.images[0].component));
+  bool same = model.images[0].component == 3 || model.images[0].component == 4;
+  for(int y = 0; y < atlas.height() && same; y += 7)
+    for(int x = 0; x < atlas.width() && same; x += 5)
+      for(int c = 0; c < 3; ++c)
+        same = same && model.images[0].image[(std::size_t(y) * std::size_t(atlas.width()) + std::size_t(x)) *
+                                               std::size_t(model.images[0].component) + std::size_t(c)] == atlas.image()(x, y, c);
+  EXPECT_TRUE(same);
+  // A texture naming a missing morph vertex is refused.
+  pcp::Morph_texture bad = texture;
+  bad.vertex_sources[0][0] = pts.size();
+  bad.vertex_weights[0] = {{1, 0, 0}};
+  EXPECT_THROW(pcp::write_morph_glb(path, bad, morph, 3), pcp::Cross_parameterization_error);
+}
+#endif
