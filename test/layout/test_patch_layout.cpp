@@ -159,7 +159,6 @@ TEST(PatchLayout, CheckerRejectsBrokenLayouts)
       for(PCP::Path_piece& pc : p.pieces[1]) {
         pc.source = v[p.source].position[1];
         pc.target = v[p.target].position[1];
-        (void)pc;
       }
     const auto r = Checker({{&g0, &g1}}, v, paths).run();
     // Either the paths leave their planes, cross, or the rotations differ.
@@ -217,37 +216,16 @@ TEST(PatchLayout, ErrorCodes)
   {
     // Exactly on a polycube corner.
     Features f = base;
-    const auto& corner = s0.corners().front();
-    const auto h = s0.mesh().halfedge(corner.vertex);
-    const auto fd = s0.mesh().face(h);
-    PCP::Polycube_point q;
-    q.squarelet = fd;
-    const auto p = s0.mesh().point(corner.vertex);
-    q = s0.locate(p);
+    const PCP::Polycube_point q = s0.locate(s0.mesh().point(s0.corners().front().vertex));
     f.p0[0] = q;
     EXPECT_EQ(code_of(s0, s1, f), C::feature_on_corner);
   }
   {
-    // On a polycube edge: s = 0 on a squarelet at the border of its plane.
+    // On a polycube edge.
     Features f = base;
     bool placed = false;
     for(auto fd : s0.mesh().faces()) {
-      PCP::Polycube_point q;
-      q.squarelet = fd;
-      q.s = 0.5;
-      q.t = 0;
-      const auto p = s0.point(q);
-      const PCP::Polycube_point r = s0.locate(p);
-      if(s0.plane_map()[r.squarelet] != s0.plane_map()[fd] || true) {
-        // count the planes holding p
-        std::set<std::size_t> planes;
-        for(auto g : s0.mesh().faces()) {
-          PCP::Polycube_point t;
-          (void)t;
-          (void)g;
-        }
-      }
-      // A point at t = 0 of a squarelet whose neighbour across that side is in another plane.
+      // The midpoint of a squarelet side whose neighbour across it is in another plane.
       const auto h = s0.mesh().halfedge(fd);
       for(auto hh : CGAL::halfedges_around_face(h, s0.mesh())) {
         const auto other = s0.mesh().face(s0.mesh().opposite(hh));

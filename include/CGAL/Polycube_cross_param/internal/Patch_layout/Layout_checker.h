@@ -106,18 +106,16 @@ public:
           return r;
         }
     }
-    for(std::size_t i = 0; i < nv; ++i)
-      if(cls[0][i].kind != cls[1][i].kind ||
-         (cls[0][i].kind == Point_class::grid_vertex && cls[0][i].vertex != cls[1][i].vertex) ||
-         (cls[0][i].kind == Point_class::plane_interior && cls[0][i].vertex != cls[1][i].vertex)) {
-        // Corners must correspond; other grid vertices too (the canonical correspondence).
-        if(cls[0][i].kind == Point_class::grid_vertex ||
-           cls[1][i].kind == Point_class::grid_vertex) {
-          r.fail("vertex " + std::to_string(i) +
-                 " is a grid vertex on one polycube only, or two different ones");
-          return r;
-        }
+    // A vertex at a grid vertex where planes meet is the same grid vertex on both polycubes.
+    for(std::size_t i = 0; i < nv; ++i) {
+      const bool g0 = cls[0][i].kind == Point_class::grid_vertex,
+                 g1 = cls[1][i].kind == Point_class::grid_vertex;
+      if((g0 || g1) && !(g0 && g1 && cls[0][i].vertex == cls[1][i].vertex)) {
+        r.fail("vertex " + std::to_string(i) +
+               " is a grid vertex on one polycube only, or two different ones");
+        return r;
       }
+    }
     // Pieces: chained, inside their planes; registered in every plane holding them.
     std::array<std::vector<std::vector<std::pair<std::size_t, std::size_t>>>, 2>
         in_plane; // (path, piece)
@@ -172,7 +170,7 @@ public:
     // Intersections and vertices on paths, per plane.
     for(int k = 0; k < 2 && r.valid; ++k)
       for(std::size_t pl = 0; pl < in_plane[k].size() && r.valid; ++pl)
-        check_plane(k, pl, in_plane[k][pl], cls[k], r);
+        check_plane(k, pl, in_plane[k][pl], r);
     if(!r.valid)
       return r;
     // Rotations on both polycubes.
@@ -371,7 +369,7 @@ private:
 
   void check_plane(int k, std::size_t pl,
                    const std::vector<std::pair<std::size_t, std::size_t>>& pieces,
-                   const std::vector<Point_class>& cls, Check_result& r) const
+                   Check_result& r) const
   {
     using ESeg = EK::Segment_2;
     std::vector<ESeg> seg;
@@ -404,7 +402,6 @@ private:
     for(std::size_t v = 0; v < V_.size(); ++v) {
       if(!g_[k]->plane_contains(pl, V_[v].position[k]))
         continue;
-      (void)cls;
       const EPoint2 pv = g_[k]->epoint(pl, V_[v].position[k]);
       for(std::size_t a = 0; a < seg.size(); ++a) {
         const std::size_t e = pieces[a].first;

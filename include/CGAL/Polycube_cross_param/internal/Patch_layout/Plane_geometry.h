@@ -60,7 +60,6 @@ public:
   explicit Plane_geometry(const Surface& s) : s_(&s), lines_(s.polycube().all_grid_lines())
   {
     const Mesh& m = s.mesh();
-    const auto axis = s.normal_axis_map();
     cells_.resize(s.planes().size());
     for(std::size_t p = 0; p < s.planes().size(); ++p) {
       const auto& pl = s.planes()[p];
@@ -70,7 +69,6 @@ public:
         cells_[p].insert({g[u], g[v]});
       }
     }
-    (void)axis;
     for(vertex_descriptor v : m.vertices())
       vertex_of_[s.grid_vertex_map()[v]] = static_cast<std::size_t>(v);
     quadrants_.resize(m.number_of_vertices());
