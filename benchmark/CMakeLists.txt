@@ -14,3 +14,9 @@ foreach(_src IN LISTS _pcp_benchmarks)
     target_link_libraries(${_name} PRIVATE nlohmann_json::nlohmann_json)
   endif()
 endforeach()
+
+# pair_morph_table runs the polycube_morph program and reads its report.json.
+if(TARGET pair_morph_table AND TARGET polycube_morph)
+  add_dependencies(pair_morph_table polycube_morph)
+  target_compile_definitions(pair_morph_table PRIVATE PCP_POLYCUBE_MORPH="$<TARGET_FILE:polycube_morph>")
+endif()

@@ -23,3 +23,8 @@ if(TARGET generate_meshes)
     COMMENT "Generating the embedded meshes in ${PCP_GENERATED_DIR}")
   add_custom_target(generated_meshes ALL DEPENDS ${_pcp_generated_stamp})
 endif()
+
+# polycube_morph runs on the generated animal pair when given no mesh.
+if(TARGET polycube_morph)
+  target_compile_definitions(polycube_morph PRIVATE PCP_GENERATED_DIR="${PCP_GENERATED_DIR}")
+endif()

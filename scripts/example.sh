@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
-# Set up, build, and run the main example on the project's own generated meshes: the automatic
-# polycube of a generated animal, then its polycube map (polycube_morph replaces this when it exists).
-set -euo pipefail
+# Set up, build, and run the main example on the project's own generated meshes: polycube_morph
+# with no arguments cross-parameterizes the generated animal pair (animal_a.off -> animal_b.off),
+# builds the compatible semi-regular pair and writes the morph (frames, morph.glb, report.json).
+# Exit status of polycube_morph: 0 certified, 2 bad input, 3 the method cannot succeed (also a
+# cross map that is computed but not certified: its files are then written for inspection only).
+set -uo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+bash scripts/setup.sh || exit $?
 BUILD_DIR="${PCP_BUILD_DIR:-build}"
 OUT="${PCP_EXAMPLE_OUT:-$PWD/example_output}"
 mkdir -p "$OUT"
-"$BUILD_DIR/examples/make_polycube" "$BUILD_DIR/generated_meshes/animal_a.off" \
-    --out "$OUT/animal_a.polycube" --obj "$OUT/animal_a_polycube.obj"
-# The current pipeline's furthest stage that works on the embedded default: the certified
-# polycube map (automatic labeling -> polycube -> bijective map), with report.json.
-"$BUILD_DIR/examples/polycube_map" "$BUILD_DIR/generated_meshes/animal_a.off" --out "$OUT/animal_a_map"
-echo "Output written to $OUT (animal_a.polycube, animal_a_polycube.obj, animal_a_map/report.json, animal_a_map/mesh_on_polycube.off)"
+"$BUILD_DIR/examples/polycube_morph" --out "$OUT/animal_morph"
+status=$?
+echo "Output written to $OUT/animal_morph (source_on_target.off, remesh_source.off, remesh_target.off, frame_*.off, morph.glb, report.json); polycube_morph exit status $status"
+exit $status
