@@ -56,14 +56,14 @@ std::string map_one(const Mesh& mesh, const std::string& labeling_file, double& 
     seconds_total = std::chrono::duration<double>(Clock::now() - t0).count();
     std::ostringstream o;
     o.precision(3);
-    double s[6] = {0, 0, 0, 0, 0, 0};
-    const char* names[6] = {"labeling_check", "polycube", "cuts", "embedding", "relaxation", "certificate"};
+    double s[7] = {0, 0, 0, 0, 0, 0, 0};
+    const char* names[7] = {"labeling_check", "polycube", "cuts", "embedding", "relaxation", "certificate", "repair"};
     for(const auto& st : map.stage_seconds())
-      for(int i = 0; i < 6; ++i)
+      for(int i = 0; i < 7; ++i)
         if(st.first == names[i])
           s[i] = st.second;
     o << "| " << (map.polycube() ? long(map.polycube()->number_of_voxels()) : -1) << " | " << s_label << " | "
-      << s[1] + s[0] << " | " << s[2] << " | " << s[3] << " | " << s[4] << " | " << s[5] << " | " << d.e_angle
+      << s[1] + s[0] << " | " << s[2] << " | " << s[3] + s[6] << " | " << s[4] << " | " << s[5] << " | " << d.e_angle
       << " | " << d.e_area << " | " << d.l2_stretch << " | "
       << (map.certificate().bijective ? "yes" : "NO: " + map.certificate().message);
     return o.str();
@@ -129,7 +129,7 @@ int main(int argc, char** argv)
              "bob_small_gc.ply", "kitten_euclid.off", "rocker_arm.obj", "joint_genus2_cgal.off", "fandisk_libigl.off",
              "cube_meshed_cgal.off", "camelhead_libigl.off"};
   if(!names.empty()) {
-    std::cout << "| mesh | faces | voxels | s labeling | s polycube | s cuts | s embedding | s relaxation | s certificate | "
+    std::cout << "| mesh | faces | voxels | s labeling | s polycube | s cuts | s embedding+repair | s relaxation | s certificate | "
                  "s total | MiB peak | E_angle | E_area | L2 | bijective |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for(const std::string& spec : names) {
       const std::size_t eq = spec.find('=');

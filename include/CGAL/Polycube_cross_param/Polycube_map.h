@@ -52,10 +52,17 @@ struct Polycube_map_options
   /// constraints are enforced.
   double snap_tolerance = 1e-6;
   /// Maximum number of relaxation sweeps per chart (vertex-by-vertex Newton steps on the symmetric
-  /// Dirichlet energy with a flip-preventing line search; a chart stops when a sweep lowers its
-  /// energy by less than 1e-4 relative and the energy is within twice its minimum, or by less
-  /// than 1e-9 relative); 0 keeps the mean-value map.
+  /// Dirichlet energy with a flip-preventing line search, polycube edges fixed; a chart stops when
+  /// a sweep lowers its energy by less than 1e-4 relative and the energy is within twice its
+  /// minimum, or by less than 1e-9 relative); 0 skips them.
   int relaxation_iterations = 300;
+  /// Maximum number of L-BFGS iterations of the global relaxation that follows (the symmetric
+  /// Dirichlet energy of the whole map, with a flip-preventing line search, the vertices on
+  /// polycube edges sliding along them when `slide_boundary` is set); 0 skips it.
+  int global_relaxation_iterations = 500;
+  /// Let the vertices on polycube edges slide along them in the relaxation (each between its
+  /// neighbours on the edge); false keeps their arc-length positions.
+  bool slide_boundary = true;
   /// Passes of boundary smoothing of the labeling: a face with two or three neighbours of one
   /// other label takes that label, pass after pass; the result is used only if it is still a
   /// valid labeling (else fewer passes are tried, down to the input labeling). Jagged chart
@@ -103,10 +110,18 @@ Construction (ALGORITHM.md section 3; the choices are explained in `doc/polycube
    in every rectangle, interior edges joining two vertices of one side are split (Floater's
    condition), and the interior vertices are placed by mean-value weights (positive), solved
    with a sparse LU factorisation;
-4. every chart is relaxed with its polycube edges fixed and its interior free (cut vertices
+4. a chart with a triangle that is not exactly positive (the mean-value map crowds the vertices
+   of a long thin patch below the floating-point resolution) is untangled with its polycube edges
+   fixed: L-BFGS on the regularised energy of Garanzha et al. 2021 ("Foldover-free maps in 50
+   lines of code") with a decreasing regularisation, until every triangle is exactly positive;
+5. every chart is relaxed with its polycube edges fixed and its interior free (cut vertices
    included): Gauss-Seidel sweeps of per-vertex Newton steps on the symmetric Dirichlet energy,
    each limited by a flip-preventing line search (`Polycube_map_options::relaxation_iterations`);
-5. the result is certified by `certify_polycube_map()`.
+   then the whole map is relaxed by L-BFGS on the same energy, the vertices on polycube edges
+   sliding along them (`Polycube_map_options::global_relaxation_iterations`,
+   `Polycube_map_options::slide_boundary`); triangles found not exactly positive afterwards get
+   their vertices back;
+6. the result is certified by `certify_polycube_map()`.
 
 The map is defined on `refined_mesh()`, a copy of the input with extra vertices at the midpoints
 of split edges (the same mesh when nothing is split); `original_vertex()` and `original_face()`
@@ -211,7 +226,9 @@ public:
     lap("cuts");
     b.embed_pieces();
     lap("embedding");
-    b.relax(options.relaxation_iterations);
+    b.repair_flips();
+    lap("repair");
+    b.relax(options.relaxation_iterations, options.global_relaxation_iterations, options.slide_boundary);
     b.finish();
     lap("relaxation");
 
@@ -316,6 +333,10 @@ public:
   std::size_t number_of_cuts() const { return out_.cuts; }
   /// \return the number of rectangular patches.
   std::size_t number_of_patches() const { return out_.pieces; }
+  /// \return the number of charts whose mean-value map had a triangle not exactly positive (untangled).
+  std::size_t number_of_repaired_charts() const { return out_.repaired_charts; }
+  /// \return the number of those charts still not positive everywhere after the untangling.
+  std::size_t number_of_unrepaired_charts() const { return out_.unrepaired_charts; }
   /// \return the number of edges split (chords and Floater's condition).
   std::size_t number_of_split_edges() const { return out_.split_edges; }
   /// \return the genus of the polycube (from its corners, edges and charts).
@@ -332,7 +353,7 @@ public:
   const std::optional<Polycube>& polycube() const { return out_.polycube; }
   /// \return why there is no voxel form ("" when there is one).
   const std::string& polycube_problem() const { return out_.polycube_problem; }
-  /// \return the wall-clock seconds of every stage, in order (labeling_check, polycube, cuts, embedding, relaxation, certificate).
+  /// \return the wall-clock seconds of every stage, in order (labeling_check, polycube, cuts, embedding, repair, relaxation, certificate).
   const std::vector<std::pair<std::string, double>>& stage_seconds() const { return seconds_; }
 
   /*!

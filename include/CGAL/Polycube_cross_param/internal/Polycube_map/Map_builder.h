@@ -11,6 +11,7 @@
 #include <CGAL/Polycube_cross_param/Polycube.h>
 #include <CGAL/Polycube_cross_param/Polycube_map_certificate.h>
 #include <CGAL/Polycube_cross_param/Polycube_map_error.h>
+#include <CGAL/Polycube_cross_param/internal/Polycube_map/Map_optimizer.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -201,6 +202,8 @@ struct Builder_output
   std::vector<double> group_coordinate;
   std::vector<std::size_t> chart_group;
   std::size_t corners = 0, arcs = 0, cuts = 0, split_edges = 0, pieces = 0;
+  std::size_t repaired_charts = 0;   // charts whose embedding had a non-positive triangle
+  std::size_t unrepaired_charts = 0; // those of them still not positive after the untangling
   long euler = 0;
   std::optional<Polycube> polycube;
   std::string polycube_problem;
@@ -568,6 +571,15 @@ public:
       best.weight = best_margin;
       cons.push_back(best);
     }
+    if(std::getenv("PCP_MAP_DEBUG")) {
+      std::cerr << "plane coordinates (" << reversals << " reversals, " << added.size() << " separations):";
+      for(std::size_t g = 0; g < ng; ++g)
+        std::cerr << " g" << g << "/" << group_axis[g] << ":" << X0[g] << "->" << X[g];
+      std::cerr << "\n";
+      for(const Constraint& k : cons)
+        if(k.reversed)
+          std::cerr << "  reversed arc g" << k.lo << "<g" << k.hi << " mesh displacement " << k.weight << "\n";
+    }
     for(Chain& ch : chains_) {
       ch.pins[0] = image[ch.vertices.front()];
       ch.pins[ch.vertices.size() - 1] = image[ch.vertices.back()];
@@ -651,27 +663,130 @@ public:
     return {{p[std::size_t(f[0])], p[std::size_t(f[1])]}};
   }
 
-  // Step 4: lower the distortion of every chart with its boundary (polycube edges) fixed and its
-  // interior (cut vertices included) free: vertex-by-vertex Newton steps on the symmetric
-  // Dirichlet energy, each with a flip-preventing line search (the largest step before a
-  // triangle's area reaches zero, Smith and Schaefer 2015), accepted only when it decreases.
-  // A chart whose result is not exactly positively oriented everywhere keeps its previous map.
-  void relax(int iterations)
+  // Step 3b: a chart with a triangle that is not exactly positive (the mean-value map of a patch
+  // crowds its vertices below the floating-point resolution when the patch is long and thin) is
+  // untangled with its polycube edges fixed: L-BFGS on the untangling energy of Garanzha et al.
+  // 2021 with a decreasing regularisation, until every triangle is exactly positive.
+  void repair_flips()
   {
-    if(iterations <= 0)
+    std::vector<std::vector<std::size_t>> chart_faces(out.charts.size());
+    for(std::size_t f = 0; f < m.faces.size(); ++f)
+      chart_faces[m.face_chart[f]].push_back(f);
+    for(std::size_t c = 0; c < out.charts.size(); ++c) {
+      const std::size_t bad = non_positive(chart_faces[c]);
+      if(bad == 0)
+        continue;
+      ++out.repaired_charts;
+      const std::size_t left = untangle_chart(c, chart_faces[c]);
+      if(std::getenv("PCP_MAP_DEBUG")) {
+        std::cerr << "untangle chart " << c << ": " << bad << " -> " << left << " non-positive triangles\n";
+        for(std::size_t f : chart_faces[c]) {
+          const auto& t = m.faces[f];
+          if(orient(frame(c, image[t[0]]), frame(c, image[t[1]]), frame(c, image[t[2]])) > 0)
+            continue;
+          std::cerr << "  face " << f << " orient " << orient(frame(c, image[t[0]]), frame(c, image[t[1]]), frame(c, image[t[2]])) << ":";
+          for(std::size_t v : t)
+            std::cerr << " v" << v << "/" << vertex_charts_[v].size() << "(" << frame(c, image[v])[0] << "," << frame(c, image[v])[1] << ")";
+          std::cerr << "\n";
+        }
+      }
+      if(left > 0)
+        ++out.unrepaired_charts;
+    }
+  }
+
+  // Step 4: lower the symmetric Dirichlet energy of the whole map (rest shapes scaled to the
+  // polycube's area) by L-BFGS, with a line search that stops before a triangle's area reaches
+  // zero (Smith and Schaefer 2015). The variables: the two frame coordinates of every vertex
+  // inside a chart (cut vertices included) and, when `slide` is set, the coordinate along its
+  // polycube edge of every vertex on one (a vertex can only slide between its neighbours on the
+  // edge, since passing one would flip a triangle); corners are fixed. Charts that are not
+  // positive everywhere are left out. Triangles that the exact orientation test finds not
+  // positive after the optimisation get their vertices back (repeatedly), so the result is never
+  // worse than the input.
+  void relax(int sweeps, int iterations, bool slide)
+  {
+    if(sweeps <= 0 && iterations <= 0)
       return;
     double mesh_area = 0, poly_area = 0;
     for(const auto& t : m.faces)
       mesh_area += 0.5 * norm(cross(sub(m.points[t[1]], m.points[t[0]]), sub(m.points[t[2]], m.points[t[0]])));
     for(const auto& c : out.charts)
-      for(std::size_t i = 0, n = c.polygon.size(); i < n; ++i)
-        poly_area += 0.5 * (c.polygon[i][0] * c.polygon[(i + 1) % n][1] - c.polygon[(i + 1) % n][0] * c.polygon[i][1]);
+      poly_area += polygon_area(c.polygon);
     const double scale = (mesh_area > 0 && poly_area > 0) ? std::sqrt(poly_area / mesh_area) : 1.0;
     std::vector<std::vector<std::size_t>> chart_faces(out.charts.size());
     for(std::size_t f = 0; f < m.faces.size(); ++f)
       chart_faces[m.face_chart[f]].push_back(f);
+    // Local pass: per-chart vertex-by-vertex Newton sweeps with the polycube edges fixed (they
+    // handle the nearly degenerate triangles an untangled or crowded chart starts with, where a
+    // global method is stalled by a few huge terms).
     for(std::size_t c = 0; c < out.charts.size(); ++c)
-      relax_chart(c, chart_faces[c], scale, iterations);
+      relax_chart(c, chart_faces[c], scale, sweeps);
+    std::vector<bool> frozen(m.points.size(), false);
+    std::vector<std::size_t> faces;
+    for(std::size_t c = 0; c < out.charts.size(); ++c) {
+      if(non_positive(chart_faces[c]) > 0) {
+        for(std::size_t f : chart_faces[c])
+          for(std::size_t v : m.faces[f])
+            frozen[v] = true;
+      } else
+        faces.insert(faces.end(), chart_faces[c].begin(), chart_faces[c].end());
+    }
+    std::vector<std::array<std::size_t, 3>> var(m.points.size(), {{none_, none_, none_}});
+    std::vector<std::pair<std::size_t, int>> coords;
+    for(std::size_t v = 0; v < m.points.size(); ++v) {
+      if(frozen[v] || is_corner_[v])
+        continue;
+      const auto& vc = vertex_charts_[v];
+      if(vc.size() == 1) {
+        const auto fa = chart_frame_axes(out.charts[vc[0]].axis, out.charts[vc[0]].sign);
+        for(int a : fa) {
+          var[v][std::size_t(a)] = coords.size();
+          coords.emplace_back(v, a);
+        }
+      } else if(vc.size() == 2 && slide) {
+        const int a = 3 - out.charts[vc[0]].axis - out.charts[vc[1]].axis;
+        var[v][std::size_t(a)] = coords.size();
+        coords.emplace_back(v, a);
+      }
+    }
+    if(coords.empty() || iterations <= 0)
+      return;
+    const Map_problem P = make_problem(faces, [scale](std::size_t) { return scale; }, var);
+    std::vector<double> x(coords.size());
+    for(std::size_t i = 0; i < coords.size(); ++i)
+      x[i] = image[coords[i].first][std::size_t(coords[i].second)];
+    const std::vector<P3> saved = image;
+    const double E0 = P.symmetric_dirichlet(x, nullptr);
+    const int done = minimize_lbfgs(
+        x, [&](const std::vector<double>& y, std::vector<double>* g) { return P.symmetric_dirichlet(y, g); },
+        [&](const std::vector<double>& y, const std::vector<double>& d) { return P.maximum_step(y, d); }, iterations,
+        1e-6, 1e-3 * diagonal_ * scale, 10);
+    for(std::size_t i = 0; i < coords.size(); ++i)
+      image[coords[i].first][std::size_t(coords[i].second)] = x[i];
+    // Exact check; vertices of triangles that are not positive go back to their input positions.
+    std::size_t restored = 0;
+    for(int round = 0; round < 100; ++round) {
+      std::vector<std::size_t> back;
+      for(std::size_t f : faces) {
+        const auto& t = m.faces[f];
+        const std::size_t c = m.face_chart[f];
+        if(orient(frame(c, image[t[0]]), frame(c, image[t[1]]), frame(c, image[t[2]])) <= 0)
+          back.insert(back.end(), t.begin(), t.end());
+      }
+      if(back.empty())
+        break;
+      if(round == 99)
+        image = saved;
+      for(std::size_t v : back)
+        if(image[v] != saved[v]) {
+          image[v] = saved[v];
+          ++restored;
+        }
+    }
+    if(std::getenv("PCP_MAP_DEBUG"))
+      std::cerr << "relax: " << coords.size() << " variables, energy " << E0 << " -> " << P.symmetric_dirichlet(x, nullptr)
+                << " in " << done << " iterations, " << restored << " vertices restored\n";
   }
 
   void finish()
@@ -708,6 +823,132 @@ private:
   std::set<std::uint64_t> cut_edge_set_;
   std::vector<std::size_t> face_piece_;
   std::vector<std::size_t> vertex_chart_;
+
+  static constexpr std::size_t none_ = Map_problem::none;
+
+  static double polygon_area(const std::vector<std::array<double, 2>>& poly)
+  {
+    double a = 0;
+    for(std::size_t i = 0, n = poly.size(); i < n; ++i)
+      a += 0.5 * (poly[i][0] * poly[(i + 1) % n][1] - poly[(i + 1) % n][0] * poly[i][1]);
+    return a;
+  }
+
+  // Number of faces among `faces` whose image is not exactly positively oriented in its chart.
+  std::size_t non_positive(const std::vector<std::size_t>& faces) const
+  {
+    std::size_t r = 0;
+    for(std::size_t f : faces) {
+      const auto& t = m.faces[f];
+      const std::size_t c = m.face_chart[f];
+      if(orient(frame(c, image[t[0]]), frame(c, image[t[1]]), frame(c, image[t[2]])) <= 0)
+        ++r;
+    }
+    return r;
+  }
+
+  // The optimisation problem over `faces`: rest shapes from the mesh scaled by scale_of(face),
+  // variable index of coordinate a of vertex v in var[v][a] (none_ for a fixed coordinate).
+  template <class Scale>
+  Map_problem make_problem(const std::vector<std::size_t>& faces, const Scale& scale_of,
+                           const std::vector<std::array<std::size_t, 3>>& var) const
+  {
+    Map_problem P;
+    std::size_t nvar = 0;
+    for(const auto& v : var)
+      for(std::size_t i : v)
+        if(i != none_)
+          nvar = (std::max)(nvar, i + 1);
+    P.variables = nvar;
+    P.var.reserve(faces.size());
+    for(std::size_t f : faces) {
+      const auto& t = m.faces[f];
+      const double s = scale_of(f);
+      const P3 e1 = sub(m.points[t[1]], m.points[t[0]]), e2 = sub(m.points[t[2]], m.points[t[0]]);
+      const double l1 = norm(e1);
+      const double x2 = l1 > 0 ? dot(e1, e2) / l1 : 0;
+      const double y2 = l1 > 0 ? norm(cross(e1, e2)) / l1 : 0;
+      const std::array<Map_problem::Q2, 3> rest{{{{0, 0}}, {{s * l1, 0}}, {{s * x2, s * y2}}}};
+      const std::size_t c = m.face_chart[f];
+      const auto fa = chart_frame_axes(out.charts[c].axis, out.charts[c].sign);
+      std::array<std::array<std::size_t, 2>, 3> vv;
+      std::array<Map_problem::Q2, 3> fx;
+      for(int k = 0; k < 3; ++k) {
+        const std::size_t v = t[std::size_t(k)];
+        for(int j = 0; j < 2; ++j) {
+          vv[std::size_t(k)][std::size_t(j)] = var[v][std::size_t(fa[std::size_t(j)])];
+          fx[std::size_t(k)][std::size_t(j)] = image[v][std::size_t(fa[std::size_t(j)])];
+        }
+      }
+      P.add(rest, vv, fx);
+    }
+    return P;
+  }
+
+  // Untangles chart c (its boundary fixed); returns the number of triangles still not positive
+  // (the positions with the fewest of them are kept).
+  std::size_t untangle_chart(std::size_t c, const std::vector<std::size_t>& faces)
+  {
+    double mesh_area = 0;
+    for(std::size_t f : faces) {
+      const auto& t = m.faces[f];
+      mesh_area += 0.5 * norm(cross(sub(m.points[t[1]], m.points[t[0]]), sub(m.points[t[2]], m.points[t[0]])));
+    }
+    const double poly_area = polygon_area(out.charts[c].polygon);
+    const double scale = (mesh_area > 0 && poly_area > 0) ? std::sqrt(poly_area / mesh_area) : 1.0;
+    std::vector<std::array<std::size_t, 3>> var(m.points.size(), {{none_, none_, none_}});
+    std::vector<std::pair<std::size_t, int>> coords;
+    const auto fa = chart_frame_axes(out.charts[c].axis, out.charts[c].sign);
+    for(std::size_t f : faces)
+      for(std::size_t v : m.faces[f])
+        if(vertex_charts_[v].size() == 1 && var[v][std::size_t(fa[0])] == none_)
+          for(int a : fa) {
+            var[v][std::size_t(a)] = coords.size();
+            coords.emplace_back(v, a);
+          }
+    std::size_t best = non_positive(faces);
+    if(coords.empty())
+      return best;
+    const Map_problem P = make_problem(faces, [scale](std::size_t) { return scale; }, var);
+    std::vector<double> x(coords.size());
+    for(std::size_t i = 0; i < coords.size(); ++i)
+      x[i] = image[coords[i].first][std::size_t(coords[i].second)];
+    std::vector<double> best_x = x;
+    auto write = [&](const std::vector<double>& y) {
+      for(std::size_t i = 0; i < coords.size(); ++i)
+        image[coords[i].first][std::size_t(coords[i].second)] = y[i];
+    };
+    const double theta = 1.0 / 128;
+    const double step = 1e-2 * std::sqrt(poly_area);
+    double eps = (std::max)(0.1, 2 * std::abs((std::min)(0.0, P.minimum_determinant(x))));
+    for(int outer = 0; outer < 300 && best > 0; ++outer) {
+      auto f = [&](const std::vector<double>& y, std::vector<double>* g) { return P.untangling(y, g, eps, theta); };
+      const double Eb = f(x, nullptr);
+      const int its = minimize_lbfgs(
+          x, f, [](const std::vector<double>&, const std::vector<double>&) { return std::numeric_limits<double>::infinity(); },
+          20, 1e-8, step, 5);
+      const double Ea = f(x, nullptr);
+      write(x);
+      const std::size_t bad = non_positive(faces);
+      if(bad < best) {
+        best = bad;
+        best_x = x;
+      }
+      const double dmin = P.minimum_determinant(x);
+      if(std::getenv("PCP_MAP_DEBUG"))
+        std::cerr << "  untangle " << outer << ": eps " << eps << " E " << Eb << " -> " << Ea << " in " << its
+                  << ", min det " << dmin << ", " << bad << " bad\n";
+      // The update of Garanzha et al.: the regularised determinant of the worst triangle,
+      // chi(dmin), shrinks by (1 - sigma) per round.
+      const double sigma = (std::max)(1 - Ea / Eb, 0.1);
+      const double sq = std::sqrt(eps * eps + dmin * dmin);
+      const double chi = dmin >= 0 ? 0.5 * (dmin + sq) : 0.5 * eps * eps / (sq - dmin);
+      const double mu = (1 - sigma) * chi;
+      eps = dmin < mu ? 2 * std::sqrt(mu * (mu - dmin)) : 1e-12;
+    }
+    write(best_x);
+    return best;
+  }
 
   void split_edge(std::size_t a, std::size_t b)
   {
@@ -1589,7 +1830,8 @@ private:
             ++interior_edges2;
       }
       const long E = long(interior_edges2 / 2 + next.size());
-      std::cerr << "patch " << p << " of chart " << c << " (" << (uniform ? "uniform" : "mean value") << "): " << faces.size()
+      std::cerr << "patch " << p << " of chart " << c << " [" << umin << "," << umax << "]x[" << vmin << "," << vmax << "] ("
+                << (uniform ? "uniform" : "mean value") << "): " << faces.size()
                 << " faces, " << bad << " not positive, euler " << long(vs.size()) - E + long(faces.size())
                 << ", boundary " << next.size() << ", interior " << ni << "\n";
       int shown = 0;
@@ -1602,8 +1844,9 @@ private:
           const P2 q = frame(c, image[v]);
           std::cerr << " v" << v << (next.count(v) ? "[B" + std::to_string(on_side(q)) + "]" : "[I]") << "(" << q[0] << ","
                     << q[1] << ") nb:";
-          for(std::size_t w : neighbors_[v])
-            std::cerr << (next.count(w) ? "B" : "I");
+          if(v < neighbors_.size())
+            for(std::size_t w : neighbors_[v])
+              std::cerr << (next.count(w) ? "B" : "I");
         }
         std::cerr << "\n";
       }
