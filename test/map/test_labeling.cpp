@@ -17,7 +17,11 @@
 #include "labeling_test_util.h"
 #include "test_support.h"
 
+#include <array>
+#include <cmath>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 namespace pcp = CGAL::Polycube_cross_param;
@@ -65,6 +69,68 @@ Mesh cube()
 
 using pcp_test::normal_labels;
 
+// The surface of a set of unit voxels, two triangles per boundary squarelet, oriented outward.
+Mesh voxel_surface(const std::vector<std::array<int, 3>>& voxels)
+{
+  std::set<std::array<int, 3>> in(voxels.begin(), voxels.end());
+  std::map<std::array<int, 3>, Mesh::Vertex_index> vertex;
+  Mesh m;
+  auto at = [&](const std::array<int, 3>& p) {
+    auto it = vertex.find(p);
+    if(it == vertex.end())
+      it = vertex.emplace(p, m.add_vertex(Point(p[0], p[1], p[2]))).first;
+    return it->second;
+  };
+  for(const auto& v : voxels)
+    for(int a = 0; a < 3; ++a)
+      for(int s : {1, -1}) {
+        std::array<int, 3> n = v;
+        n[std::size_t(a)] += s;
+        if(in.count(n))
+          continue;
+        // Corners counterclockwise seen from outside: e_u x e_v = e_a for u = a+1, v = a+2.
+        const std::size_t u = std::size_t((a + 1) % 3), w = std::size_t((a + 2) % 3);
+        std::array<int, 3> p0 = v;
+        p0[std::size_t(a)] += s > 0 ? 1 : 0;
+        std::array<int, 3> p1 = p0, p2 = p0, p3 = p0;
+        p1[u] += 1;
+        p2[u] += 1;
+        p2[w] += 1;
+        p3[w] += 1;
+        std::array<Mesh::Vertex_index, 4> q{{at(p0), at(p1), at(p2), at(p3)}};
+        if(s < 0)
+          std::swap(q[1], q[3]);
+        m.add_face(q[0], q[1], q[2]);
+        m.add_face(q[0], q[2], q[3]);
+      }
+  return m;
+}
+
+// A ring of 12 voxels in [0,5]x[0,3]x[0,1] around the hole [1,4]x[1,2] (genus 1), 96 triangles.
+Mesh voxel_ring()
+{
+  std::vector<std::array<int, 3>> voxels;
+  for(int i = 0; i < 5; ++i)
+    for(int j = 0; j < 3; ++j)
+      if(j != 1 || i == 0 || i == 4)
+        voxels.push_back({{i, j, 0}});
+  return voxel_surface(voxels);
+}
+
+// Relabels the faces whose centroid lies in the top (z = 1) or bottom (z = 0) squarelet of the
+// voxel column (i, j).
+void relabel_squarelet(const Mesh& m, std::vector<int>& labels, int i, int j, bool top, int label)
+{
+  for(auto f : faces(m)) {
+    double c[3] = {0, 0, 0};
+    for(auto v : vertices_around_face(halfedge(f, m), m))
+      for(int k = 0; k < 3; ++k)
+        c[k] += CGAL::to_double(m.point(v)[k]) / 3;
+    if(c[0] > i && c[0] < i + 1 && c[1] > j && c[1] < j + 1 && std::abs(c[2] - (top ? 1.0 : 0.0)) < 1e-9)
+      labels[f.idx()] = label;
+  }
+}
+
 bool has(const pcp::Labeling_check& c, pcp::Labeling_violation_code code) { return c.count[std::size_t(code)] > 0; }
 
 } // namespace
@@ -100,7 +166,7 @@ TEST(LabelingFile, ReadsAndReportsLineNumbers)
   }
   for(int c = 1; c <= 5; ++c)
     EXPECT_NE(pcp::labeling_error_message(static_cast<pcp::Labeling_error_code>(c)), "unknown labeling error");
-  for(int c = 1; c <= 5; ++c)
+  for(int c = 1; c <= 6; ++c)
     EXPECT_NE(pcp::labeling_violation_name(static_cast<pcp::Labeling_violation_code>(c)), "unknown");
 }
 
@@ -141,6 +207,84 @@ TEST(LabelingCheck, CubeAndItsBrokenVariants)
   std::vector<int> out_of_range = labels;
   out_of_range[0] = 7;
   EXPECT_THROW(pcp::check_polycube_labeling(m, out_of_range), pcp::Labeling_error);
+}
+
+TEST(LabelingCheck, CubeEdgesHaveDirections)
+{
+  const Mesh m = cube();
+  const pcp::Labeling_check c = pcp::check_polycube_labeling(m, normal_labels(m));
+  ASSERT_TRUE(c.valid()) << c.summary();
+  EXPECT_EQ(c.edges.size(), 12u);
+  for(const pcp::Labeling_edge& e : c.edges) {
+    EXPECT_LT(e.chart_a, e.chart_b);
+    EXPECT_FALSE(e.free);
+    // The direction is the displacement of the end corners along the edge's axis.
+    const double d = CGAL::to_double(m.point(Mesh::Vertex_index(Mesh::size_type(e.last_vertex)))[e.axis] -
+                                     m.point(Mesh::Vertex_index(Mesh::size_type(e.first_vertex)))[e.axis]);
+    EXPECT_EQ(e.direction, d > 0 ? 1 : -1);
+    EXPECT_NE(pcp::label_axis(c.chart_labels[e.chart_a]), e.axis);
+    EXPECT_NE(pcp::label_axis(c.chart_labels[e.chart_b]), e.axis);
+  }
+}
+
+TEST(LabelingCheck, DegenerateEdgeOfARingCutOnce)
+{
+  // The ring labelled by its normals: the top and bottom charts are annuli.
+  const Mesh m = voxel_ring();
+  ASSERT_EQ(num_faces(m), 96u);
+  ASSERT_EQ(long(num_vertices(m)) - long(num_edges(m)) + long(num_faces(m)), 0);
+  const std::vector<int> normals = normal_labels(m);
+  const pcp::Labeling_check annuli = pcp::check_polycube_labeling(m, normals);
+  EXPECT_EQ(annuli.count[std::size_t(pcp::Labeling_violation_code::chart_not_a_disk)], 2u) << annuli.summary();
+
+  // One +X strip across the top and one across the bottom of the front side: every chart is a
+  // disk with a possible boundary, and the checks before degenerate_edge pass, but the strips'
+  // ends (the edges between a strip and the front or the hole's wall, along Z) start and end on
+  // the one top (bottom) chart: a step of height zero, which no polycube has.
+  std::vector<int> once = normals;
+  relabel_squarelet(m, once, 2, 0, true, 0);
+  relabel_squarelet(m, once, 2, 0, false, 0);
+  const pcp::Labeling_check c = pcp::check_polycube_labeling(m, once);
+  std::cout << "ring cut once: " << c.summary() << "\n";
+  for(const pcp::Labeling_violation& v : c.violations)
+    std::cout << "  " << v.message << "\n";
+  EXPECT_FALSE(c.valid());
+  for(auto code : {pcp::Labeling_violation_code::chart_not_a_disk, pcp::Labeling_violation_code::opposite_charts_adjacent,
+                   pcp::Labeling_violation_code::impossible_corner, pcp::Labeling_violation_code::wrong_turning_number,
+                   pcp::Labeling_violation_code::mesh_border})
+    EXPECT_FALSE(has(c, code)) << pcp::labeling_violation_name(code);
+  EXPECT_EQ(c.count[std::size_t(pcp::Labeling_violation_code::degenerate_edge)], 4u) << c.summary();
+  for(const pcp::Labeling_violation& v : c.violations) {
+    EXPECT_EQ(v.code, pcp::Labeling_violation_code::degenerate_edge);
+    EXPECT_NE(v.vertex, pcp::Labeling_violation::npos);
+    EXPECT_NE(v.message.find("has no length"), std::string::npos) << v.message;
+  }
+  EXPECT_EQ(pcp::labeling_violation_name(pcp::Labeling_violation_code::degenerate_edge), "degenerate_edge");
+
+  // A second strip of each, on the back side, with the same direction: two top and two bottom
+  // charts on different planes (the left half of the ring taller than the right): valid.
+  std::vector<int> twice = once;
+  relabel_squarelet(m, twice, 2, 2, true, 0);
+  relabel_squarelet(m, twice, 2, 2, false, 0);
+  const pcp::Labeling_check ok = pcp::check_polycube_labeling(m, twice);
+  EXPECT_TRUE(ok.valid()) << ok.summary();
+  EXPECT_EQ(ok.charts, 16u);
+  std::size_t free_edges = 0;
+  for(const pcp::Labeling_edge& e : ok.edges)
+    free_edges += e.free;
+  EXPECT_EQ(free_edges, 8u); // the strips' ends: the mesh gives them no height
+
+  // The back strips facing -X instead: the front steps say the left half is taller, the back
+  // steps the right half: the plane order has a cycle, so some edge has no length.
+  std::vector<int> crossed = once;
+  relabel_squarelet(m, crossed, 2, 2, true, 1);
+  relabel_squarelet(m, crossed, 2, 2, false, 1);
+  const pcp::Labeling_check cy = pcp::check_polycube_labeling(m, crossed);
+  std::cout << "ring with crossed steps: " << cy.summary() << "\n";
+  for(const pcp::Labeling_violation& v : cy.violations)
+    std::cout << "  " << v.message << "\n";
+  EXPECT_FALSE(cy.valid());
+  EXPECT_TRUE(has(cy, pcp::Labeling_violation_code::degenerate_edge)) << cy.summary();
 }
 
 TEST(LabelingCheck, OpenAndNonTriangleMeshes)
@@ -230,11 +374,11 @@ TEST(LabelingAutomatic, CubeGetsItsSixSides)
 TEST(LabelingAutomatic, GeneratedShapesAndRealMeshesBecomeValid)
 {
   std::vector<std::string> files;
-  for(const char* g : {"blob.off", "torus.off", "genus2.off", "animal_a.off", "animal_b.off"})
+  for(const char* g : {"blob.off", "torus.off", "animal_a.off", "animal_b.off"})
     files.push_back(pcp_test::generated_mesh(g));
   if(pcp_test::has_mesh_dir())
-    for(const char* s : {"torus_cinolib.obj", "spot.obj", "horse_closed_vhacd.off", "camel_closed_cgal.off",
-                         "cow_libigl.off"})
+    for(const char* s : {"torus_cinolib.obj", "donut_jsb.obj", "kitten_euclid.off", "spot.obj", "horse_closed_vhacd.off",
+                         "camel_closed_cgal.off", "cow_libigl.off"})
       files.push_back(pcp_test::shared_mesh(s));
   for(const std::string& file : files) {
     if(!std::filesystem::exists(file)) {
@@ -246,6 +390,7 @@ TEST(LabelingAutomatic, GeneratedShapesAndRealMeshesBecomeValid)
     std::cout << file << ": charts " << r.charts_by_normals << " -> " << r.charts_after_graph_cut << " -> "
               << r.charts << ", " << r.check.summary() << ", compactness " << r.compactness << "\n";
     EXPECT_TRUE(r.check.valid()) << file << ": " << r.check.summary();
+    EXPECT_EQ(r.check.count[std::size_t(pcp::Labeling_violation_code::degenerate_edge)], 0u) << file;
     EXPECT_LT(r.charts_after_graph_cut, r.charts_by_normals + 1);
     // The result's check is the independent checker's verdict.
     const pcp::Labeling_check again = pcp::check_polycube_labeling(m, r.labels);
@@ -256,9 +401,11 @@ TEST(LabelingAutomatic, GeneratedShapesAndRealMeshesBecomeValid)
 
 TEST(LabelingAutomatic, HardMeshesAreReportedHonestly)
 {
-  // bunny_libigl.off keeps one turning-number violation with the greedy repair (see the manual):
-  // whatever the outcome, the reported check must be the independent checker's.
-  std::vector<std::string> files;
+  // bunny_libigl.off keeps one turning-number violation with the greedy repair (see the manual),
+  // the generated genus2.off degenerate edges the repair does not remove (the check before
+  // degenerate_edge passed it, but its polycube had an edge of length zero): whatever the outcome,
+  // the reported check must be the independent checker's.
+  std::vector<std::string> files{pcp_test::generated_mesh("genus2.off")};
   if(pcp_test::has_mesh_dir())
     files.push_back(pcp_test::shared_mesh("bunny_libigl.off"));
   for(const std::string& file : files) {

@@ -101,6 +101,7 @@ struct Scored
   std::vector<std::size_t> inconsistent; // disk charts whose free arc directions clash with the neighbours'
   std::vector<std::size_t> cycle_charts; // the charts of the edges of a cycle of the plane order
   double score = 0;
+  double fidelity = 0; // the fidelity part of `score`
   std::size_t violations = 0;
 };
 
@@ -159,7 +160,8 @@ inline Scored score(const Face_graph& g, const std::vector<int>& labels, double 
   for(std::size_t f = 0; f < g.num_faces(); ++f)
     misfit_sum += g.areas[f] * (1.0 - alignment(g, f, labels[f]));
   if(g.total_area > 0)
-    r.score += fidelity_weight * misfit_sum / g.total_area;
+    r.fidelity = fidelity_weight * misfit_sum / g.total_area;
+  r.score += r.fidelity;
   return r;
 }
 
@@ -170,6 +172,21 @@ inline void apply(std::vector<int>& labels, const Edit& e)
 {
   for(const auto& fl : e)
     labels[fl.first] = fl.second;
+}
+
+// A lower bound of the score of `labels` after the edit, from the current scored labels: the
+// violation terms are at least 0 and there is at least one chart, the fidelity term changes only
+// on the edited faces. An edit whose bound is not below the current score cannot be accepted, and
+// is rejected without analysing the mesh (the repair's main cost).
+inline double score_lower_bound(const Face_graph& g, const std::vector<int>& labels, const Scored& cur, const Edit& e,
+                                double fidelity_weight)
+{
+  if(!(g.total_area > 0))
+    return 0;
+  double delta = 0;
+  for(const auto& fl : e)
+    delta += g.areas[fl.first] * (alignment(g, fl.first, labels[fl.first]) - alignment(g, fl.first, fl.second));
+  return cur.fidelity + fidelity_weight * delta / g.total_area + 0.001;
 }
 
 // Cost of giving a label to a set of faces (area-weighted misalignment).
@@ -669,6 +686,7 @@ struct Repair_statistics
   std::size_t iterations = 0;
   std::size_t edits = 0;
   std::size_t trials = 0;
+  std::size_t bounded = 0; // candidate edits rejected by the score bound, without analysis
 };
 
 // Greedy repair: each round, candidate edits around the violations (smallest charts first); the
@@ -741,6 +759,14 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
         const auto it = failed.find(sig);
         if(it != failed.end() && st.iterations < it->second + tabu_rounds)
           continue;
+        // (Bounded by the look-ahead margin: an edit within it may still be kept for a second edit.)
+        if(score_lower_bound(g, labels, cur, e, fidelity_weight) >= cur.score + lookahead_margin) {
+          failed[sig] = st.iterations;
+          ++st.bounded;
+          if(++trials >= max_trials_per_round)
+            break;
+          continue;
+        }
         std::vector<int> trial = labels;
         apply(trial, e);
         Scored sc = score(g, trial, fidelity_weight);
@@ -775,6 +801,12 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
       std::size_t second_trials = 0;
       for(const auto& grp : candidate_edits(g, mid, max_absorbed_ratio)) {
         for(const Edit& e : grp.second) {
+          if(score_lower_bound(g, near[k].second, mid, e, fidelity_weight) >= cur.score - 1e-9) {
+            ++st.bounded;
+            if(++second_trials >= lookahead_trials)
+              break;
+            continue;
+          }
           std::vector<int> trial = near[k].second;
           apply(trial, e);
           Scored sc = score(g, trial, fidelity_weight);

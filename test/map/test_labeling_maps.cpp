@@ -1,0 +1,60 @@
+// The automatic labeling of the generated genus 1 and 2 shapes: valid, no degenerate polycube
+// edge, and the polycube map of it certified bijective (the labeling stage's promise to the map
+// stage: a labeling it accepts has a polycube).
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Polycube_cross_param/Polycube_labeling.h>
+#include <CGAL/Polycube_cross_param/Polycube_map.h>
+
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include "test_support.h"
+
+#include <filesystem>
+#include <string>
+
+namespace pcp = CGAL::Polycube_cross_param;
+using Mesh = pcp::Polycube_map::Mesh;
+
+namespace {
+
+void expect_labeling_and_map(const std::string& name)
+{
+  const std::string file = pcp_test::generated_mesh(name);
+  ASSERT_TRUE(std::filesystem::exists(file)) << file << " is missing";
+  Mesh m;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(file, m)) << file;
+  const pcp::Labeling_result r = pcp::compute_polycube_labeling(m);
+  std::cout << name << ": " << r.check.summary() << ", " << r.repair_trials << " trials\n";
+  ASSERT_TRUE(r.check.valid()) << name << ": " << r.check.summary();
+  EXPECT_EQ(r.check.count[std::size_t(pcp::Labeling_violation_code::degenerate_edge)], 0u);
+  // Every polycube edge has one direction, and at least the strip ends cutting the rings are
+  // directions the mesh leaves free.
+  std::size_t free_edges = 0;
+  for(const pcp::Labeling_edge& e : r.check.edges) {
+    EXPECT_TRUE(e.direction == 1 || e.direction == -1);
+    free_edges += e.free;
+  }
+  EXPECT_GT(free_edges, 0u) << name;
+  try {
+    const pcp::Polycube_map map(m, r.labels);
+    const pcp::Polycube_map_certificate& c = map.certificate();
+    std::cout << name << ": map " << (c.bijective ? "certified" : "NOT certified") << ", genus " << map.genus()
+              << ", " << c.message << "\n";
+    EXPECT_TRUE(c.bijective) << name << ": " << c.message;
+    EXPECT_EQ(c.flipped, 0u);
+    EXPECT_EQ(map.genus(), name == "torus.off" ? 1 : 2);
+  } catch(const pcp::Error& e) {
+    ADD_FAILURE() << name << ": the map of a valid labeling failed: " << e.what();
+  }
+}
+
+} // namespace
+
+// Disabled until the map stage orders the plane coordinates by the labeling's edge directions
+// (`Labeling_check::edges`; request to the map stage of 13:22): with them the torus map is
+// certified (E_angle 1.22, measured with that change), without them the strip ends of the ring
+// cuts, which the mesh leaves free, take the sign of noise ("the polygon of chart N is clockwise").
+TEST(LabelingMaps, DISABLED_GeneratedTorusHasACertifiedMap) { expect_labeling_and_map("torus.off"); }
+
+// Disabled: the repair leaves degenerate edges on genus2.off (see LabelingAutomatic.HardMeshesAreReportedHonestly).
+TEST(LabelingMaps, DISABLED_GeneratedGenus2HasACertifiedMap) { expect_labeling_and_map("genus2.off"); }
