@@ -1,12 +1,27 @@
 // Times the texture components that do not need the polycube map: baking a 1024 x 1024 atlas
 // (checkerboard and colour by position), filling its gutters, splitting a soup of small
 // triangles along the squarelets, building the textured mesh and writing OBJ + MTL + PNG.
-// usage: texture_timing [TRIANGLES] [OUT_DIR]   (default 40000 triangles, OUT_DIR = texture_timing_out)
+// Then, for a pair (default: the generated animal_a -> animal_b), the cross map (not timed: it is
+// the cross-parameterization itself) and the texture transfer beyond it, median of 3 runs:
+// baking a 1024 x 1024 atlas through the inverse source map (texel preimages + colour + gutters)
+// and applying it to the target (points on the source polycube, layout split along squarelets,
+// textured mesh) -- issue 8's "under 3 s" measure.
+// usage: texture_timing [TRIANGLES] [OUT_DIR] [SOURCE TARGET]
+//   (default 40000 triangles, OUT_DIR = texture_timing_out; SOURCE = "-" skips the pair)
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <CGAL/Polycube_cross_param/Polycube_texture_atlas.h>
 #include <CGAL/Polycube_cross_param/Procedural_textures.h>
 #include <CGAL/Polycube_cross_param/Squarelet_split.h>
 #include <CGAL/Polycube_cross_param/Textured_obj_io.h>
+#include <CGAL/Polycube_cross_param/Alignment.h>
+#include <CGAL/Polycube_cross_param/Cross_map.h>
+#include <CGAL/Polycube_cross_param/Texture_transfer.h>
+
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <algorithm>
 
 #include <chrono>
 #include <cmath>
@@ -99,5 +114,71 @@ int main(int argc, char** argv)
   t = Clock::now();
   atlas.write_png((dir / "texture.png").string());
   std::cout << "write PNG:                                  " << ms_since(t) << " ms\n";
+
+  // Transfer through the cross map of a pair.
+  const std::string src = argc > 4 ? argv[3] : std::string(PCP_GENERATED_DIR) + "/animal_a.off";
+  const std::string tgt = argc > 4 ? argv[4] : std::string(PCP_GENERATED_DIR) + "/animal_b.off";
+  if(argc > 3 && std::string(argv[3]) == "-")
+    return 0;
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+  Mesh sm, tm;
+  if(!CGAL::IO::read_polygon_mesh(src, sm) || !CGAL::IO::read_polygon_mesh(tgt, tm)) {
+    std::cout << "cannot read " << src << " or " << tgt << "\n";
+    return 2;
+  }
+  t = Clock::now();
+  const pcp::Cross_map_result cm = pcp::compute_cross_map(sm, tm, pcp::align_meshes(sm, tm, {}).matrix);
+  std::cout << "\npair " << src << " -> " << tgt << ": cross map (not part of the measure) " << ms_since(t) / 1000
+            << " s, " << (cm.failure.empty() ? "computed" : "failed: " + cm.failure) << "\n";
+  if(!cm.failure.empty() || !cm.source_map || !cm.source_map->polycube())
+    return 3;
+  auto triangles_of = [](const Mesh& m) {
+    std::vector<std::array<std::size_t, 3>> r;
+    for(auto f : m.faces()) {
+      const auto h = m.halfedge(f);
+      r.push_back({{std::size_t(m.source(h)), std::size_t(m.target(h)), std::size_t(m.target(m.next(h)))}});
+    }
+    return r;
+  };
+  const auto stris = triangles_of(sm), ttris = triangles_of(tm);
+  std::vector<Kernel::Point_3> spts(sm.points().begin(), sm.points().end()), tpts(tm.points().begin(), tm.points().end());
+  const CGAL::Bbox_3 bb = CGAL::Polygon_mesh_processing::bbox(sm);
+  pcp::Position_color colour;
+  colour.lo = {{bb.xmin(), bb.ymin(), bb.zmin()}};
+  colour.hi = {{bb.xmax(), bb.ymax(), bb.zmax()}};
+  std::vector<double> bake_s, apply_s;
+  for(int run = 0; run < 3; ++run) {
+    t = Clock::now();
+    const Surface ps(*cm.source_map->polycube());
+    pcp::Polycube_texture_atlas<> pa(ps); // default: about 1024 x 1024
+    const pcp::Polycube_map_texturing<> tx(*cm.source_map, ps, sm);
+    const pcp::Atlas_preimages pre = tx.bake(pa, [&](std::size_t f, const std::array<double, 3>& b) {
+      const auto& tr = stris[f];
+      return colour(Kernel::Point_3(b[0] * spts[tr[0]].x() + b[1] * spts[tr[1]].x() + b[2] * spts[tr[2]].x(),
+                                    b[0] * spts[tr[0]].y() + b[1] * spts[tr[1]].y() + b[2] * spts[tr[2]].y(),
+                                    b[0] * spts[tr[0]].z() + b[1] * spts[tr[1]].z() + b[2] * spts[tr[2]].z()));
+    });
+    bake_s.push_back(ms_since(t) / 1000);
+    t = Clock::now();
+    std::vector<pcp::Polycube_point> points;
+    for(const pcp::Surface_location& l : cm.target_to_source)
+      points.push_back(tx.point_of_location(l.face, l.barycentric));
+    const pcp::Polycube_uv_layout layout = pcp::layout_on_polycube(pcp::Squarelet_unfolder<>(ps), ttris, points);
+    const pcp::Textured_mesh out = pcp::make_textured_mesh(layout.split, layout.triangles, tpts, pa, "target.png");
+    apply_s.push_back(ms_since(t) / 1000);
+    std::cout << "run " << run + 1 << ": atlas " << pa.width() << " x " << pa.height() << " (" << pre.rasterized
+              << " texels rasterized, " << pre.located << " located) baked in " << bake_s.back() << " s; target "
+              << ttris.size() << " triangles -> " << out.triangles.size() << " pieces (" << layout.clamped.size()
+              << " clamped) in " << apply_s.back() << " s\n";
+  }
+  std::vector<double> total(3);
+  for(int k = 0; k < 3; ++k)
+    total[static_cast<std::size_t>(k)] = bake_s[static_cast<std::size_t>(k)] + apply_s[static_cast<std::size_t>(k)];
+  std::sort(bake_s.begin(), bake_s.end());
+  std::sort(apply_s.begin(), apply_s.end());
+  std::sort(total.begin(), total.end());
+  std::cout << "median of 3: bake " << bake_s[1] << " s, apply " << apply_s[1] << " s, bake + apply " << total[1]
+            << " s (target: under 3 s)\n";
   return 0;
 }
