@@ -15,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 namespace pcp = CGAL::Polycube_cross_param;
@@ -245,7 +246,9 @@ TEST(UserPolycube, ZeroAreaAndSliverFacesGiveCertifiedMapOrClearError)
     m.point(target) = Point(0.5 * (a.x() + b.x()) + eps, 1.0, 0.5 * (a.z() + b.z()) + eps);
     try {
       const pcp::User_polycube_map r = pcp::map_onto_user_polycube(m, p);
-      expect_consistent(r, "box with a sliver, eps " + std::to_string(eps));
+      std::ostringstream name;
+      name << "box with a sliver, eps " << eps;
+      expect_consistent(r, name.str());
     } catch(const pcp::Error& e) {
       std::cout << "sliver eps " << eps << ": " << e.what() << "\n";
       SUCCEED();
