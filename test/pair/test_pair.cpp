@@ -121,7 +121,7 @@ TEST(ChartPolygonMap, OrderConflictIsNotOneToOne)
 TEST(PairPolycube, IdentityOnAnimal) { expect_identity("animal_a.off"); }
 
 // Known failure (issue 6, open): the polycube map stage cannot yet realise a polycube for the
-// automatic labeling of a genus > 0 mesh ("polycube edge has no length along its axis"), so the
+// automatic labeling of the generated torus ("the polygon of chart 10 is clockwise"), so the
 // identity of the torus cannot be built. Enable when the map stage handles it.
 TEST(PairPolycube, DISABLED_IdentityOnTorus) { expect_identity("torus.off"); }
 
@@ -141,7 +141,7 @@ TEST(PairPolycube, AnimalPairSharesOneStructure)
   EXPECT_EQ(r.pairing.structure.source_charts, r.pairing.structure.target_charts);
   EXPECT_EQ(r.pairing.structure.source_corners, r.pairing.structure.target_corners);
   EXPECT_TRUE(r.source_certified) << r.source_map->certificate().message;
-  // r.target_certified is asserted in DISABLED_AnimalPairTargetMapCertified (known failure).
+  // r.target_certified is asserted in AnimalPairTargetMapCertified, r.bijective in DISABLED_AnimalPairBijective.
   // Every source vertex lands on the target: a valid face, barycentric coordinates in [0,1] summing
   // to 1, and the point is that combination of the face's corners.
   ASSERT_EQ(r.source_to_target.size(), num_vertices(a));
@@ -178,16 +178,28 @@ TEST(PairPolycube, AnimalPairSharesOneStructure)
               r.leader.c_str());
 }
 
-// Known failure (issue 6, open): the target's polycube map of the paired labeling has a flipped
-// triangle on animal_b (chart 5), so the certificate rejects it. Enable when it is certified.
-TEST(PairPolycube, DISABLED_AnimalPairTargetMapCertified)
+TEST(PairPolycube, AnimalPairTargetMapCertified)
 {
   const Mesh a = load(pcp_test::generated_mesh("animal_a.off"));
   const Mesh b = load(pcp_test::generated_mesh("animal_b.off"));
   const pcp::Alignment al = pcp::align_meshes(a, b, {}, pcp::Alignment_options());
   const pcp::Cross_map_result r = pcp::compute_cross_map(a, b, al.matrix);
   ASSERT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_TRUE(r.source_certified) << r.source_map->certificate().message;
   EXPECT_TRUE(r.target_certified) << r.target_map->certificate().message;
+}
+
+// Known failure (issue 6, open): both polycube maps of the animal pair are certified, but the
+// mean-value chart map Phi has non-positive image triangles on 4 non-rectangular charts, so the
+// exact one-to-one check rejects them. Enable when Phi is untangled there.
+TEST(PairPolycube, DISABLED_AnimalPairBijective)
+{
+  const Mesh a = load(pcp_test::generated_mesh("animal_a.off"));
+  const Mesh b = load(pcp_test::generated_mesh("animal_b.off"));
+  const pcp::Alignment al = pcp::align_meshes(a, b, {}, pcp::Alignment_options());
+  const pcp::Cross_map_result r = pcp::compute_cross_map(a, b, al.matrix);
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_EQ(r.charts_not_one_to_one, 0u);
   EXPECT_TRUE(r.bijective);
 }
 

@@ -57,6 +57,11 @@ struct Cross_map_options
   /// triangle, then its rings, moved to the polycube point nearest to the mean of its neighbours
   /// when that lowers the number of bad triangles around it); 0 disables it.
   std::size_t embedding_repair_rounds = 30;
+  /// Maximum number of charts of the leading labeling merged into a neighbour when the other mesh
+  /// cannot be given its structure (the chart the pairing covers worst, merged into the
+  /// neighbour of another axis with the longest common boundary that keeps the labeling valid; a
+  /// part only one mesh has thus becomes part of a larger chart); 0 disables it.
+  std::size_t max_chart_removals = 4;
   /// Sweeps of the smoothing of the embedded connectivity (every vertex a half step towards the
   /// mean of its neighbours on the other polycube, so vertices migrate across polycube and mesh
   /// faces; kept when no incident triangle becomes bad and their symmetric Dirichlet energy
@@ -147,6 +152,8 @@ struct Cross_map_result
   Distortion_result inverse_distortion;
   /// Largest distance from an image point of \f$\Phi\f$ to the target polycube, over the diagonal.
   double max_projection = 0;
+  /// Charts of the leading labeling merged into a neighbour because the other mesh could not carry them.
+  std::size_t chart_removals = 0;
   /// The mesh whose automatic labeling was carried to the other ("source" or "target"; the
   /// chart ids of `pairing` are those of its labeling).
   std::string leader = "source";
@@ -389,6 +396,60 @@ Embedding_quality repair_embedding(const TriangleMesh& from, const TriangleMesh&
   return q;
 }
 
+// Merges into a neighbour the chart of the leading labeling that the pairing left with the fewest
+// target faces per source face (first neighbour, by decreasing shared boundary, whose merged
+// labeling is valid and has a map); false when no chart can be merged.
+template <class TriangleMesh>
+bool simplify_leading_labeling(const TriangleMesh& lead, const Polycube_map& lead_map, const Pair_labelings& pairing,
+                               const Polycube_map_options& map_options, std::vector<int>& labels,
+                               std::shared_ptr<Polycube_map>& map)
+{
+  namespace il = internal::labeling;
+  const il::Face_graph g = il::make_face_graph(lead, parameters::default_values());
+  const std::vector<int>& base = lead_map.labels();
+  const il::Chart_structure cs = il::analyse_charts(g, base);
+  const std::size_t nc = cs.charts.size();
+  if(nc < 3 || pairing.target_chart_of_face.empty())
+    return false;
+  std::vector<double> carried(nc, 0);
+  for(std::size_t id : pairing.target_chart_of_face)
+    if(id < nc)
+      carried[id] += 1;
+  std::vector<std::size_t> order(nc);
+  for(std::size_t c = 0; c < nc; ++c)
+    order[c] = c;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return carried[a] / double(cs.charts[a].faces.size()) < carried[b] / double(cs.charts[b].faces.size());
+  });
+  // Only the charts the target carries worst (up to three tried).
+  for(std::size_t k = 0; k < std::min<std::size_t>(3, nc); ++k) {
+    const std::size_t c = order[k];
+    std::map<std::size_t, std::size_t> shared;
+    for(const auto& arc : cs.charts[c].arcs)
+      shared[arc.neighbor_chart] += arc.halfedges;
+    std::vector<std::pair<std::size_t, std::size_t>> by_length;
+    for(const auto& sn : shared)
+      by_length.emplace_back(sn.second, sn.first);
+    std::sort(by_length.rbegin(), by_length.rend());
+    for(const auto& ln : by_length) {
+      const std::size_t n = ln.second;
+      if(n >= nc || il::axis_of(cs.charts[n].label) == il::axis_of(cs.charts[c].label))
+        continue;
+      labels = base;
+      for(std::size_t f : cs.charts[c].faces)
+        labels[f] = cs.charts[n].label;
+      if(!il::check(g, labels).valid())
+        continue;
+      try {
+        map = std::make_shared<Polycube_map>(lead, labels, map_options);
+        return true;
+      } catch(const Error&) {
+      }
+    }
+  }
+  return false;
+}
+
 // The leading mesh `source` is labelled and mapped, the following mesh `aligned` (in the same
 // frame) gets a labeling with the same structure and its map (compute_cross_map() steps up to
 // the composition).
@@ -441,6 +502,25 @@ Cross_map_result lead_and_follow(const TriangleMesh& source, const TriangleMesh&
   r.source_certified = r.source_map->certificate().bijective;
 
   r.pairing = pair_target_labeling(source, r.source_map->labels(), aligned, options.pairing);
+  // A chart the target cannot carry: the leading labeling is simplified (the chart with the
+  // fewest target faces per source face merged into a neighbouring chart, the first neighbour
+  // giving a valid labeling whose map can be built), its map rebuilt and the pairing redone.
+  for(std::size_t removal = 0; removal < options.max_chart_removals && !r.pairing.shared; ++removal) {
+    std::vector<int> merged;
+    std::shared_ptr<Polycube_map> map;
+    if(!ipp::simplify_leading_labeling(source, *r.source_map, r.pairing, options.map, merged, map))
+      break;
+    r.source_map = map;
+    r.source_certified = map->certificate().bijective;
+    Pair_labelings again = pair_target_labeling(source, map->labels(), aligned, options.pairing);
+    again.attempt_messages.insert(again.attempt_messages.begin(), "chart merged into a neighbour on the leading mesh (" +
+                                                                       std::to_string(again.structure.source_charts) +
+                                                                       " charts left)");
+    again.attempt_messages.insert(again.attempt_messages.begin(), r.pairing.attempt_messages.begin(),
+                                  r.pairing.attempt_messages.end());
+    r.pairing = std::move(again);
+    ++r.chart_removals;
+  }
   r.pairing.seconds_source = r.seconds.front().second;
   lap("target_labeling");
   r.charts = r.pairing.structure.source_charts;
@@ -585,7 +665,9 @@ target gets a labeling with the same structure (`pair_target_labeling()`), its m
 the target map's smoothing changes the structure or the map is not certified, the target map is
 recomputed without smoothing (the certified one of the two is kept); when it is still not certified
 and the target labeling came from the nearest-chart transfer, the graph-cut routes are tried and
-kept if their map is certified. When this gives no cross map or an uncertified one and
+kept if their map is certified. When the target cannot be given the structure, charts of the
+source labeling that the target does not carry are merged into neighbours
+(`Cross_map_options::max_chart_removals`) and the pairing is redone. When this gives no cross map or an uncertified one and
 `Cross_map_options::try_both_leaders` is set, the same steps are run with the roles exchanged (the
 aligned target labelled automatically, the source labelled with its structure) and the result with
 more certified maps is kept (`Cross_map_result::leader`).
