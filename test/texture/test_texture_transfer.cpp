@@ -261,7 +261,7 @@ TEST(TextureTransfer, ImageTextureWithSyntheticUvsIsBakedThroughTheMap)
   EXPECT_EQ(pcp_test::code_of([&] { pcp::Uv_image_color c(reread, no_uv, img); }), Code::invalid_location);
 }
 
-TEST(TextureTransfer, SourceLayoutSplitsEveryTriangleWithoutClamping)
+TEST(TextureTransfer, SourceLayoutSplitsAlmostEveryTriangle)
 {
   const Mapped_mesh& b = blob();
   ASSERT_TRUE(b.surface);
