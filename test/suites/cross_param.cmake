@@ -1,0 +1,18 @@
+# The entry point CGAL::polycube_cross_parameterize() and the polycube_morph program (issue 6
+# items 1, 7, 9): identity and remeshed-copy pairs, input errors, program exit codes, report.json
+# and morph.glb read back.
+pcp_add_gtest(test_cross_param
+  ${CMAKE_CURRENT_SOURCE_DIR}/cross_param/test_entry.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cross_param/test_program.cpp)
+if(TARGET polycube_morph)
+  add_dependencies(test_cross_param polycube_morph)
+  target_compile_definitions(test_cross_param PRIVATE PCP_POLYCUBE_MORPH="$<TARGET_FILE:polycube_morph>")
+endif()
+if(TARGET TinyGLTF::TinyGLTF)
+  target_link_libraries(test_cross_param PRIVATE TinyGLTF::TinyGLTF)
+  target_compile_definitions(test_cross_param PRIVATE PCP_HAVE_TINYGLTF=1)
+endif()
+if(TARGET nlohmann_json::nlohmann_json)
+  target_link_libraries(test_cross_param PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_cross_param PRIVATE PCP_HAVE_JSON=1)
+endif()
