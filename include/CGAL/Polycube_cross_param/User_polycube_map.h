@@ -447,8 +447,7 @@ User_polycube_labeling label_mesh_from_polycube(const TriangleMesh& tm, const Po
 /*!
 \brief describes why a labeling from a polycube does not have the polycube's structure.
 \param l the result of `label_mesh_from_polycube()`
-
-eturn "" when `l.pairing.shared`, else the planes, corners and the best attempt's problems
+\return "" when `l.pairing.shared`, else the planes, corners and the best attempt's problems
 */
 inline std::string structure_problem(const User_polycube_labeling& l)
 {
