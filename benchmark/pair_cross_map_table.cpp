@@ -111,9 +111,18 @@ int main(int argc, char** argv)
     if(!composed)
       std::printf("    failure: %s\n", r.failure.c_str());
     else
+    {
       std::printf("    inverse: E_angle %.3f E_area %.3f; source %s; target %s\n", r.inverse_distortion.e_angle,
                   r.inverse_distortion.e_area, r.pairing.source_check.summary().c_str(),
                   r.pairing.target_check.summary().c_str());
+      const pcp::Embedding_quality& q = r.source_on_target;
+      const pcp::Embedding_quality& b = r.target_on_source;
+      std::printf("    embedding: source on target flipped %zu -> %zu, degenerate %zu -> %zu (%zu + %zu moves, %zu face "
+                  "changes); target on source flipped %zu -> %zu, degenerate %zu -> %zu; leader %s, %zu charts merged\n",
+                  q.flipped_before, q.flipped, q.degenerate_before, q.degenerate, q.repair_moves, q.smoothing_moves,
+                  q.face_changes, b.flipped_before, b.flipped, b.degenerate_before, b.degenerate, r.leader.c_str(),
+                  r.chart_removals);
+    }
     std::fflush(stdout);
     if(!out_dir.empty() && !r.pairing.source_chart_of_face.empty()) {
       std::filesystem::create_directories(out_dir);
