@@ -9,6 +9,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include "test_support.h"
+#include "../cross_tools/cross_test_util.h"
 
 #include <cmath>
 #include <iostream>
@@ -24,19 +25,9 @@ using Location_map = Mesh::Property_map<Mesh::Vertex_index, Location>;
 
 namespace {
 
-Mesh load(const std::string& file)
-{
-  Mesh m;
-  EXPECT_TRUE(CGAL::IO::read_polygon_mesh(file, m)) << file;
-  return m;
-}
+Mesh load(const std::string& file) { return pcp_cross_test::read_mesh(file); }
 
-double diagonal(const Mesh& m)
-{
-  const auto b = CGAL::bbox_3(m.points().begin(), m.points().end());
-  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
-                   CGAL::square(b.zmax() - b.zmin()));
-}
+double diagonal(const Mesh& m) { return pcp_cross_test::bbox_diagonal(m); }
 
 // The largest distance between a vertex of `from` and its image on `to` (from the property map),
 // and checks that every location is a valid one (barycentric coordinates >= 0 summing to 1).

@@ -220,6 +220,8 @@ public:
     lap("labeling_check");
 
     ip::Builder b(std::move(points), std::move(faces), check.chart_of_face, check.chart_labels);
+    for(const Labeling_edge& e : check.edges)
+      b.labeling_edges.emplace_back(e.first_vertex, e.last_vertex, e.axis, e.direction, e.free);
     b.build_polycube(options.minimum_edge_length, options.snap_tolerance, options.require_embedded_polycube);
     lap("polycube");
     b.cut_charts();

@@ -35,6 +35,7 @@
 #include <string>
 #include <unordered_map>
 #include <utility>
+#include <tuple>
 #include <vector>
 
 namespace CGAL {
@@ -217,6 +218,9 @@ public:
   std::vector<P3> image;          // image of every vertex in space
   std::vector<bool> placed;
   std::vector<std::size_t> vertex_chart; // one chart containing the vertex
+  // The labeling's polycube edges (first corner, last corner, axis, direction, free): the
+  // direction the labeling check chose for each edge, used where the mesh leaves it open.
+  std::vector<std::tuple<std::size_t, std::size_t, int, int, bool>> labeling_edges;
 
   Builder(std::vector<P3> points, std::vector<std::array<std::size_t, 3>> faces, std::vector<std::size_t> chart_of_face,
           std::vector<int> chart_labels)
@@ -436,11 +440,23 @@ public:
                                  "corner " + std::to_string(gp == npos ? p : q) + " has no chart of axis " +
                                      std::to_string(ch.axis));
       const double d = m.points[q][std::size_t(ch.axis)] - m.points[p][std::size_t(ch.axis)];
-      if(gp == gq || d == 0)
+      int dir = 0;
+      bool open = false;
+      for(const auto& e : labeling_edges)
+        if(std::get<2>(e) == ch.axis && ((std::get<0>(e) == p && std::get<1>(e) == q) ||
+                                         (std::get<0>(e) == q && std::get<1>(e) == p))) {
+          dir = std::get<0>(e) == p ? std::get<3>(e) : -std::get<3>(e);
+          open = std::get<4>(e);
+        }
+      if(gp == gq || (d == 0 && dir == 0))
         throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
                                  "the polycube edge from vertex " + std::to_string(p) + " to vertex " +
                                      std::to_string(q) + " has no length along its axis");
-      cons.push_back(d > 0 ? Constraint{gp, gq, d, true} : Constraint{gq, gp, -d, true});
+      // An edge whose direction the mesh leaves open takes the labeling's choice with no weight
+      // (the cycle breaking then only reverses edges the mesh decides).
+      const double w = open ? 0.0 : std::abs(d);
+      const int sg = dir != 0 ? dir : (d > 0 ? 1 : -1);
+      cons.push_back(sg > 0 ? Constraint{gp, gq, w, true} : Constraint{gq, gp, w, true});
     }
     const double gap = minimum_gap_ratio * diagonal_;
     const std::vector<double> X0 = X;
