@@ -39,8 +39,9 @@ struct Hausdorff_distance
 /*!
 \brief estimates the two-sided Hausdorff distance between a mesh and a reference mesh.
 
-Each side samples its mesh (vertices, edges, and `samples_per_face` random points per face on
-average, with a fixed seed so the result is reproducible) and takes the largest distance of a
+Each side samples its mesh (vertices and `samples_per_face` random points per face on
+average, with a fixed seed so the result is reproducible; edges are not sampled, since CGAL
+5.5 samples them with an unseeded generator) and takes the largest distance of a
 sample to the other mesh (exact point-triangle distances through an AABB tree).
 \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map
 \param mesh the mesh, e.g. a compatible remesh
@@ -74,7 +75,9 @@ Hausdorff_distance two_sided_Hausdorff_distance(const TriangleMesh& mesh,
     return CGAL::parameters::number_of_points_on_faces(n)
         .random_seed(12345u)
         .do_sample_vertices(true)
-        .do_sample_edges(true);
+        // CGAL 5.5's edge sampler ignores random_seed (it draws from the time-seeded default
+        // generator), which made the distance differ from run to run: edges are not sampled.
+        .do_sample_edges(false);
   };
   h.mesh_to_reference =
       PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(mesh, reference, np(mesh));
