@@ -50,11 +50,10 @@ void expect_labeling_and_map(const std::string& name)
 
 } // namespace
 
-// Disabled until the map stage orders the plane coordinates by the labeling's edge directions
-// (`Labeling_check::edges`; request to the map stage of 13:22): with them the torus map is
-// certified (E_angle 1.22, measured with that change), without them the strip ends of the ring
-// cuts, which the mesh leaves free, take the sign of noise ("the polygon of chart N is clockwise").
-TEST(LabelingMaps, DISABLED_GeneratedTorusHasACertifiedMap) { expect_labeling_and_map("torus.off"); }
+// The map stage orders the plane coordinates by the labeling's edge directions where the mesh
+// leaves them open (`Labeling_check::edges`); without that the strip ends of the ring cuts took
+// the sign of noise ("the polygon of chart N is clockwise").
+TEST(LabelingMaps, GeneratedTorusHasACertifiedMap) { expect_labeling_and_map("torus.off"); }
 
 // Disabled: the repair leaves degenerate edges on genus2.off (see LabelingAutomatic.HardMeshesAreReportedHonestly).
 TEST(LabelingMaps, DISABLED_GeneratedGenus2HasACertifiedMap) { expect_labeling_and_map("genus2.off"); }
