@@ -1,5 +1,6 @@
-// labeling_table [MESH...] [--compactness C] [--fidelity W] [--out DIR]
-// (--compactness C: only that value instead of the default schedule). 'misfit' is the
+// labeling_table [MESH...] [--compactness C] [--fidelity W] [--lookahead WIDTH TRIALS] [--max-seconds S] [--out DIR]
+// (--compactness C: only that value instead of the default schedule; --lookahead and --max-seconds
+// set Labeling_options::lookahead_width / lookahead_trials and max_seconds). 'misfit' is the
 // area-weighted mean of 1 - n.d (face normal against its label's direction).
 // Automatic six-direction polycube labeling (normals, Potts graph cut, validity repair) of each
 // mesh; prints a table: faces, charts after each step, repair rounds, validity (the violation
@@ -35,6 +36,11 @@ int main(int argc, char** argv)
       options.compactness = {std::atof(argv[++i])};
     else if(a == "--fidelity" && i + 1 < argc)
       options.repair_fidelity_weight = std::atof(argv[++i]);
+    else if(a == "--lookahead" && i + 2 < argc) {
+      options.lookahead_width = std::size_t(std::atoi(argv[++i]));
+      options.lookahead_trials = std::size_t(std::atoi(argv[++i]));
+    } else if(a == "--max-seconds" && i + 1 < argc)
+      options.max_seconds = std::atof(argv[++i]);
     else if(a == "--out" && i + 1 < argc)
       out_dir = argv[++i];
     else
@@ -70,7 +76,8 @@ int main(int argc, char** argv)
     std::printf("| %s | %zu | %zu | %zu | %zu | %zu / %zu / %zu | %g, %g (%zu) | %.3f -> %.3f | %s | %.2f | %.2f |\n",
                 fs::path(file).filename().string().c_str(), std::size_t(num_faces(m)), r.charts_by_normals,
                 r.charts_after_graph_cut, r.charts, r.repair_rounds, r.repair_edits, r.repair_trials,
-                r.compactness, r.absorb_ratio, r.attempts, r.misfit_by_normals, r.misfit, r.check.summary().c_str(), r.seconds_graph_cut, r.seconds_repair);
+                r.compactness, r.absorb_ratio, r.attempts, r.misfit_by_normals, r.misfit, (r.check.summary() + (r.timed_out ? " (time budget spent)" : "")).c_str(), r.seconds_graph_cut,
+                r.seconds_repair);
     std::fflush(stdout);
     for(std::size_t k = 0; k < r.check.violations.size() && k < 5; ++k)
       std::fprintf(stderr, "  %s: %s\n", fs::path(file).filename().string().c_str(),

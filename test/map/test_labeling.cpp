@@ -437,3 +437,131 @@ TEST(LabelingAutomatic, ScaleInvariance)
     EXPECT_EQ(rs.check.valid(), r.check.valid()) << s;
   }
 }
+
+namespace {
+// The chart structure as comparable values (everything the checks and the repair read), up to
+// the order of the faces inside a chart and the start of its loops (the local update keeps the
+// old order and appends; the full analysis floods from the smallest face); lengths and areas to
+// 9 digits (sums in another order).
+std::vector<std::string> structure_text(const pcp::internal::labeling::Chart_structure& s)
+{
+  std::vector<std::string> out;
+  std::ostringstream cf;
+  for(std::size_t c : s.chart_of_face)
+    cf << c << ' ';
+  out.push_back(cf.str());
+  for(const auto& c : s.charts) {
+    std::ostringstream o;
+    o.precision(9);
+    std::vector<std::size_t> faces = c.faces;
+    std::sort(faces.begin(), faces.end());
+    o << "chart " << c.label << " e" << c.euler << " a" << c.area << " first " << c.faces.front() << " f";
+    for(std::size_t f : faces)
+      o << ' ' << f;
+    std::vector<std::size_t> halfedges, sizes;
+    for(const auto& loop : c.loops) {
+      sizes.push_back(loop.size());
+      for(const auto& h : loop)
+        halfedges.push_back(3 * h.f + std::size_t(h.i));
+    }
+    std::sort(halfedges.begin(), halfedges.end());
+    std::sort(sizes.begin(), sizes.end());
+    o << " loops";
+    for(std::size_t n : sizes)
+      o << ' ' << n;
+    o << " halfedges";
+    for(std::size_t h : halfedges)
+      o << ' ' << h;
+    // Arcs as a cyclic sequence, from the one with the smallest first vertex.
+    std::size_t start = 0;
+    for(std::size_t k = 0; k < c.arcs.size(); ++k)
+      if(c.arcs[k].first_vertex < c.arcs[start].first_vertex)
+        start = k;
+    for(std::size_t k = 0; k < c.arcs.size(); ++k) {
+      const auto& a = c.arcs[(start + k) % c.arcs.size()];
+      o << " arc " << a.neighbor_chart << ' ' << a.halfedges << ' ' << a.length;
+      if(c.arcs.size() > 1)
+        o << ' ' << a.first_vertex << ' ' << a.last_vertex << ' ' << a.displacement;
+    }
+    o << " nb";
+    for(std::size_t n : c.neighbors)
+      o << ' ' << n;
+    out.push_back(o.str());
+  }
+  for(const auto& cv : s.corners) {
+    std::ostringstream o;
+    o << "corner " << cv.vertex << ' ' << cv.opposite_contact << ' ' << cv.edges_per_axis[0] << cv.edges_per_axis[1]
+      << cv.edges_per_axis[2];
+    for(std::size_t k = 0; k < cv.sector_labels.size(); ++k)
+      o << ' ' << cv.sector_labels[k] << '/' << cv.sector_charts[k];
+    out.push_back(o.str());
+  }
+  std::ostringstream op;
+  for(const auto& e : s.opposite_edges)
+    op << e.first << ':' << e.second << ' ';
+  out.push_back(op.str());
+  return out;
+}
+} // namespace
+
+// The repair analyses only the charts an edit touches (update_charts: big charts the edit trims
+// or extends locally, the others flooded again); the result must be the full analysis's,
+// numbering included, after any chain of edits: random face regions and whole charts relabelled,
+// on a genus-2 mesh, each step compared with a fresh analysis.
+TEST(LabelingIncremental, UpdateEqualsFullAnalysis)
+{
+  namespace il = pcp::internal::labeling;
+  const std::string file = pcp_test::generated_mesh("genus2.off");
+  if(!std::filesystem::exists(file))
+    GTEST_SKIP() << file << " is missing";
+  const Mesh m = read_any(file);
+  const il::Face_graph g = il::make_face_graph(m, CGAL::parameters::default_values());
+  std::vector<int> labels = il::normal_labeling(g);
+  il::graph_cut(g, labels, 1.0, 0.2);
+  il::Chart_structure s = il::analyse_charts(g, labels);
+  unsigned seed = 12345;
+  auto rnd = [&](std::size_t n) {
+    seed = seed * 1103515245u + 12345u;
+    return std::size_t((seed >> 8) % n);
+  };
+  std::size_t changed_counts = 0, big_touched = 0;
+  for(int step = 0; step < 300; ++step) {
+    std::vector<std::size_t> region;
+    int label = int(rnd(6));
+    if(step % 5 == 4) {
+      // A whole chart takes a neighbour's label (merges charts).
+      const auto& c = s.charts[rnd(s.charts.size())];
+      region = c.faces;
+      if(!c.neighbors.empty())
+        label = s.charts[*c.neighbors.begin()].label;
+    } else {
+      // A breadth-first region of up to 30 faces (may split a chart or cut a ring; inside a big
+      // chart, the local update).
+      region.push_back(rnd(g.num_faces()));
+      std::set<std::size_t> in(region.begin(), region.end());
+      const std::size_t size = 1 + rnd(30);
+      for(std::size_t k = 0; k < region.size() && region.size() < size; ++k)
+        for(int i = 0; i < 3; ++i) {
+          const std::size_t n = g.neighbor[region[k]][std::size_t(i)];
+          if(n != il::no_index && in.insert(n).second)
+            region.push_back(n);
+        }
+    }
+    // Steps where a touched chart is big enough for the local update.
+    for(std::size_t f : region)
+      if(s.charts[s.chart_of_face[f]].faces.size() > 8 * region.size() + 256) {
+        ++big_touched;
+        break;
+      }
+    for(std::size_t f : region)
+      labels[f] = label;
+    const std::size_t charts_before = s.charts.size();
+    s = il::update_charts(g, s, labels, region);
+    const il::Chart_structure full = il::analyse_charts(g, labels);
+    changed_counts += (full.charts.size() != charts_before);
+    ASSERT_EQ(structure_text(s), structure_text(full)) << "step " << step;
+  }
+  // The edits did change the chart structure (merges and splits), not only labels inside charts.
+  EXPECT_GT(changed_counts, 20u);
+  EXPECT_GT(big_touched, 50u);
+}

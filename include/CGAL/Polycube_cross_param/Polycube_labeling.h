@@ -15,6 +15,7 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstddef>
@@ -520,6 +521,18 @@ struct Labeling_options
   /// value (for each compactness), in order: the small ratio keeps the labeling close to the
   /// normals, the unbounded one (infinity) merges more readily and reaches validity more often.
   std::vector<double> absorb_ratios = {2.0, std::numeric_limits<double>::infinity()};
+  /// Two-edit look-ahead of the repair, used in a round where no single edit lowers the
+  /// objective: the number of best rejected edits each followed by a second edit (0: no
+  /// look-ahead).
+  std::size_t lookahead_width = 4;
+  /// Two-edit look-ahead: the number of second edits evaluated after each of the
+  /// `lookahead_width` rejected edits (the look-ahead evaluates at most the product per round).
+  std::size_t lookahead_trials = 60;
+  /// Wall-clock budget of the whole labeling in seconds (all attempts): when it is spent, the
+  /// running repair stops after its current round and no further attempt starts (the result is
+  /// then the best attempt so far, and `Labeling_result::timed_out` is set). A safety bound: with
+  /// it the result may depend on the machine's speed; infinity turns it off.
+  double max_seconds = 300.0;
 };
 
 /*!
@@ -546,6 +559,7 @@ struct Labeling_result
   std::size_t attempts = 0;               ///< number of (compactness, absorb ratio) attempts made
   double seconds_graph_cut = 0;           ///< time of the graph cuts (all attempts)
   double seconds_repair = 0;              ///< time of the repair loops (all attempts)
+  bool timed_out = false;                 ///< the `Labeling_options::max_seconds` budget was spent
 };
 
 /*!
@@ -559,7 +573,11 @@ both its ends touch into two, so that a step cutting a ring gets its partner on 
 or the end chart grown over a short edge; for a cycle of the plane order, a chart of the cycle
 flipped to the opposite direction), keeping an edit only when it lowers a weighted count of
 violations. When no single edit helps, the few best rejected edits are each followed by a second
-edit around their violations (a two-edit look-ahead).
+edit around their violations (a two-edit look-ahead, bounded by `Labeling_options::lookahead_width`
+and `Labeling_options::lookahead_trials`). Each candidate edit is evaluated on an updated chart
+analysis: the charts the edit does not touch are kept, a big chart the edit only trims or extends
+is updated around the edit, and only the other touched charts are flooded again. The whole
+labeling stops at `Labeling_options::max_seconds`.
 
 The result is checked independently; it may still be invalid (see `Labeling_result::check`).
 \tparam TriangleMesh a model of `FaceListGraph`
@@ -596,7 +614,17 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
   for(double compactness : schedule)
     for(double ratio : ratios)
       attempts.emplace_back(compactness, ratio);
+  const auto start = Clock::now();
+  const Clock::time_point deadline =
+      options.max_seconds < 1e9
+          ? start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>((std::max)(0.0, options.max_seconds)))
+          : Clock::time_point::max();
+  bool timed_out = false;
   for(const auto& attempt : attempts) {
+    if(best.attempts > 0 && Clock::now() >= deadline) {
+      timed_out = true;
+      break;
+    }
     const double compactness = attempt.first;
     Labeling_result r;
     const auto t0 = Clock::now();
@@ -607,9 +635,11 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
     r.charts_after_graph_cut = il::analyse_charts(g, r.labels).charts.size();
     const auto t1 = Clock::now();
     if(options.repair) {
-      const il::Repair_statistics st = il::repair(g, r.labels, options.max_repair_rounds,
-                                                  options.min_chart_area_fraction, options.max_trials_per_round,
-                                                  options.repair_fidelity_weight, attempt.second);
+      const il::Repair_statistics st =
+          il::repair(g, r.labels, options.max_repair_rounds, options.min_chart_area_fraction,
+                     options.max_trials_per_round, options.repair_fidelity_weight, attempt.second,
+                     options.lookahead_width, options.lookahead_trials, deadline);
+      timed_out = timed_out || st.timed_out;
       r.repair_rounds = st.iterations;
       r.repair_edits = st.edits;
       r.repair_trials = st.trials;
@@ -645,6 +675,7 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
   best.misfit = mean_misfit(best.labels);
   best.seconds_graph_cut = seconds_graph_cut;
   best.seconds_repair = seconds_repair;
+  best.timed_out = timed_out;
   return best;
 }
 

@@ -14,11 +14,13 @@
 #include <CGAL/boost/graph/Alpha_expansion_MaxFlow_tag.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <deque>
 #include <limits>
 #include <map>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -102,13 +104,17 @@ struct Scored
   std::vector<std::size_t> cycle_charts; // the charts of the edges of a cycle of the plane order
   double score = 0;
   double fidelity = 0; // the fidelity part of `score`
+  double misfit_sum = 0; // area-weighted sum of 1 - n.d over the faces
   std::size_t violations = 0;
 };
 
-inline Scored score(const Face_graph& g, const std::vector<int>& labels, double fidelity_weight)
+// The score of `labels` whose chart structure is `s`, with `misfit_sum` the area-weighted sum of
+// 1 - n.d over the faces.
+inline Scored score_structure(const Face_graph& g, Chart_structure&& s, double misfit_sum, double fidelity_weight)
 {
   Scored r;
-  r.s = analyse_charts(g, labels);
+  r.s = std::move(s);
+  r.misfit_sum = misfit_sum;
   std::size_t opposite_pairs = 0;
   {
     std::vector<std::pair<std::size_t, std::size_t>> pairs;
@@ -156,17 +162,50 @@ inline Scored score(const Face_graph& g, const std::vector<int>& labels, double 
             0.001 * double(r.s.charts.size());
   // Fidelity: the area fraction of misaligned normals, so that edits repair locally instead of
   // merging large parts of the surface into one chart.
-  double misfit_sum = 0;
-  for(std::size_t f = 0; f < g.num_faces(); ++f)
-    misfit_sum += g.areas[f] * (1.0 - alignment(g, f, labels[f]));
   if(g.total_area > 0)
     r.fidelity = fidelity_weight * misfit_sum / g.total_area;
   r.score += r.fidelity;
   return r;
 }
 
+inline double misfit_sum(const Face_graph& g, const std::vector<int>& labels)
+{
+  double m = 0;
+  for(std::size_t f = 0; f < g.num_faces(); ++f)
+    m += g.areas[f] * (1.0 - alignment(g, f, labels[f]));
+  return m;
+}
+
+// The score of `labels`, analysed from scratch.
+inline Scored score(const Face_graph& g, const std::vector<int>& labels, double fidelity_weight)
+{
+  return score_structure(g, analyse_charts(g, labels), misfit_sum(g, labels), fidelity_weight);
+}
+
 // A candidate edit: new labels for some faces.
 using Edit = std::vector<std::pair<std::size_t, int>>;
+
+// The score of `trial` = `labels` with the edit `e` applied, from the score `cur` of `labels`:
+// only the charts the edit touches are analysed again (`update_charts`), and the misfit sum
+// changes by the edited faces' terms.
+inline Scored score_edit(const Face_graph& g, const std::vector<int>& labels, const Scored& cur,
+                         const std::vector<int>& trial, const Edit& e, double fidelity_weight)
+{
+  std::vector<std::size_t> edited;
+  edited.reserve(e.size());
+  double m = cur.misfit_sum;
+  std::vector<char> seen(g.num_faces(), 0);
+  for(const auto& fl : e) {
+    if(seen[fl.first])
+      continue;
+    seen[fl.first] = 1;
+    if(labels[fl.first] == trial[fl.first])
+      continue;
+    edited.push_back(fl.first);
+    m += g.areas[fl.first] * (alignment(g, fl.first, labels[fl.first]) - alignment(g, fl.first, trial[fl.first]));
+  }
+  return score_structure(g, update_charts(g, cur.s, trial, edited), m, fidelity_weight);
+}
 
 inline void apply(std::vector<int>& labels, const Edit& e)
 {
@@ -687,6 +726,7 @@ struct Repair_statistics
   std::size_t edits = 0;
   std::size_t trials = 0;
   std::size_t bounded = 0; // candidate edits rejected by the score bound, without analysis
+  bool timed_out = false;  // stopped at the deadline
 };
 
 // Greedy repair: each round, candidate edits around the violations (smallest charts first); the
@@ -694,9 +734,16 @@ struct Repair_statistics
 // max_rounds.
 inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, std::size_t max_rounds,
                                 double min_chart_fraction, std::size_t max_trials_per_round, double fidelity_weight,
-                                double max_absorbed_ratio)
+                                double max_absorbed_ratio, std::size_t lookahead_width, std::size_t lookahead_trials,
+                                std::chrono::steady_clock::time_point deadline)
 {
   Repair_statistics st;
+  auto out_of_time = [&]() {
+    if(std::chrono::steady_clock::now() < deadline)
+      return false;
+    st.timed_out = true;
+    return true;
+  };
   // Edits that failed recently are not tried again for a few rounds (most of them keep failing,
   // and each trial costs a full analysis).
   std::map<std::array<std::size_t, 4>, std::size_t> failed;
@@ -711,7 +758,6 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
   // Two-edit look-ahead when no single edit helps: the best few rejected trials within this much
   // score of the current one, each followed by up to this many second edits.
   const double lookahead_margin = 3.0;
-  const std::size_t lookahead_width = 4, lookahead_trials = 60;
   Scored cur = score(g, labels, fidelity_weight);
   // Tiny charts first: absorbed into a neighbour whenever that does not make things worse.
   {
@@ -732,7 +778,7 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
         for(const Edit& e : edits) {
           std::vector<int> trial = labels;
           apply(trial, e);
-          Scored sc = score(g, trial, fidelity_weight);
+          Scored sc = score_edit(g, labels, cur, trial, e, fidelity_weight);
           ++st.trials;
           if(sc.score <= cur.score) {
             labels.swap(trial);
@@ -747,11 +793,16 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
       }
     }
   }
-  for(; st.iterations < max_rounds && cur.violations > 0; ++st.iterations) {
+  for(; st.iterations < max_rounds && cur.violations > 0 && !out_of_time(); ++st.iterations) {
     const std::vector<std::pair<double, std::vector<Edit>>> groups = candidate_edits(g, cur, max_absorbed_ratio);
     bool improved = false;
     // The rejected trials closest to an improvement, for a second edit when no single one helps.
-    std::vector<std::pair<double, std::vector<int>>> near;
+    struct Near
+    {
+      std::vector<int> labels;
+      Scored mid;
+    };
+    std::vector<Near> near;
     std::size_t trials = 0;
     for(const auto& grp : groups) {
       for(const Edit& e : grp.second) {
@@ -769,24 +820,23 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
         }
         std::vector<int> trial = labels;
         apply(trial, e);
-        Scored sc = score(g, trial, fidelity_weight);
+        Scored sc = score_edit(g, labels, cur, trial, e, fidelity_weight);
         ++st.trials;
         ++trials;
-        if(!(sc.score < cur.score - 1e-9)) {
-          failed[sig] = st.iterations;
-          if(sc.violations <= cur.violations + 1 && sc.score < cur.score + lookahead_margin) {
-            near.emplace_back(sc.score, trial);
-            std::sort(near.begin(), near.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-            if(near.size() > lookahead_width)
-              near.pop_back();
-          }
-        }
         if(sc.score < cur.score - 1e-9) {
           labels.swap(trial);
           cur = std::move(sc);
           ++st.edits;
           improved = true;
           break;
+        }
+        failed[sig] = st.iterations;
+        if(sc.violations <= cur.violations + 1 && sc.score < cur.score + lookahead_margin &&
+           (near.size() < lookahead_width || sc.score < near.back().mid.score)) {
+          near.push_back(Near{std::move(trial), std::move(sc)});
+          std::sort(near.begin(), near.end(), [](const Near& x, const Near& y) { return x.mid.score < y.mid.score; });
+          if(near.size() > lookahead_width)
+            near.pop_back();
         }
         if(trials >= max_trials_per_round)
           break;
@@ -796,20 +846,20 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
     }
     // Look two edits ahead: from the best rejected trials, the first second edit (around the
     // violations of the trial) that ends below the current score.
-    for(std::size_t k = 0; k < near.size() && !improved; ++k) {
-      const Scored mid = score(g, near[k].second, fidelity_weight);
+    for(std::size_t k = 0; k < near.size() && !improved && !out_of_time(); ++k) {
+      const Scored& mid = near[k].mid;
       std::size_t second_trials = 0;
       for(const auto& grp : candidate_edits(g, mid, max_absorbed_ratio)) {
         for(const Edit& e : grp.second) {
-          if(score_lower_bound(g, near[k].second, mid, e, fidelity_weight) >= cur.score - 1e-9) {
+          if(score_lower_bound(g, near[k].labels, mid, e, fidelity_weight) >= cur.score - 1e-9) {
             ++st.bounded;
             if(++second_trials >= lookahead_trials)
               break;
             continue;
           }
-          std::vector<int> trial = near[k].second;
+          std::vector<int> trial = near[k].labels;
           apply(trial, e);
-          Scored sc = score(g, trial, fidelity_weight);
+          Scored sc = score_edit(g, near[k].labels, mid, trial, e, fidelity_weight);
           ++st.trials;
           if(sc.score < cur.score - 1e-9) {
             labels.swap(trial);

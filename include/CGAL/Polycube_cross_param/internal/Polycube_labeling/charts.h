@@ -74,129 +74,199 @@ struct Chart_structure
   std::vector<std::pair<std::size_t, std::size_t>> opposite_edges; // (face, edge index)
 };
 
+inline void chart_loops(const Face_graph& g, Chart_structure& s, std::size_t c, const std::vector<std::size_t>& boundary,
+                        std::vector<char>& done);
+
+// Euler characteristic V - E + F of chart c, its boundary loops and its neighbours (flags per
+// halfedge and a vertex stamp instead of sets: this runs for every chart a repair trial touches).
+// `done` (3 flags per face) and `vertex_stamp` (per vertex) are scratch arrays: the flags of the
+// chart's boundary halfedges are set, and the stamps of its vertices become c.
+inline void chart_topology(const Face_graph& g, Chart_structure& s, std::size_t c, std::vector<char>& done,
+                           std::vector<std::size_t>& vertex_stamp)
+{
+  auto in_chart = [&](std::size_t f) { return f != no_index && s.chart_of_face[f] == c; };
+  Chart& chart = s.charts[c];
+  long nverts = 0, interior_edges2 = 0, boundary_edges = 0;
+  std::vector<std::size_t> boundary;
+  for(std::size_t f : chart.faces)
+    for(int i = 0; i < 3; ++i) {
+      const std::size_t v = g.vertices[f][i];
+      if(vertex_stamp[v] != c) {
+        vertex_stamp[v] = c;
+        ++nverts;
+      }
+      if(in_chart(g.neighbor[f][i]))
+        ++interior_edges2;
+      else {
+        ++boundary_edges;
+        boundary.push_back(3 * f + std::size_t(i));
+      }
+    }
+  chart.euler = nverts - (interior_edges2 / 2 + boundary_edges) + long(chart.faces.size());
+  chart_loops(g, s, c, boundary, done);
+}
+
+// The boundary loops of chart c from its boundary halfedges (3 f + i, every one of them, in any
+// order; loops start at the first one not yet chained), and its neighbours.
+inline void chart_loops(const Face_graph& g, Chart_structure& s, std::size_t c, const std::vector<std::size_t>& boundary,
+                        std::vector<char>& done)
+{
+  auto in_chart = [&](std::size_t f) { return f != no_index && s.chart_of_face[f] == c; };
+  Chart& chart = s.charts[c];
+  chart.loops.clear();
+  chart.neighbors.clear();
+  for(std::size_t h : boundary)
+    if(g.neighbor[h / 3][h % 3] != no_index)
+      chart.neighbors.insert(s.chart_of_face[g.neighbor[h / 3][h % 3]]);
+  // Chain boundary halfedges into loops: after (f,i) comes the next boundary halfedge of the chart
+  // leaving the end vertex, found by turning around it inside the chart.
+  for(std::size_t start : boundary) {
+    if(done[start])
+      continue;
+    std::vector<Half> loop;
+    std::size_t h = start;
+    std::size_t guard = 0;
+    do {
+      done[h] = 1;
+      std::size_t f = h / 3;
+      loop.push_back(Half{f, int(h % 3)});
+      int e = (int(h % 3) + 1) % 3;
+      while(in_chart(g.neighbor[f][e])) {
+        const int t = g.twin[f][e];
+        f = g.neighbor[f][e];
+        e = (t + 1) % 3;
+      }
+      h = 3 * f + std::size_t(e);
+    } while(h != start && ++guard <= boundary.size());
+    chart.loops.push_back(std::move(loop));
+  }
+}
+
+// The arcs of the boundary of a disk chart: maximal runs with one neighbouring chart.
+inline void chart_arcs(const Face_graph& g, Chart_structure& s, std::size_t c)
+{
+  Chart& chart = s.charts[c];
+  chart.arcs.clear();
+  if(!chart.disk())
+    return;
+  const std::vector<Half>& loop = chart.loops.front();
+  auto nb = [&](const Half& h) {
+    const std::size_t n = g.neighbor[h.f][h.i];
+    return n == no_index ? no_index : s.chart_of_face[n];
+  };
+  // Start at a change of neighbour if there is one.
+  std::size_t start = 0;
+  for(std::size_t k = 0; k < loop.size(); ++k)
+    if(nb(loop[k]) != nb(loop[(k + loop.size() - 1) % loop.size()])) {
+      start = k;
+      break;
+    }
+  for(std::size_t k = 0; k < loop.size(); ++k) {
+    const Half& h = loop[(start + k) % loop.size()];
+    const std::size_t n = nb(h);
+    const std::size_t a = g.vertices[h.f][h.i], b = g.vertices[h.f][(h.i + 1) % 3];
+    if(chart.arcs.empty() || chart.arcs.back().neighbor_chart != n) {
+      Chart_arc arc;
+      arc.neighbor_chart = n;
+      arc.first_vertex = a;
+      chart.arcs.push_back(arc);
+    }
+    Chart_arc& arc = chart.arcs.back();
+    arc.last_vertex = b;
+    ++arc.halfedges;
+    arc.length += g.edge_length(h.f, h.i);
+  }
+  for(Chart_arc& arc : chart.arcs) {
+    if(arc.neighbor_chart == no_index)
+      continue;
+    const int na = s.charts[arc.neighbor_chart].label;
+    if(axis_of(na) == axis_of(chart.label))
+      continue; // opposite labels: no axis (reported elsewhere)
+    const int ax = third_axis(axis_of(na), axis_of(chart.label));
+    arc.displacement = g.points[arc.last_vertex][ax] - g.points[arc.first_vertex][ax];
+  }
+}
+
+// The corner at vertex v (three or more sectors, runs of equally labelled faces, around it), if
+// there is one: returns false otherwise.
+inline bool corner_at(const Face_graph& g, const Chart_structure& s, const std::vector<int>& labels, std::size_t v,
+                      Corner_vertex& cv)
+{
+  const std::size_t* fan = g.fan_faces.data() + g.fan_offsets[v];
+  const std::size_t fs = g.fan_offsets[v + 1] - g.fan_offsets[v];
+  if(fs < 3)
+    return false;
+  std::size_t changes = 0;
+  for(std::size_t k = 0; k < fs; ++k)
+    if(labels[fan[k]] != labels[fan[(k + 1) % fs]])
+      ++changes;
+  if(changes < 3)
+    return false;
+  cv = Corner_vertex();
+  cv.vertex = v;
+  std::size_t first = 0;
+  while(labels[fan[first]] == labels[fan[(first + fs - 1) % fs]])
+    ++first;
+  for(std::size_t k = 0; k < fs; ++k) {
+    const std::size_t f = fan[(first + k) % fs];
+    if(cv.sector_labels.empty() || cv.sector_labels.back() != labels[f]) {
+      cv.sector_labels.push_back(labels[f]);
+      cv.sector_charts.push_back(s.chart_of_face[f]);
+    }
+  }
+  for(std::size_t k = 0; k < cv.sector_labels.size(); ++k) {
+    const int a = cv.sector_labels[k], b = cv.sector_labels[(k + 1) % cv.sector_labels.size()];
+    if(axis_of(a) == axis_of(b))
+      cv.opposite_contact = true;
+    else
+      ++cv.edges_per_axis[third_axis(axis_of(a), axis_of(b))];
+  }
+  return true;
+}
+
+// Flood fill of the chart containing face f0 (not yet in a chart), appended to s.charts; faces in
+// depth-first order from f0, as the full analysis numbers them.
+inline void flood_chart(const Face_graph& g, Chart_structure& s, const std::vector<int>& labels, std::size_t f0,
+                        std::vector<std::size_t>& stack)
+{
+  const std::size_t c = s.charts.size();
+  s.charts.emplace_back();
+  Chart& chart = s.charts.back();
+  chart.label = labels[f0];
+  s.chart_of_face[f0] = c;
+  stack.assign(1, f0);
+  while(!stack.empty()) {
+    const std::size_t f = stack.back();
+    stack.pop_back();
+    chart.faces.push_back(f);
+    chart.area += g.areas[f];
+    for(int i = 0; i < 3; ++i) {
+      const std::size_t n = g.neighbor[f][i];
+      if(n != no_index && s.chart_of_face[n] == no_index && labels[n] == chart.label) {
+        s.chart_of_face[n] = c;
+        stack.push_back(n);
+      }
+    }
+  }
+}
+
 inline Chart_structure analyse_charts(const Face_graph& g, const std::vector<int>& labels)
 {
   Chart_structure s;
   const std::size_t nf = g.num_faces();
   s.chart_of_face.assign(nf, no_index);
-  // Charts: connected components of equally labelled faces across edges.
+  // Charts: connected components of equally labelled faces across edges, numbered by their
+  // smallest face.
   std::vector<std::size_t> stack;
-  for(std::size_t f0 = 0; f0 < nf; ++f0) {
-    if(s.chart_of_face[f0] != no_index)
-      continue;
-    const std::size_t c = s.charts.size();
-    s.charts.emplace_back();
-    Chart& chart = s.charts.back();
-    chart.label = labels[f0];
-    s.chart_of_face[f0] = c;
-    stack.assign(1, f0);
-    while(!stack.empty()) {
-      const std::size_t f = stack.back();
-      stack.pop_back();
-      chart.faces.push_back(f);
-      chart.area += g.areas[f];
-      for(int i = 0; i < 3; ++i) {
-        const std::size_t n = g.neighbor[f][i];
-        if(n != no_index && s.chart_of_face[n] == no_index && labels[n] == chart.label) {
-          s.chart_of_face[n] = c;
-          stack.push_back(n);
-        }
-      }
-    }
-  }
-  auto in_chart = [&](std::size_t f, std::size_t c) { return f != no_index && s.chart_of_face[f] == c; };
-
-  // Euler characteristic V - E + F of each chart, and its boundary loops (flags per halfedge and
-  // a vertex stamp instead of sets: this runs once per repair trial).
+  for(std::size_t f0 = 0; f0 < nf; ++f0)
+    if(s.chart_of_face[f0] == no_index)
+      flood_chart(g, s, labels, f0, stack);
   std::vector<char> done(3 * nf, 0);
   std::vector<std::size_t> vertex_stamp(g.num_vertices(), no_index);
-  for(std::size_t c = 0; c < s.charts.size(); ++c) {
-    Chart& chart = s.charts[c];
-    long nverts = 0, interior_edges2 = 0, boundary_edges = 0;
-    std::vector<std::size_t> boundary;
-    for(std::size_t f : chart.faces)
-      for(int i = 0; i < 3; ++i) {
-        const std::size_t v = g.vertices[f][i];
-        if(vertex_stamp[v] != c) {
-          vertex_stamp[v] = c;
-          ++nverts;
-        }
-        if(in_chart(g.neighbor[f][i], c))
-          ++interior_edges2;
-        else {
-          ++boundary_edges;
-          boundary.push_back(3 * f + std::size_t(i));
-          if(g.neighbor[f][i] != no_index)
-            chart.neighbors.insert(s.chart_of_face[g.neighbor[f][i]]);
-        }
-      }
-    chart.euler = nverts - (interior_edges2 / 2 + boundary_edges) + long(chart.faces.size());
-    // Chain boundary halfedges into loops: after (f,i) comes the next boundary halfedge of the chart
-    // leaving the end vertex, found by turning around it inside the chart.
-    for(std::size_t start : boundary) {
-      if(done[start])
-        continue;
-      std::vector<Half> loop;
-      std::size_t h = start;
-      std::size_t guard = 0;
-      do {
-        done[h] = 1;
-        std::size_t f = h / 3;
-        loop.push_back(Half{f, int(h % 3)});
-        int e = (int(h % 3) + 1) % 3;
-        while(in_chart(g.neighbor[f][e], c)) {
-          const int t = g.twin[f][e];
-          f = g.neighbor[f][e];
-          e = (t + 1) % 3;
-        }
-        h = 3 * f + std::size_t(e);
-      } while(h != start && ++guard <= boundary.size());
-      chart.loops.push_back(std::move(loop));
-    }
-  }
-
-  // Arcs of the boundary of each disk chart: maximal runs with one neighbouring chart.
-  for(std::size_t c = 0; c < s.charts.size(); ++c) {
-    Chart& chart = s.charts[c];
-    if(!chart.disk())
-      continue;
-    const std::vector<Half>& loop = chart.loops.front();
-    auto nb = [&](const Half& h) {
-      const std::size_t n = g.neighbor[h.f][h.i];
-      return n == no_index ? no_index : s.chart_of_face[n];
-    };
-    // Start at a change of neighbour if there is one.
-    std::size_t start = 0;
-    for(std::size_t k = 0; k < loop.size(); ++k)
-      if(nb(loop[k]) != nb(loop[(k + loop.size() - 1) % loop.size()])) {
-        start = k;
-        break;
-      }
-    for(std::size_t k = 0; k < loop.size(); ++k) {
-      const Half& h = loop[(start + k) % loop.size()];
-      const std::size_t n = nb(h);
-      const std::size_t a = g.vertices[h.f][h.i], b = g.vertices[h.f][(h.i + 1) % 3];
-      if(chart.arcs.empty() || chart.arcs.back().neighbor_chart != n) {
-        Chart_arc arc;
-        arc.neighbor_chart = n;
-        arc.first_vertex = a;
-        chart.arcs.push_back(arc);
-      }
-      Chart_arc& arc = chart.arcs.back();
-      arc.last_vertex = b;
-      ++arc.halfedges;
-      arc.length += g.edge_length(h.f, h.i);
-    }
-    for(Chart_arc& arc : chart.arcs) {
-      if(arc.neighbor_chart == no_index)
-        continue;
-      const int na = s.charts[arc.neighbor_chart].label;
-      if(axis_of(na) == axis_of(chart.label))
-        continue; // opposite labels: no axis (reported elsewhere)
-      const int ax = third_axis(axis_of(na), axis_of(chart.label));
-      arc.displacement = g.points[arc.last_vertex][ax] - g.points[arc.first_vertex][ax];
-    }
-  }
+  for(std::size_t c = 0; c < s.charts.size(); ++c)
+    chart_topology(g, s, c, done, vertex_stamp);
+  for(std::size_t c = 0; c < s.charts.size(); ++c)
+    chart_arcs(g, s, c);
 
   // Opposite labels across an edge.
   for(std::size_t f = 0; f < nf; ++f)
@@ -207,38 +277,306 @@ inline Chart_structure analyse_charts(const Face_graph& g, const std::vector<int
     }
 
   // Corner vertices: three or more sectors (runs of equally labelled faces) around the vertex.
-  for(std::size_t v = 0; v < g.num_vertices(); ++v) {
-    const std::size_t* fan = g.fan_faces.data() + g.fan_offsets[v];
-    const std::size_t fs = g.fan_offsets[v + 1] - g.fan_offsets[v];
-    if(fs < 3)
-      continue;
-    std::size_t changes = 0;
-    for(std::size_t k = 0; k < fs; ++k)
-      if(labels[fan[k]] != labels[fan[(k + 1) % fs]])
-        ++changes;
-    if(changes < 3)
-      continue;
-    Corner_vertex cv;
-    cv.vertex = v;
-    std::size_t first = 0;
-    while(labels[fan[first]] == labels[fan[(first + fs - 1) % fs]])
-      ++first;
-    for(std::size_t k = 0; k < fs; ++k) {
-      const std::size_t f = fan[(first + k) % fs];
-      if(cv.sector_labels.empty() || cv.sector_labels.back() != labels[f]) {
-        cv.sector_labels.push_back(labels[f]);
-        cv.sector_charts.push_back(s.chart_of_face[f]);
-      }
-    }
-    for(std::size_t k = 0; k < cv.sector_labels.size(); ++k) {
-      const int a = cv.sector_labels[k], b = cv.sector_labels[(k + 1) % cv.sector_labels.size()];
-      if(axis_of(a) == axis_of(b))
-        cv.opposite_contact = true;
-      else
-        ++cv.edges_per_axis[third_axis(axis_of(a), axis_of(b))];
-    }
-    s.corners.push_back(std::move(cv));
+  Corner_vertex cv;
+  for(std::size_t v = 0; v < g.num_vertices(); ++v)
+    if(corner_at(g, s, labels, v, cv))
+      s.corners.push_back(std::move(cv));
+  return s;
+}
+
+// The chart structure of `labels`, from the structure `old` of the labels before an edit that
+// changed (at most) the faces `edited`: the charts the edit touches (those of the edited faces and
+// of their edge neighbours) are flooded again, the others are kept; the result is the one of
+// `analyse_charts(g, labels)`, with the same numbering (charts by their smallest face), face
+// orders, loops, arcs, corners and opposite edges. The cost is linear in the touched charts, plus
+// copies of the per-face chart indices and of the kept charts.
+inline Chart_structure update_charts(const Face_graph& g, const Chart_structure& old, const std::vector<int>& labels,
+                                     const std::vector<std::size_t>& edited)
+{
+  const std::size_t nf = g.num_faces();
+  std::vector<char> touched(old.charts.size(), 0);
+  std::vector<char> is_edited(nf, 0);
+  for(std::size_t f : edited) {
+    is_edited[f] = 1;
+    touched[old.chart_of_face[f]] = 1;
+    for(int i = 0; i < 3; ++i)
+      if(g.neighbor[f][i] != no_index)
+        touched[old.chart_of_face[g.neighbor[f][i]]] = 1;
   }
+  // The new charts, in a temporary numbering: the kept charts first, then the flooded ones.
+  Chart_structure t;
+  t.chart_of_face.assign(nf, no_index);
+  std::vector<std::size_t> kept_id(old.charts.size(), no_index);
+  for(std::size_t c = 0; c < old.charts.size(); ++c) {
+    if(touched[c])
+      continue;
+    kept_id[c] = t.charts.size();
+    t.charts.push_back(old.charts[c]);
+  }
+  for(std::size_t f = 0; f < nf; ++f)
+    if(!touched[old.chart_of_face[f]])
+      t.chart_of_face[f] = kept_id[old.chart_of_face[f]];
+  const std::size_t first_new = t.charts.size();
+  // Big touched charts that the edit only trims or extends (the faces they keep stay connected,
+  // and they merge with no other chart) are updated locally: their Euler characteristic from the
+  // changes at the edited faces, their loops from the old ones and the halfedges near the edit.
+  // The others are flooded again.
+  std::vector<std::vector<std::size_t>> fast_boundary;
+  {
+    std::vector<std::size_t> owner;
+    const std::size_t big = 8 * edited.size() + 256;
+    for(std::size_t c = 0; c < old.charts.size(); ++c) {
+      if(!touched[c] || old.charts[c].faces.size() <= big)
+        continue;
+      if(owner.empty())
+        owner.assign(nf, no_index);
+      const int label = old.charts[c].label;
+      auto in_rem = [&](std::size_t f) { return f != no_index && old.chart_of_face[f] == c && !is_edited[f]; };
+      // The kept faces stay connected: a breadth-first search from those along the edit, each
+      // search merging with those it meets, until one is left (bounded; a split or an exhausted
+      // budget falls back to the flood).
+      std::vector<std::size_t> queue, parent;
+      for(std::size_t f : edited)
+        for(int i = 0; i < 3; ++i) {
+          const std::size_t n = g.neighbor[f][i];
+          if(in_rem(n) && owner[n] == no_index) {
+            owner[n] = parent.size();
+            parent.push_back(parent.size());
+            queue.push_back(n);
+          }
+        }
+      if(queue.empty())
+        continue;
+      const std::size_t seeds = queue.size();
+      auto find = [&](std::size_t x) {
+        while(parent[x] != x)
+          x = parent[x] = parent[parent[x]];
+        return x;
+      };
+      std::size_t sets = seeds;
+      const std::size_t budget = 64 * edited.size() + 4096;
+      for(std::size_t head = 0; sets > 1 && head < queue.size() && queue.size() <= budget; ++head) {
+        const std::size_t f = queue[head];
+        for(int i = 0; i < 3; ++i) {
+          const std::size_t n = g.neighbor[f][i];
+          if(!in_rem(n))
+            continue;
+          if(owner[n] == no_index) {
+            owner[n] = owner[f];
+            queue.push_back(n);
+          } else {
+            const std::size_t x = find(owner[f]), y = find(owner[n]);
+            if(x != y) {
+              parent[x] = y;
+              --sets;
+            }
+          }
+        }
+      }
+      if(sets > 1)
+        continue;
+      // The edited faces of the chart's label joined to it; another chart of that label met on
+      // the way would merge: flood instead.
+      const std::size_t id = t.charts.size();
+      std::vector<std::size_t> added;
+      bool merges = false;
+      for(std::size_t k = 0; k < seeds; ++k) {
+        const std::size_t x = queue[k];
+        for(int i = 0; i < 3; ++i) {
+          const std::size_t f = g.neighbor[x][i];
+          if(f != no_index && is_edited[f] && labels[f] == label && t.chart_of_face[f] == no_index) {
+            t.chart_of_face[f] = id;
+            added.push_back(f);
+          }
+        }
+      }
+      for(std::size_t k = 0; k < added.size() && !merges; ++k)
+        for(int i = 0; i < 3; ++i) {
+          const std::size_t n = g.neighbor[added[k]][i];
+          if(n == no_index || labels[n] != label)
+            continue;
+          if(is_edited[n]) {
+            if(t.chart_of_face[n] == no_index) {
+              t.chart_of_face[n] = id;
+              added.push_back(n);
+            }
+          } else if(old.chart_of_face[n] != c) {
+            merges = true;
+            break;
+          }
+        }
+      if(merges) {
+        for(std::size_t f : added)
+          t.chart_of_face[f] = no_index;
+        continue;
+      }
+      t.charts.emplace_back();
+      Chart& chart = t.charts.back();
+      const Chart& before = old.charts[c];
+      chart.label = label;
+      chart.faces.reserve(before.faces.size() + added.size());
+      chart.area = before.area;
+      for(std::size_t f : before.faces)
+        if(!is_edited[f]) {
+          chart.faces.push_back(f);
+          t.chart_of_face[f] = id;
+        } else
+          chart.area -= g.areas[f];
+      for(std::size_t f : added) {
+        chart.faces.push_back(f);
+        chart.area += g.areas[f];
+      }
+      std::swap(chart.faces.front(), *std::min_element(chart.faces.begin(), chart.faces.end()));
+      // Euler characteristic: the vertices, edges and faces that enter or leave the chart are
+      // those of the edited faces.
+      long dv = 0, de = 0;
+      std::vector<std::size_t> verts;
+      for(std::size_t f : edited)
+        for(int i = 0; i < 3; ++i) {
+          verts.push_back(g.vertices[f][i]);
+          const std::size_t n = g.neighbor[f][i];
+          if(n != no_index && is_edited[n] && n < f)
+            continue; // counted from n
+          const bool was = old.chart_of_face[f] == c || (n != no_index && old.chart_of_face[n] == c);
+          const bool is = t.chart_of_face[f] == id || (n != no_index && t.chart_of_face[n] == id);
+          de += long(is) - long(was);
+        }
+      std::sort(verts.begin(), verts.end());
+      verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+      bool closed_fans = true;
+      for(std::size_t v : verts)
+        closed_fans = closed_fans && g.fan_offsets[v + 1] > g.fan_offsets[v];
+      if(!closed_fans) {
+        // A mesh border at the edit (no fan to count the vertices with): flood instead.
+        for(std::size_t f : chart.faces)
+          t.chart_of_face[f] = no_index;
+        t.charts.pop_back();
+        continue;
+      }
+      for(std::size_t v : verts) {
+        bool was = false, is = false;
+        for(std::size_t k = g.fan_offsets[v]; k < g.fan_offsets[v + 1]; ++k) {
+          was = was || old.chart_of_face[g.fan_faces[k]] == c;
+          is = is || t.chart_of_face[g.fan_faces[k]] == id;
+        }
+        dv += long(is) - long(was);
+      }
+      chart.euler = before.euler + dv - de + (long(chart.faces.size()) - long(before.faces.size()));
+      // Boundary halfedges: the old ones still on the boundary, and those of the faces along
+      // the edit (the seeds and the added faces).
+      std::vector<std::size_t> boundary;
+      auto consider = [&](std::size_t f, int i) {
+        const std::size_t n = g.neighbor[f][i];
+        if(t.chart_of_face[f] == id && (n == no_index || t.chart_of_face[n] != id))
+          boundary.push_back(3 * f + std::size_t(i));
+      };
+      for(const std::vector<Half>& loop : before.loops)
+        for(const Half& h : loop)
+          consider(h.f, h.i);
+      for(std::size_t k = 0; k < seeds; ++k)
+        for(int i = 0; i < 3; ++i)
+          consider(queue[k], i);
+      for(std::size_t f : added)
+        for(int i = 0; i < 3; ++i)
+          consider(f, i);
+      std::sort(boundary.begin(), boundary.end());
+      boundary.erase(std::unique(boundary.begin(), boundary.end()), boundary.end());
+      fast_boundary.push_back(std::move(boundary));
+    }
+  }
+  const std::size_t first_flooded = t.charts.size();
+  // The faces without a chart are those of the other touched charts: flooded from the smallest.
+  std::vector<std::size_t> stack;
+  for(std::size_t f = 0; f < nf; ++f)
+    if(t.chart_of_face[f] == no_index)
+      flood_chart(g, t, labels, f, stack);
+  // Renumber by smallest face (the first face of each chart).
+  std::vector<std::size_t> order(t.charts.size());
+  for(std::size_t c = 0; c < order.size(); ++c)
+    order[c] = c;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return t.charts[a].faces.front() < t.charts[b].faces.front(); });
+  std::vector<std::size_t> new_id(t.charts.size());
+  for(std::size_t k = 0; k < order.size(); ++k)
+    new_id[order[k]] = k;
+  Chart_structure s;
+  s.chart_of_face.resize(nf);
+  for(std::size_t f = 0; f < nf; ++f)
+    s.chart_of_face[f] = new_id[t.chart_of_face[f]];
+  s.charts.resize(t.charts.size());
+  for(std::size_t c = 0; c < t.charts.size(); ++c)
+    s.charts[new_id[c]] = std::move(t.charts[c]);
+  // Topology of the flooded charts; neighbours (renumbered) of the kept ones; arcs of all.
+  std::vector<char> done(3 * nf, 0);
+  std::vector<std::size_t> vertex_stamp(g.num_vertices(), no_index);
+  for(std::size_t c = first_new; c < first_flooded; ++c)
+    chart_loops(g, s, new_id[c], fast_boundary[c - first_new], done);
+  for(std::size_t c = first_flooded; c < order.size(); ++c)
+    chart_topology(g, s, new_id[c], done, vertex_stamp);
+  // A kept chart whose neighbours are all kept only has its neighbours renumbered; the others
+  // get their neighbours and arcs again.
+  std::vector<std::size_t> old_to_new(old.charts.size(), no_index);
+  for(std::size_t c = 0; c < old.charts.size(); ++c)
+    if(kept_id[c] != no_index)
+      old_to_new[c] = new_id[kept_id[c]];
+  std::vector<char> arcs_done(s.charts.size(), 0);
+  for(std::size_t c = 0; c < old.charts.size(); ++c) {
+    if(kept_id[c] == no_index)
+      continue;
+    Chart& chart = s.charts[old_to_new[c]];
+    bool all_kept = true;
+    for(std::size_t n : chart.neighbors)
+      all_kept = all_kept && old_to_new[n] != no_index;
+    if(all_kept) {
+      std::set<std::size_t> renumbered;
+      for(std::size_t n : chart.neighbors)
+        renumbered.insert(renumbered.end(), old_to_new[n]);
+      chart.neighbors.swap(renumbered);
+      for(Chart_arc& arc : chart.arcs)
+        if(arc.neighbor_chart != no_index)
+          arc.neighbor_chart = old_to_new[arc.neighbor_chart];
+      arcs_done[old_to_new[c]] = 1;
+      continue;
+    }
+    chart.neighbors.clear();
+    for(const std::vector<Half>& loop : chart.loops)
+      for(const Half& h : loop)
+        if(g.neighbor[h.f][h.i] != no_index)
+          chart.neighbors.insert(s.chart_of_face[g.neighbor[h.f][h.i]]);
+  }
+  for(std::size_t c = 0; c < s.charts.size(); ++c)
+    if(!arcs_done[c])
+      chart_arcs(g, s, c);
+  // Opposite edges: the old ones away from the edit, and those of the edited faces.
+  for(const auto& e : old.opposite_edges)
+    if(!is_edited[e.first] && !is_edited[g.neighbor[e.first][e.second]])
+      s.opposite_edges.push_back(e);
+  for(std::size_t f : edited)
+    for(int i = 0; i < 3; ++i) {
+      const std::size_t n = g.neighbor[f][i];
+      if(n == no_index || labels[n] != opposite_of(labels[f]))
+        continue;
+      if(f < n)
+        s.opposite_edges.emplace_back(f, i);
+      else if(!is_edited[n])
+        s.opposite_edges.emplace_back(n, g.twin[f][i]);
+    }
+  std::sort(s.opposite_edges.begin(), s.opposite_edges.end());
+  s.opposite_edges.erase(std::unique(s.opposite_edges.begin(), s.opposite_edges.end()), s.opposite_edges.end());
+  // Corners: at the old corners and at the vertices of the edited faces, in vertex order.
+  std::vector<std::size_t> verts;
+  verts.reserve(old.corners.size() + 3 * edited.size());
+  for(const Corner_vertex& cv : old.corners)
+    verts.push_back(cv.vertex);
+  for(std::size_t f : edited)
+    for(int i = 0; i < 3; ++i)
+      verts.push_back(g.vertices[f][i]);
+  std::sort(verts.begin(), verts.end());
+  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  Corner_vertex cv;
+  for(std::size_t v : verts)
+    if(corner_at(g, s, labels, v, cv))
+      s.corners.push_back(std::move(cv));
   return s;
 }
 
