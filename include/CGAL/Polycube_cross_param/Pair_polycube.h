@@ -96,6 +96,15 @@ struct Pair_polycube_options
   /// Maximum number of rounds of the contact repair (relabel a face on a contact between charts
   /// that are not adjacent on the source).
   std::size_t max_repair_rounds = 60;
+  /// Iterations of the non-rigid deformation of the source onto the target before the chart ids
+  /// are carried (non-rigid ICP: nearest points of compatible normals both ways, a displacement
+  /// field regularised by the source's graph Laplacian, its weight decreasing geometrically from
+  /// `deformation_stiffness_start` to `deformation_stiffness_end`); 0 keeps the bounding-box map.
+  std::size_t deformation_iterations = 10;
+  /// Laplacian weight of the first deformation iteration (relative to a data weight of 1 per vertex).
+  double deformation_stiffness_start = 200;
+  /// Laplacian weight of the last deformation iteration.
+  double deformation_stiffness_end = 2;
 };
 
 /*!
@@ -169,6 +178,9 @@ Pair_labelings pair_target_labeling(const TriangleMesh& source, const std::vecto
   pp.smoothness = options.smoothness;
   pp.max_repair_rounds = options.max_repair_rounds;
   pp.nearest = options.nearest_first;
+  pp.deformation.iterations = options.deformation_iterations;
+  pp.deformation.stiffness_start = options.deformation_stiffness_start;
+  pp.deformation.stiffness_end = options.deformation_stiffness_end;
   ipp::Pairing_result pr = ipp::pair_labeling(gs, ss, gt, pp);
   r.target_chart_of_face = std::move(pr.chart_id);
   r.target_labels = std::move(pr.labels);

@@ -9,6 +9,7 @@
 #include <CGAL/Polycube_cross_param/Polycube_labeling.h>
 #include <CGAL/Polycube_cross_param/internal/Polycube_labeling/charts.h>
 #include <CGAL/Polycube_cross_param/internal/Polycube_labeling/face_graph.h>
+#include <CGAL/Polycube_cross_param/internal/Pair_polycube/pairing_deformation.h>
 
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
@@ -144,6 +145,7 @@ struct Pairing_parameters
   std::vector<double> smoothness;
   std::size_t max_repair_rounds = 60;
   bool nearest = true;
+  Deformation_parameters deformation;
 };
 
 struct Pairing_result
@@ -259,14 +261,22 @@ private:
     diag_ = std::sqrt(diag_);
     if(!(diag_ > 0))
       diag_ = 1;
+    // The source vertices mapped affinely, axis by axis, onto the target's bounding box, then
+    // deformed onto the target (when asked); the samples are the centroids of the moved faces.
+    std::vector<Point3> moved(gs_.num_vertices());
+    for(std::size_t v = 0; v < moved.size(); ++v)
+      for(std::size_t a = 0; a < 3; ++a) {
+        const double se = smax[a] - smin[a];
+        const double c = gs_.points[v][a];
+        moved[v][a] = se > 0 ? tmin[a] + (c - smin[a]) * (tmax[a] - tmin[a]) / se : c;
+      }
+    moved = deform_onto(gs_, std::move(moved), gt_, p_.deformation);
     std::vector<P> pts(gs_.num_faces());
     for(std::size_t f = 0; f < pts.size(); ++f) {
-      const auto c = centroid(gs_, f);
-      std::array<double, 3> q;
-      for(int a = 0; a < 3; ++a) {
-        const double se = smax[a] - smin[a];
-        q[a] = se > 0 ? tmin[a] + (c[a] - smin[a]) * (tmax[a] - tmin[a]) / se : c[a];
-      }
+      std::array<double, 3> q{{0, 0, 0}};
+      for(std::size_t k : gs_.vertices[f])
+        for(std::size_t a = 0; a < 3; ++a)
+          q[a] += moved[k][a] / 3.0;
       pts[f] = P(q[0], q[1], q[2]);
     }
     std::vector<std::size_t> idx(pts.size());
