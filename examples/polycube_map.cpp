@@ -6,7 +6,7 @@
 // DIR/mesh_on_polycube.off (the refined mesh drawn on its polycube), DIR/refined_mesh.off (the mesh
 // the map is defined on), DIR/charts.txt (the chart of every face of it), DIR/face_e_angle.txt (its
 // E_angle per face), DIR/polycube.polycube (the voxel form; with --polycube the placed user
-// polycube), DIR/labels.txt (with --polycube: the mesh labeling found) and DIR/report.json.
+// polycube), DIR/labels.txt (the automatic labeling, or with --polycube the mesh labeling found) and DIR/report.json.
 // Progress per stage on stderr.
 // Exit status: 0 success (certified bijective; with --polycube and --strict-geometry also on the
 // file's plane coordinates), 1 usage, 2 bad input, 3 the method cannot succeed.
@@ -56,7 +56,9 @@ int main(int argc, char** argv)
   app.add_option("--out", out_dir, "output folder");
   app.add_option("--min-edge", options.minimum_edge_length, "minimum polycube edge length / bbox diagonal");
   app.add_option("--smooth", options.boundary_smoothing_passes, "boundary smoothing passes of the labeling (0: none)");
-  app.add_option("--relax", options.relaxation_iterations, "relaxation iterations per chart (0: mean-value map only)");
+  app.add_option("--relax", options.relaxation_iterations, "Newton iterations of the relaxation per chart (0: none)");
+  app.add_option("--global-relax", options.global_relaxation_iterations,
+                 "Newton iterations of the relaxation of the whole map (0: none)");
   try {
     app.parse(argc, argv);
   } catch(const CLI::ParseError& e) {
@@ -133,6 +135,13 @@ int main(int argc, char** argv)
         report["labeling"] = {{"automatic", true}, {"charts", lr.charts}, {"valid", lr.check.valid()},
                               {"summary", lr.check.summary()}};
         stage("labeling", t0);
+        // The automatic labeling, for rerunning the map stage alone (--labeling).
+        std::filesystem::create_directories(out_dir);
+        {
+          std::ofstream lf(out_dir + "/labels.txt");
+          for(int l : labels)
+            lf << l << '\n';
+        }
         if(!lr.check.valid()) {
           std::cerr << "polycube_map: the automatic labeling is not valid (" << lr.check.summary() << ")\n";
           return 3;

@@ -151,6 +151,75 @@ TEST(PolycubeMap, CubeWithNormalLabelingIsCertified)
   }
 }
 
+TEST(PolycubeMap, ImposedPlaneCoordinates)
+{
+  // The unit cube mapped onto the box [-1, 2] x [0, 3] x [0.5, 1]: its six planes imposed per
+  // face, one face of the +X chart carrying another value (the largest area wins).
+  const Mesh m = cube_mesh(6, 0.3);
+  const std::vector<int> labels = normal_labels(m);
+  const double value[6] = {2.0, -1.0, 3.0, 0.0, 1.0, 0.5};
+  pcp::Polycube_map_options o;
+  for(int l : labels)
+    o.imposed_plane_coordinates.push_back(value[l]);
+  for(std::size_t f = 0; f < labels.size(); ++f)
+    if(labels[f] == 0) {
+      o.imposed_plane_coordinates[f] = 7.0;
+      break;
+    }
+  {
+    const pcp::Polycube_map map(m, labels, o);
+    // The relaxation reaches the affine map of every face: E_angle (6 + 1/6) / 2 on the four
+    // 3 x 0.5 sides and 1 on the two 3 x 3 ones; E_area (a + 1/a) / 2 with the areas normalised
+    // to the mesh's (a = 0.375 and 2.25).
+    expect_certified(map, "cube on an imposed box", 2.40, 1.47);
+    const pcp::Distortion_result d = map.distortion();
+    EXPECT_NEAR(d.e_angle, (4 * (6 + 1.0 / 6) / 2 + 2) / 6, 1e-3);
+    EXPECT_NEAR(d.e_area, (4 * (0.375 + 1 / 0.375) / 2 + 2 * (2.25 + 1 / 2.25) / 2) / 6, 1e-3);
+    ASSERT_TRUE(map.polycube().has_value()) << map.polycube_problem();
+    const auto& pc = *map.polycube();
+    const double lo[3] = {-1.0, 0.0, 0.5}, hi[3] = {2.0, 3.0, 1.0};
+    for(int a = 0; a < 3; ++a) {
+      EXPECT_EQ(pc.grid_line(a, 0), lo[a]) << "axis " << a;
+      EXPECT_EQ(pc.grid_line(a, 1), hi[a]) << "axis " << a;
+    }
+    // Every chart lies on its imposed plane, every image on the box.
+    const std::vector<double> cc = map.chart_coordinates();
+    for(std::size_t c = 0; c < cc.size(); ++c) {
+      const auto& ch = map.image().charts[c];
+      EXPECT_EQ(cc[c], value[2 * ch.axis + (ch.sign > 0 ? 0 : 1)]) << "chart " << c;
+    }
+    const auto images = map.vertex_image_map();
+    for(auto v : vertices(map.refined_mesh()))
+      for(int a = 0; a < 3; ++a) {
+        EXPECT_GE(images[v].point[a], lo[a]);
+        EXPECT_LE(images[v].point[a], hi[a]);
+      }
+  }
+  // Opposite planes swapped (clockwise polygons), opposite planes equal (edges of no length), a
+  // vector of the wrong size: clear errors.
+  auto code_of = [&](const pcp::Polycube_map_options& bad) {
+    try {
+      const pcp::Polycube_map map(m, labels, bad);
+      ADD_FAILURE() << "imposed coordinates accepted: " << map.certificate().message;
+    } catch(const pcp::Polycube_map_error& e) {
+      std::cout << "imposed coordinates refused: " << e.what() << "\n";
+      return e.code();
+    }
+    return pcp::Polycube_map_error_code::bad_labeling;
+  };
+  pcp::Polycube_map_options swapped = o, flat = o, short_vector = o;
+  for(std::size_t f = 0; f < labels.size(); ++f) {
+    if(labels[f] / 2 == 1)
+      swapped.imposed_plane_coordinates[f] = value[labels[f] ^ 1];
+    if(labels[f] == 5)
+      flat.imposed_plane_coordinates[f] = value[4];
+  }
+  short_vector.imposed_plane_coordinates.pop_back();
+  EXPECT_EQ(code_of(swapped), pcp::Polycube_map_error_code::unrealizable_polycube);
+  EXPECT_EQ(code_of(flat), pcp::Polycube_map_error_code::unrealizable_polycube);
+  EXPECT_EQ(code_of(short_vector), pcp::Polycube_map_error_code::bad_labeling);
+}
+
 TEST(PolycubeMap, ShippedLabelings)
 {
   PCP_REQUIRE_MESH_DIR();
@@ -390,7 +459,12 @@ TEST(PolycubeMap, GeneratedShapesWithAutomaticLabeling)
       const pcp::Polycube_map map(m, lr.labels);
       // Never a map reported valid from an invalid labeling; a valid one is certified.
       EXPECT_TRUE(lr.check.valid()) << name;
-      expect_certified(map, name, 1e9, 1e9);
+      // E_angle measured with the projected-Newton relaxation (torus 1.21, animal_a 1.35,
+      // animal_b 1.72, blob 1.28), with a margin; shapes not listed are only certified.
+      const std::map<std::string, double> bound{
+          {"torus.off", 1.35}, {"animal_a.off", 1.5}, {"animal_b.off", 1.9}, {"blob.off", 1.4}};
+      const auto it = bound.find(name);
+      expect_certified(map, name, it == bound.end() ? 1e9 : it->second, it == bound.end() ? 1e9 : 1.5);
       certified += map.certificate().bijective;
     } catch(const pcp::Polycube_map_error& e) {
       std::cout << name << ": " << lr.check.summary() << ": " << e.what() << "\n";

@@ -51,15 +51,15 @@ struct Polycube_map_options
   /// bounding-box diagonal get the same coordinate (their area-weighted mean), before the order
   /// constraints are enforced.
   double snap_tolerance = 1e-6;
-  /// Maximum number of relaxation sweeps per chart (vertex-by-vertex Newton steps on the symmetric
-  /// Dirichlet energy with a flip-preventing line search, polycube edges fixed; a chart stops when
-  /// a sweep lowers its energy by less than 1e-4 relative and the energy is within twice its
-  /// minimum, or by less than 1e-9 relative); 0 skips them.
-  int relaxation_iterations = 300;
-  /// Maximum number of L-BFGS iterations of the global relaxation that follows (the symmetric
-  /// Dirichlet energy of the whole map, with a flip-preventing line search, the vertices on
-  /// polycube edges sliding along them when `slide_boundary` is set); 0 skips it.
-  int global_relaxation_iterations = 500;
+  /// Maximum number of projected-Newton iterations of the relaxation of every chart on its own
+  /// (the symmetric Dirichlet energy with the polycube edges fixed, per-triangle Hessians made
+  /// positive semidefinite, a line search that no triangle flips in; a chart stops when an
+  /// iteration lowers its energy by less than 1e-5 relative); 0 skips it.
+  int relaxation_iterations = 30;
+  /// Maximum number of projected-Newton iterations of the relaxation of the whole map that
+  /// follows (the same energy, the vertices on polycube edges sliding along them when
+  /// `slide_boundary` is set; stops below 1e-6 relative gain); 0 skips it.
+  int global_relaxation_iterations = 100;
   /// Let the vertices on polycube edges slide along them in the relaxation (each between its
   /// neighbours on the edge); false keeps their arc-length positions.
   bool slide_boundary = true;
@@ -69,6 +69,15 @@ struct Polycube_map_options
   /// boundaries are the main source of distortion (a "tooth" triangle has three vertices on one
   /// straight polycube edge). 0 keeps the input labeling.
   int boundary_smoothing_passes = 3;
+  /// Imposed plane coordinates: empty (the default) to take the mesh's own (area-weighted means,
+  /// snapped and moved apart as above), else one value per input face in face index order, the
+  /// coordinate along its label's axis of the plane its chart must lie on. Every chart of the
+  /// (boundary-smoothed) labeling takes the value carried by the largest area of its faces; the
+  /// charts of one plane group must agree. No snapping, no minimum edge length, no edge reversal:
+  /// a polycube edge of no length, a chart polygon that is not simple or clockwise, or a group
+  /// with two values throws `Polycube_map_error_code::unrealizable_polycube`; a vector of
+  /// another size throws `Polycube_map_error_code::bad_labeling`.
+  std::vector<double> imposed_plane_coordinates;
 };
 
 /*!
@@ -115,10 +124,12 @@ Construction (ALGORITHM.md section 3; the choices are explained in `doc/polycube
    fixed: L-BFGS on the regularised energy of Garanzha et al. 2021 ("Foldover-free maps in 50
    lines of code") with a decreasing regularisation, until every triangle is exactly positive;
 5. every chart is relaxed with its polycube edges fixed and its interior free (cut vertices
-   included): Gauss-Seidel sweeps of per-vertex Newton steps on the symmetric Dirichlet energy,
-   each limited by a flip-preventing line search (`Polycube_map_options::relaxation_iterations`);
-   then the whole map is relaxed by L-BFGS on the same energy, the vertices on polycube edges
-   sliding along them (`Polycube_map_options::global_relaxation_iterations`,
+   included), then the whole map with the vertices on polycube edges sliding along them: projected
+   Newton on the symmetric Dirichlet energy (rest shapes scaled to the polycube's area; the 4 x 4
+   Hessian of every triangle with respect to its Jacobian made positive semidefinite by clamping
+   its eigenvalues, a sparse LDLT factorisation per iteration, a backtracking line search that
+   starts below the largest step before a triangle's area reaches zero, Smith and Schaefer 2015)
+   (`Polycube_map_options::relaxation_iterations`, `Polycube_map_options::global_relaxation_iterations`,
    `Polycube_map_options::slide_boundary`); triangles found not exactly positive afterwards get
    their vertices back;
 6. the result is certified by `certify_polycube_map()`.
@@ -222,6 +233,7 @@ public:
     ip::Builder b(std::move(points), std::move(faces), check.chart_of_face, check.chart_labels);
     for(const Labeling_edge& e : check.edges)
       b.labeling_edges.emplace_back(e.first_vertex, e.last_vertex, e.axis, e.direction, e.free);
+    b.imposed_face_coordinates = options.imposed_plane_coordinates;
     b.build_polycube(options.minimum_edge_length, options.snap_tolerance, options.require_embedded_polycube);
     lap("polycube");
     b.cut_charts();

@@ -221,6 +221,9 @@ public:
   // The labeling's polycube edges (first corner, last corner, axis, direction, free): the
   // direction the labeling check chose for each edge, used where the mesh leaves it open.
   std::vector<std::tuple<std::size_t, std::size_t, int, int, bool>> labeling_edges;
+  // Imposed plane coordinates, one per input face (empty: the mesh's own coordinates). Read by
+  // build_polycube(): every chart takes the value carried by the largest area of its faces.
+  std::vector<double> imposed_face_coordinates;
 
   Builder(std::vector<P3> points, std::vector<std::array<std::size_t, 3>> faces, std::vector<std::size_t> chart_of_face,
           std::vector<int> chart_labels)
@@ -421,6 +424,10 @@ public:
           X[order[k]] = s / w;
         i = j;
       }
+    }
+    if(!imposed_face_coordinates.empty()) {
+      impose_coordinates(group_axis, require_embedded);
+      return;
     }
     // Order constraints: every arc runs, from its first to its last corner, in the direction of the
     // mesh's displacement along its axis, with a minimum length.
@@ -712,8 +719,9 @@ public:
   }
 
   // Step 4: lower the symmetric Dirichlet energy of the whole map (rest shapes scaled to the
-  // polycube's area) by L-BFGS, with a line search that stops before a triangle's area reaches
-  // zero (Smith and Schaefer 2015). The variables: the two frame coordinates of every vertex
+  // polycube's area): first per chart with its polycube edges fixed, then for the whole map, each
+  // by projected Newton (`minimize_projected_newton`), with a line search that stops before a
+  // triangle's area reaches zero (Smith and Schaefer 2015). The variables of the whole-map solve: the two frame coordinates of every vertex
   // inside a chart (cut vertices included) and, when `slide` is set, the coordinate along its
   // polycube edge of every vertex on one (a vertex can only slide between its neighbours on the
   // edge, since passing one would flip a triangle); corners are fixed. Charts that are not
@@ -733,11 +741,12 @@ public:
     std::vector<std::vector<std::size_t>> chart_faces(out.charts.size());
     for(std::size_t f = 0; f < m.faces.size(); ++f)
       chart_faces[m.face_chart[f]].push_back(f);
-    // Local pass: per-chart vertex-by-vertex Newton sweeps with the polycube edges fixed (they
-    // handle the nearly degenerate triangles an untangled or crowded chart starts with, where a
-    // global method is stalled by a few huge terms).
-    for(std::size_t c = 0; c < out.charts.size(); ++c)
-      relax_chart(c, chart_faces[c], scale, sweeps);
+    // Local pass: every chart with its polycube edges fixed (small systems; they take the nearly
+    // degenerate triangles an untangled or crowded chart starts with out of the way).
+    if(sweeps > 0)
+      for(std::size_t c = 0; c < out.charts.size(); ++c)
+        if(non_positive(chart_faces[c]) == 0)
+          relax_chart(c, chart_faces[c], scale, sweeps);
     std::vector<bool> frozen(m.points.size(), false);
     std::vector<std::size_t> faces;
     for(std::size_t c = 0; c < out.charts.size(); ++c) {
@@ -774,10 +783,9 @@ public:
       x[i] = image[coords[i].first][std::size_t(coords[i].second)];
     const std::vector<P3> saved = image;
     const double E0 = P.symmetric_dirichlet(x, nullptr);
-    const int done = minimize_lbfgs(
-        x, [&](const std::vector<double>& y, std::vector<double>* g) { return P.symmetric_dirichlet(y, g); },
-        [&](const std::vector<double>& y, const std::vector<double>& d) { return P.maximum_step(y, d); }, iterations,
-        1e-6, 1e-3 * diagonal_ * scale, 10);
+    if(const char* dump = std::getenv("PCP_MAP_DUMP"))
+      P.save(dump, x);
+    const int done = minimize_projected_newton(P, x, iterations, 1e-6);
     for(std::size_t i = 0; i < coords.size(); ++i)
       image[coords[i].first][std::size_t(coords[i].second)] = x[i];
     // Exact check; vertices of triangles that are not positive go back to their input positions.
@@ -802,7 +810,7 @@ public:
     }
     if(std::getenv("PCP_MAP_DEBUG"))
       std::cerr << "relax: " << coords.size() << " variables, energy " << E0 << " -> " << P.symmetric_dirichlet(x, nullptr)
-                << " in " << done << " iterations, " << restored << " vertices restored\n";
+                << " in " << done << " Newton iterations, " << restored << " vertices restored\n";
   }
 
   void finish()
@@ -964,6 +972,94 @@ private:
     }
     write(best_x);
     return best;
+  }
+
+  // build_polycube() with imposed plane coordinates: every chart takes the value carried by the
+  // largest area of its faces, the charts of a group must agree, no snapping, no gap, no arc
+  // reversal; an arc of no length or a chart polygon that is not simple or not counterclockwise
+  // makes the polycube unrealizable.
+  void impose_coordinates(const std::vector<int>& group_axis, bool require_embedded)
+  {
+    const std::size_t nc = labels_.size(), ng = group_axis.size(), nv = m.points.size();
+    if(imposed_face_coordinates.size() != m.faces.size())
+      throw Polycube_map_error(Polycube_map_error_code::bad_labeling,
+                               std::to_string(imposed_face_coordinates.size()) + " imposed plane coordinates for " +
+                                   std::to_string(m.faces.size()) + " faces");
+    std::vector<std::map<double, double>> carried(nc); // value -> area, per chart
+    for(std::size_t f = 0; f < m.faces.size(); ++f) {
+      const auto& t = m.faces[f];
+      const double area = 0.5 * norm(cross(sub(m.points[t[1]], m.points[t[0]]), sub(m.points[t[2]], m.points[t[0]])));
+      if(!std::isfinite(imposed_face_coordinates[f]))
+        throw Polycube_map_error(Polycube_map_error_code::bad_labeling,
+                                 "the imposed plane coordinate of face " + std::to_string(f) + " is not finite");
+      carried[m.face_chart[f]][imposed_face_coordinates[f]] += area + 1e-300;
+    }
+    std::vector<double>& X = out.group_coordinate;
+    std::vector<bool> set(ng, false);
+    for(std::size_t c = 0; c < nc; ++c) {
+      double best = 0, best_area = -1;
+      for(const auto& [value, area] : carried[c])
+        if(area > best_area) {
+          best = value;
+          best_area = area;
+        }
+      const std::size_t g = out.chart_group[c];
+      if(set[g] && X[g] != best)
+        throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                 "imposed coordinates differ in one plane group (chart " + std::to_string(c) + ": " +
+                                     std::to_string(best) + ", its group: " + std::to_string(X[g]) + ")");
+      X[g] = best;
+      set[g] = true;
+    }
+    auto corner_group = [&](std::size_t v, int axis) {
+      for(std::size_t c : vertex_charts_[v])
+        if(out.charts[c].axis == axis)
+          return out.chart_group[c];
+      return npos;
+    };
+    for(const Chain& ch : chains_) {
+      const std::size_t p = ch.vertices.front(), q = ch.vertices.back();
+      const std::size_t gp = corner_group(p, ch.axis), gq = corner_group(q, ch.axis);
+      if(gp == npos || gq == npos)
+        throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                 "corner " + std::to_string(gp == npos ? p : q) + " has no chart of axis " +
+                                     std::to_string(ch.axis));
+      if(gp == gq || X[gp] == X[gq])
+        throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                 "the polycube edge from vertex " + std::to_string(p) + " to vertex " +
+                                     std::to_string(q) + " has no length along its axis with the imposed coordinates");
+    }
+    for(std::size_t c = 0; c < nc; ++c)
+      out.charts[c].coordinate = X[out.chart_group[c]];
+    image.assign(nv, P3{{0, 0, 0}});
+    placed.assign(nv, false);
+    for(std::size_t v = 0; v < nv; ++v)
+      if(is_corner_[v]) {
+        for(int ax = 0; ax < 3; ++ax) {
+          const std::size_t g = corner_group(v, ax);
+          if(g == npos)
+            throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                     "corner vertex " + std::to_string(v) + " has no chart of axis " + std::to_string(ax));
+          image[v][std::size_t(ax)] = X[g];
+        }
+        placed[v] = true;
+      }
+    for(std::size_t c = 0; c < nc; ++c) {
+      auto& poly = out.charts[c].polygon;
+      poly.clear();
+      for(const Chart_arc& arc : chart_arcs_[c])
+        poly.push_back(frame(c, image[arc.first]));
+      const auto sides = check_polygon(c);
+      if(sides)
+        throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                 "the polygon of chart " + std::to_string(c) + " is not simple with the imposed coordinates (sides " +
+                                     std::to_string(sides->first) + " and " + std::to_string(sides->second) + " meet)");
+    }
+    for(Chain& ch : chains_) {
+      ch.pins[0] = image[ch.vertices.front()];
+      ch.pins[ch.vertices.size() - 1] = image[ch.vertices.back()];
+    }
+    to_voxels(require_embedded);
   }
 
   void split_edge(std::size_t a, std::size_t b)
@@ -1430,227 +1526,40 @@ private:
     on_cut_.resize(m.points.size(), false);
   }
 
+  // Projected-Newton solve of the symmetric Dirichlet energy of chart c with its polycube edges
+  // fixed (the vertices inside the chart free, cut vertices included); kept only if every
+  // triangle of the chart is exactly positive afterwards.
   void relax_chart(std::size_t c, const std::vector<std::size_t>& faces, double scale, int iterations)
   {
-    // Free vertices: all their faces in this chart.
-    std::unordered_map<std::size_t, std::size_t> index;
-    std::vector<std::size_t> free;
+    std::vector<std::array<std::size_t, 3>> var(m.points.size(), {{none_, none_, none_}});
+    std::vector<std::pair<std::size_t, int>> coords;
+    const auto fa = chart_frame_axes(out.charts[c].axis, out.charts[c].sign);
     for(std::size_t f : faces)
       for(std::size_t v : m.faces[f])
-        if(vertex_charts_[v].size() == 1 && index.emplace(v, free.size()).second)
-          free.push_back(v);
-    if(free.empty())
-      return;
-    const std::size_t nf = faces.size();
-    // Rest shapes (scaled to the polycube's area).
-    std::vector<std::array<P2, 3>> rest(nf);
-    std::vector<double> rest_area(nf);
-    for(std::size_t i = 0; i < nf; ++i) {
-      const auto& t = m.faces[faces[i]];
-      const P3 e1 = sub(m.points[t[1]], m.points[t[0]]), e2 = sub(m.points[t[2]], m.points[t[0]]);
-      const double l1 = norm(e1);
-      const double x2 = l1 > 0 ? dot(e1, e2) / l1 : 0;
-      const double y2 = l1 > 0 ? norm(cross(e1, e2)) / l1 : 0;
-      rest[i] = {{P2{{0, 0}}, P2{{scale * l1, 0}}, P2{{scale * x2, scale * y2}}}};
-      rest_area[i] = 0.5 * scale * l1 * scale * y2;
-    }
-    auto pos = [&](std::size_t v) { return frame(c, image[v]); };
-    // The current positions of the free vertices.
-    std::vector<P2> X(free.size());
-    for(std::size_t i = 0; i < free.size(); ++i)
-      X[i] = pos(free[i]);
-    const std::vector<P2> X0 = X;
-    auto at = [&](std::size_t v, const std::vector<P2>& Y) {
-      auto it = index.find(v);
-      return it == index.end() ? pos(v) : Y[it->second];
-    };
-    auto area2 = [](const P2& a, const P2& b, const P2& d) {
-      return (b[0] - a[0]) * (d[1] - a[1]) - (b[1] - a[1]) * (d[0] - a[0]);
-    };
-    // Jacobian of face i for positions Y: J = [x1-x0, x2-x0] * inverse([r1-r0, r2-r0]).
-    auto jacobian = [&](std::size_t i, const std::vector<P2>& Y, std::array<double, 4>& J) {
-      const auto& t = m.faces[faces[i]];
-      const P2 q0 = at(t[0], Y), q1 = at(t[1], Y), q2 = at(t[2], Y);
-      const auto& r = rest[i];
-      const double a = r[1][0] - r[0][0], b = r[2][0] - r[0][0], cc = r[1][1] - r[0][1], d = r[2][1] - r[0][1];
-      const double det = a * d - b * cc;
-      if(!(std::abs(det) > 0))
-        return false;
-      const double ia = d / det, ib = -b / det, ic = -cc / det, id = a / det;
-      const double x1 = q1[0] - q0[0], x2 = q2[0] - q0[0], y1 = q1[1] - q0[1], y2 = q2[1] - q0[1];
-      J = {{x1 * ia + x2 * ic, x1 * ib + x2 * id, y1 * ia + y2 * ic, y1 * ib + y2 * id}};
-      return true;
-    };
-    auto energy = [&](const std::vector<P2>& Y) {
-      double e = 0;
-      for(std::size_t i = 0; i < nf; ++i) {
-        const auto& t = m.faces[faces[i]];
-        if(!(area2(at(t[0], Y), at(t[1], Y), at(t[2], Y)) > 0))
-          return std::numeric_limits<double>::infinity();
-        std::array<double, 4> J;
-        if(!jacobian(i, Y, J) || !(rest_area[i] > 0))
-          continue;
-        const double det = J[0] * J[3] - J[1] * J[2];
-        const double fro = J[0] * J[0] + J[1] * J[1] + J[2] * J[2] + J[3] * J[3];
-        e += rest_area[i] * fro * (1 + 1 / (det * det));
-      }
-      return e;
-    };
-    // Vertex-by-vertex minimisation of the symmetric Dirichlet energy (Gauss-Seidel sweeps, a
-    // Newton step per vertex with a finite-difference Hessian of the exact gradient), each move
-    // limited to 90% of the largest step before an incident triangle's area reaches zero.
-    double E = energy(X);
-    const double E0 = E;
-    int iterations_done = 0;
-    if(!std::isfinite(E)) {
-      if(std::getenv("PCP_MAP_DEBUG"))
-        std::cerr << "relax chart " << c << ": infinite initial energy\n";
-      return;
-    }
-    double ideal = 0;
-    for(double a : rest_area)
-      ideal += 4 * a;
-    std::vector<std::vector<std::pair<std::size_t, int>>> incident(free.size()); // (local face, corner)
-    std::vector<std::array<double, 4>> rinv(nf);
-    for(std::size_t i = 0; i < nf; ++i) {
-      const auto& t = m.faces[faces[i]];
-      for(int k = 0; k < 3; ++k) {
-        auto it = index.find(t[std::size_t(k)]);
-        if(it != index.end())
-          incident[it->second].emplace_back(i, k);
-      }
-      const auto& r = rest[i];
-      const double a = r[1][0] - r[0][0], bb = r[2][0] - r[0][0], cc = r[1][1] - r[0][1], d = r[2][1] - r[0][1];
-      const double det = a * d - bb * cc;
-      rinv[i] = std::abs(det) > 0 ? std::array<double, 4>{{d / det, -bb / det, -cc / det, a / det}}
-                                  : std::array<double, 4>{{0, 0, 0, 0}};
-    }
-    // Local energy of vertex j at position x, and its gradient.
-    auto local = [&](std::size_t j, const P2& x, P2* grad) {
-      double e = 0;
-      if(grad)
-        *grad = {{0, 0}};
-      for(const auto& [i, k] : incident[j]) {
-        const auto& t = m.faces[faces[i]];
-        P2 q[3];
-        for(int l = 0; l < 3; ++l)
-          q[l] = (l == k) ? x : at(t[std::size_t(l)], X);
-        if(!(area2(q[0], q[1], q[2]) > 0))
-          return std::numeric_limits<double>::infinity();
-        if(!(rest_area[i] > 0))
-          continue;
-        const auto& R = rinv[i];
-        const double x1 = q[1][0] - q[0][0], x2 = q[2][0] - q[0][0], y1 = q[1][1] - q[0][1], y2 = q[2][1] - q[0][1];
-        const double J0 = x1 * R[0] + x2 * R[2], J1 = x1 * R[1] + x2 * R[3], J2 = y1 * R[0] + y2 * R[2],
-                     J3 = y1 * R[1] + y2 * R[3];
-        const double det = J0 * J3 - J1 * J2;
-        const double fro = J0 * J0 + J1 * J1 + J2 * J2 + J3 * J3;
-        const double id2 = 1 / (det * det);
-        e += rest_area[i] * fro * (1 + id2);
-        if(grad) {
-          // dE/dJ = A (2 J (1 + det^-2) - 2 |J|^2 det^-3 cof(J)); dJ/dq_k = e_. g_k^T.
-          const double s1 = 2 * (1 + id2), s2 = -2 * fro * id2 / det;
-          const double G0 = s1 * J0 + s2 * J3, G1 = s1 * J1 - s2 * J2, G2 = s1 * J2 - s2 * J1, G3 = s1 * J3 + s2 * J0;
-          double g0, g1; // row k of the map from vertex positions to J
-          if(k == 1) {
-            g0 = R[0];
-            g1 = R[1];
-          } else if(k == 2) {
-            g0 = R[2];
-            g1 = R[3];
-          } else {
-            g0 = -(R[0] + R[2]);
-            g1 = -(R[1] + R[3]);
+        if(vertex_charts_[v].size() == 1 && var[v][std::size_t(fa[0])] == none_)
+          for(int a : fa) {
+            var[v][std::size_t(a)] = coords.size();
+            coords.emplace_back(v, a);
           }
-          (*grad)[0] += rest_area[i] * (G0 * g0 + G1 * g1);
-          (*grad)[1] += rest_area[i] * (G2 * g0 + G3 * g1);
-        }
-      }
-      return e;
-    };
-    for(int it = 0; it < iterations; ++it, ++iterations_done) {
-      double improvement = 0;
-      for(std::size_t j = 0; j < free.size(); ++j) {
-        P2 g;
-        const double e0 = local(j, X[j], &g);
-        if(!std::isfinite(e0))
-          continue;
-        // Local length scale for the finite differences.
-        double len = std::numeric_limits<double>::infinity();
-        for(const auto& [i, k] : incident[j]) {
-          const auto& t = m.faces[faces[i]];
-          for(int l = 0; l < 3; ++l)
-            if(l != k) {
-              const P2 q = at(t[std::size_t(l)], X);
-              len = (std::min)(len, std::hypot(q[0] - X[j][0], q[1] - X[j][1]));
-            }
-        }
-        if(!(len > 0) || !std::isfinite(len))
-          continue;
-        const double h = 1e-5 * len;
-        P2 gx, gy;
-        const double ex = local(j, P2{{X[j][0] + h, X[j][1]}}, &gx);
-        const double ey = local(j, P2{{X[j][0], X[j][1] + h}}, &gy);
-        P2 dir{{-g[0], -g[1]}};
-        if(std::isfinite(ex) && std::isfinite(ey)) {
-          double H00 = (gx[0] - g[0]) / h, H01 = 0.5 * ((gx[1] - g[1]) + (gy[0] - g[0])) / h, H11 = (gy[1] - g[1]) / h;
-          const double det = H00 * H11 - H01 * H01;
-          if(H00 > 0 && det > 0)
-            dir = {{-(H11 * g[0] - H01 * g[1]) / det, -(-H01 * g[0] + H00 * g[1]) / det}};
-        }
-        const double dn = std::hypot(dir[0], dir[1]);
-        if(!(dn > 0))
-          continue;
-        if(dn > len)
-          dir = {{dir[0] * len / dn, dir[1] * len / dn}};
-        // Largest step before an incident triangle's area reaches zero (area is linear in the step).
-        double amax = 1.0;
-        for(const auto& [i, k] : incident[j]) {
-          const auto& t = m.faces[faces[i]];
-          const P2 a = at(t[std::size_t((k + 1) % 3)], X), b = at(t[std::size_t((k + 2) % 3)], X);
-          const double A0 = area2(X[j], a, b);
-          // area2(x + s d, a, b) is linear in s.
-          const P2 moved{{X[j][0] + dir[0], X[j][1] + dir[1]}};
-          const double A1d = area2(moved, a, b) - A0;
-          if(A1d < 0)
-            amax = (std::min)(amax, 0.9 * A0 / -A1d);
-        }
-        double alpha = amax;
-        for(int ls = 0; ls < 12; ++ls, alpha *= 0.5) {
-          const P2 y{{X[j][0] + alpha * dir[0], X[j][1] + alpha * dir[1]}};
-          const double e1 = local(j, y, nullptr);
-          if(e1 < e0) {
-            X[j] = y;
-            improvement += e0 - e1;
-            break;
-          }
-        }
-      }
-      // Stop when a sweep gains little, unless the energy is still far above its minimum
-      // (4 times the area: every triangle an isometry), as in charts crowded by the mean-value map.
-      if(improvement <= 1e-9 * E || (improvement <= 1e-4 * E && E <= 2 * ideal))
-        break;
-      E -= improvement;
-    }
-    E = energy(X);
-    // Keep the result only if every triangle is exactly positively oriented.
-    bool reverted = false;
-    for(std::size_t i = 0; i < nf; ++i) {
-      const auto& t = m.faces[faces[i]];
-      if(orient(at(t[0], X), at(t[1], X), at(t[2], X)) <= 0) {
-        X = X0;
-        reverted = true;
-        break;
-      }
-    }
+    if(coords.empty())
+      return;
+    const Map_problem P = make_problem(faces, [scale](std::size_t) { return scale; }, var);
+    std::vector<double> x(coords.size());
+    for(std::size_t i = 0; i < coords.size(); ++i)
+      x[i] = image[coords[i].first][std::size_t(coords[i].second)];
+    const std::vector<double> x0 = x;
+    const double E0 = P.symmetric_dirichlet(x, nullptr);
+    const int done = minimize_projected_newton(P, x, iterations, 1e-5);
+    for(std::size_t i = 0; i < coords.size(); ++i)
+      image[coords[i].first][std::size_t(coords[i].second)] = x[i];
+    const bool reverted = non_positive(faces) > 0;
+    if(reverted)
+      for(std::size_t i = 0; i < coords.size(); ++i)
+        image[coords[i].first][std::size_t(coords[i].second)] = x0[i];
     if(std::getenv("PCP_MAP_DEBUG"))
-      std::cerr << "relax chart " << c << ": " << free.size() << " free, energy " << E0 << " -> " << E << " in "
-                << iterations_done << " iterations" << (reverted ? " (reverted)" : "") << "\n";
-    const auto fa = chart_frame_axes(out.charts[c].axis, out.charts[c].sign);
-    for(std::size_t i = 0; i < free.size(); ++i) {
-      image[free[i]][std::size_t(fa[0])] = X[i][0];
-      image[free[i]][std::size_t(fa[1])] = X[i][1];
-    }
+      std::cerr << "relax chart " << c << ": " << coords.size() / 2 << " free, energy " << E0 << " -> "
+                << P.symmetric_dirichlet(x, nullptr) << " in " << done << " Newton iterations"
+                << (reverted ? " (reverted)" : "") << "\n";
   }
 
   void embed_piece(std::size_t p, std::vector<std::size_t> faces)

@@ -6,16 +6,27 @@
 // (two for a vertex inside a chart, one for a vertex on a polycube edge, which then slides along
 // it, none for a corner); two energies on it (the symmetric Dirichlet energy, infinite on a
 // non-positive triangle, and the untangling energy of Garanzha et al. 2021, finite everywhere);
-// the largest step before a triangle's area reaches zero (Smith and Schaefer 2015); and an
-// L-BFGS minimiser with a backtracking line search limited by that step.
+// the largest step before a triangle's area reaches zero (Smith and Schaefer 2015); an L-BFGS
+// minimiser with a backtracking line search limited by that step; and a projected-Newton
+// minimiser of the symmetric Dirichlet energy (per-triangle Hessians made positive semidefinite,
+// Teran et al. 2005, a sparse Cholesky factorisation per iteration, the same line search).
 #ifndef CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_POLYCUBE_MAP_MAP_OPTIMIZER_H
 #define CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_POLYCUBE_MAP_MAP_OPTIMIZER_H
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
+#include <cstdlib>
 #include <deque>
+#include <fstream>
+#include <iostream>
+#include <string>
 #include <limits>
 #include <vector>
 
@@ -54,6 +65,40 @@ struct Map_problem
       rinv.push_back({{0, 0, 0, 0}});
       area.push_back(0);
     }
+  }
+
+  // Writes the problem and a point (binary, this machine's layout), for studying the optimisers
+  // outside the pipeline (PCP_MAP_DUMP); `load` reads it back.
+  void save(const std::string& file, const std::vector<double>& x) const
+  {
+    std::ofstream o(file, std::ios::binary);
+    const std::size_t nt = var.size();
+    o.write(reinterpret_cast<const char*>(&nt), sizeof nt);
+    o.write(reinterpret_cast<const char*>(&variables), sizeof variables);
+    o.write(reinterpret_cast<const char*>(var.data()), std::streamsize(nt * sizeof var[0]));
+    o.write(reinterpret_cast<const char*>(fixed.data()), std::streamsize(nt * sizeof fixed[0]));
+    o.write(reinterpret_cast<const char*>(rinv.data()), std::streamsize(nt * sizeof rinv[0]));
+    o.write(reinterpret_cast<const char*>(area.data()), std::streamsize(nt * sizeof area[0]));
+    o.write(reinterpret_cast<const char*>(x.data()), std::streamsize(variables * sizeof(double)));
+  }
+
+  bool load(const std::string& file, std::vector<double>& x)
+  {
+    std::ifstream i(file, std::ios::binary);
+    std::size_t nt = 0;
+    if(!i.read(reinterpret_cast<char*>(&nt), sizeof nt) || !i.read(reinterpret_cast<char*>(&variables), sizeof variables))
+      return false;
+    var.resize(nt);
+    fixed.resize(nt);
+    rinv.resize(nt);
+    area.resize(nt);
+    x.resize(variables);
+    i.read(reinterpret_cast<char*>(var.data()), std::streamsize(nt * sizeof var[0]));
+    i.read(reinterpret_cast<char*>(fixed.data()), std::streamsize(nt * sizeof fixed[0]));
+    i.read(reinterpret_cast<char*>(rinv.data()), std::streamsize(nt * sizeof rinv[0]));
+    i.read(reinterpret_cast<char*>(area.data()), std::streamsize(nt * sizeof area[0]));
+    i.read(reinterpret_cast<char*>(x.data()), std::streamsize(variables * sizeof(double)));
+    return bool(i);
   }
 
   Q2 at(std::size_t t, int k, const std::vector<double>& x) const
@@ -317,6 +362,152 @@ int minimize_lbfgs(std::vector<double>& x, const F& f, const Step& max_step, int
     slow = gain <= tolerance * std::abs(E) ? slow + 1 : 0;
     if(slow >= patience)
       break;
+  }
+  return it;
+}
+
+// Projected-Newton minimisation of the symmetric Dirichlet energy of P from x (every triangle
+// positive): per iteration, the Hessian of every triangle's energy with respect to its Jacobian
+// (4 x 4) is made positive semidefinite by raising its one possibly negative eigenvalue to zero
+// (the analytic eigensystem of Smith, de Goes and Kim 2019; Teran et al. 2005),
+// pulled back to the triangle's variables and assembled; the Newton system is solved by a sparse
+// LDLT factorisation (the pattern analysed once); the step starts at min(1, 0.9 x the largest step
+// before a triangle's area reaches zero) and is halved until the Armijo condition holds. Stops
+// after `iterations` iterations, or when an iteration lowers the energy by less than `tolerance`
+// relative. Returns the number of iterations done.
+inline int minimize_projected_newton(const Map_problem& P, std::vector<double>& x, int iterations, double tolerance)
+{
+  const std::size_t n = P.variables;
+  if(n == 0 || iterations <= 0)
+    return 0;
+  std::vector<double> g;
+  double E = P.symmetric_dirichlet(x, &g);
+  if(!std::isfinite(E))
+    return 0;
+  using SpMat = Eigen::SparseMatrix<double>;
+  Eigen::SimplicialLDLT<SpMat> solver;
+  bool analysed = false;
+  std::vector<Eigen::Triplet<double>> trip;
+  std::vector<double> xn(n), d(n), gn;
+  int it = 0;
+  for(; it < iterations; ++it) {
+    trip.clear();
+    trip.reserve(P.var.size() * 36 + n);
+    double diag = 0;
+    for(std::size_t t = 0; t < P.var.size(); ++t) {
+      if(!(P.area[t] > 0))
+        continue;
+      const Map_problem::Q2 q0 = P.at(t, 0, x), q1 = P.at(t, 1, x), q2 = P.at(t, 2, x);
+      const auto& R = P.rinv[t];
+      const double x1 = q1[0] - q0[0], x2 = q2[0] - q0[0], y1 = q1[1] - q0[1], y2 = q2[1] - q0[1];
+      const Eigen::Vector4d J(x1 * R[0] + x2 * R[2], x1 * R[1] + x2 * R[3], y1 * R[0] + y2 * R[2],
+                              y1 * R[1] + y2 * R[3]);
+      const double D = J[0] * J[3] - J[1] * J[2];
+      const double F = J.squaredNorm();
+      const Eigen::Vector4d c(J[3], -J[2], -J[1], J[0]); // d det / d J
+      const double iD = 1 / D, iD2 = iD * iD, iD3 = iD2 * iD, iD4 = iD2 * iD2;
+      Eigen::Matrix4d H = 2 * (1 + iD2) * Eigen::Matrix4d::Identity() - 4 * iD3 * (J * c.transpose() + c * J.transpose()) +
+                          6 * F * iD4 * c * c.transpose();
+      // - 2 F det^-3 times the Hessian of det.
+      H(0, 3) -= 2 * F * iD3;
+      H(3, 0) -= 2 * F * iD3;
+      H(1, 2) += 2 * F * iD3;
+      H(2, 1) += 2 * F * iD3;
+      // Projection to PSD, analytically (the eigensystem of an isotropic energy, Smith, de Goes
+      // and Kim 2019): with singular values s1 >= s2 > 0 the eigenvalues are 2 + 6 s_i^-4 (the two
+      // scalings), (P1 - P2) / (s1 - s2) > 0 (the flip) and, for the twist R90 U V^T / sqrt(2),
+      // (P1 + P2) / (s1 + s2) = 2 - 2 (|J|^2 - det) / det^3 (P_i = 2 s_i - 2 s_i^-3), the only one
+      // that can be negative: it is raised to zero.
+      const double twist = 2 - 2 * (F - D) * iD3;
+      if(twist < 0) {
+        const double psi = std::atan2(J[2] - J[1], J[0] + J[3]); // angle of the polar rotation U V^T
+        const double cs = std::cos(psi), sn = std::sin(psi);
+        const Eigen::Vector4d t(-sn / std::sqrt(2.0), -cs / std::sqrt(2.0), cs / std::sqrt(2.0), -sn / std::sqrt(2.0));
+        H -= twist * t * t.transpose();
+      }
+      // J = B q with q = (x0, y0, x1, y1, x2, y2).
+      const double gk[3][2] = {{-(R[0] + R[2]), -(R[1] + R[3])}, {R[0], R[1]}, {R[2], R[3]}};
+      Eigen::Matrix<double, 4, 6> B = Eigen::Matrix<double, 4, 6>::Zero();
+      for(int k = 0; k < 3; ++k) {
+        B(0, 2 * k) = gk[k][0];
+        B(1, 2 * k) = gk[k][1];
+        B(2, 2 * k + 1) = gk[k][0];
+        B(3, 2 * k + 1) = gk[k][1];
+      }
+      const Eigen::Matrix<double, 6, 6> K = P.area[t] * (B.transpose() * H * B);
+      std::size_t id[6];
+      for(int k = 0; k < 3; ++k)
+        for(int j = 0; j < 2; ++j)
+          id[2 * k + j] = P.var[t][std::size_t(k)][std::size_t(j)];
+      for(int a = 0; a < 6; ++a) {
+        if(id[a] == Map_problem::none)
+          continue;
+        diag = (std::max)(diag, K(a, a));
+        for(int b = 0; b < 6; ++b)
+          if(id[b] != Map_problem::none)
+            trip.emplace_back(int(id[a]), int(id[b]), K(a, b));
+      }
+    }
+    // A tiny regularisation keeps variables of degenerate rest triangles only solvable.
+    const double reg = 1e-10 * (diag > 0 ? diag : 1.0);
+    for(std::size_t i = 0; i < n; ++i)
+      trip.emplace_back(int(i), int(i), reg);
+    const Eigen::Index dim = static_cast<Eigen::Index>(n);
+    SpMat A(dim, dim);
+    A.setFromTriplets(trip.begin(), trip.end());
+    if(!analysed) {
+      solver.analyzePattern(A);
+      analysed = true;
+    }
+    solver.factorize(A);
+    if(solver.info() != Eigen::Success)
+      break;
+    Eigen::VectorXd rhs(dim);
+    for(std::size_t i = 0; i < n; ++i)
+      rhs[Eigen::Index(i)] = -g[i];
+    const Eigen::VectorXd sol = solver.solve(rhs);
+    if(solver.info() != Eigen::Success)
+      break;
+    double slope = 0;
+    for(std::size_t i = 0; i < n; ++i) {
+      d[i] = sol[Eigen::Index(i)];
+      slope += d[i] * g[i];
+    }
+    if(!(slope < 0)) {
+      // Not a descent direction (round-off): use the gradient.
+      for(std::size_t i = 0; i < n; ++i)
+        d[i] = -g[i];
+      slope = 0;
+      for(std::size_t i = 0; i < n; ++i)
+        slope -= g[i] * g[i];
+      if(!(slope < 0))
+        break;
+    }
+    double step = (std::min)(1.0, 0.9 * P.maximum_step(x, d));
+    double En = std::numeric_limits<double>::infinity();
+    bool accepted = false;
+    for(int ls = 0; ls < 50 && step > 0; ++ls, step *= 0.5) {
+      for(std::size_t i = 0; i < n; ++i)
+        xn[i] = x[i] + step * d[i];
+      En = P.symmetric_dirichlet(xn, &gn);
+      if(std::isfinite(En) && En <= E + 1e-4 * step * slope) {
+        accepted = true;
+        break;
+      }
+    }
+    if(std::getenv("PCP_MAP_DEBUG_NEWTON"))
+      std::cerr << "  newton " << it << ": E " << E << " -> " << En << " step " << step << (accepted ? "" : " (rejected)")
+                << "\n";
+    if(!accepted)
+      break;
+    const double gain = E - En;
+    x.swap(xn);
+    g.swap(gn);
+    E = En;
+    if(gain <= tolerance * std::abs(E)) {
+      ++it;
+      break;
+    }
   }
   return it;
 }
