@@ -1,10 +1,15 @@
 // polycube_morph [SOURCE TARGET] [--polycube FILE] [--features FILE] [--frames N] [--samples N] [--out DIR]
+//                [--texture [IMAGE]]
 // The main example: cross-parameterizes two closed triangle meshes of the same genus through one
 // polycube structure (CGAL::polycube_cross_parameterize), builds the compatible semi-regular pair
 // and morphs between them. Without SOURCE and TARGET it runs on the generated animal pair.
 // Writes DIR/source_on_target.off, DIR/remesh_source.off, DIR/remesh_target.off,
 // DIR/frame_KKK.off, DIR/morph.glb and DIR/report.json (fields in the README). Progress and the
-// time of every stage on stderr.
+// time of every stage on stderr. With --texture, the source's texture (its own image with
+// per-corner UVs for an OBJ with vt and an MTL, or IMAGE for those UVs, else a procedural 3D
+// checkerboard) is baked into a polycube atlas (DIR/polycube_texture.png) and transferred:
+// DIR/target.obj + target.mtl, DIR/source.obj + source.mtl, and morph.glb is textured
+// (TEXCOORD_0, the PNG embedded).
 // Exit status: 0 success (the cross map is certified bijective), 1 usage, 2 bad input (what and
 // where), 3 the method cannot succeed (which stage and why; also an uncertified map, whose files
 // are written for inspection and labelled so in report.json and on stderr).
@@ -14,6 +19,7 @@
 #include <CGAL/Polycube_cross_param/Morph_gltf.h>
 #include <CGAL/Polycube_cross_param/Morph_output.h>
 #include <CGAL/Polycube_cross_param/Polycube_io.h>
+#include <CGAL/Polycube_cross_param/Texture_transfer.h>
 #include <CGAL/Polycube_cross_param/check_mesh.h>
 #include <CGAL/polycube_cross_parameterize.h>
 
@@ -77,6 +83,7 @@ int main(int argc, char** argv)
   CLI::App app{"Cross-parameterize two closed meshes through one polycube structure and morph between them"};
   std::string source_file, target_file, polycube_file, features_file, out_dir = "polycube_morph_out";
   std::size_t frames = 11, samples = 4;
+  std::string texture_image;
   app.add_option("source", source_file, "source mesh (OFF, OBJ, PLY, STL); default: the generated animal_a.off");
   app.add_option("target", target_file, "target mesh; default: the generated animal_b.off");
   app.add_option("--polycube", polycube_file, "one polycube file for both meshes (default: automatic)");
@@ -84,6 +91,11 @@ int main(int argc, char** argv)
   app.add_option("--frames", frames, "number of morph frames, at least 2 (default 11)");
   app.add_option("--samples", samples, "samples per squarelet edge of the semi-regular mesh (default 4)");
   app.add_option("--out", out_dir, "output folder (default polycube_morph_out)");
+  CLI::Option* texture_option =
+      app.add_option("--texture", texture_image,
+                     "transfer the source's texture (its OBJ's own image, IMAGE for its UVs, else a procedural "
+                     "checkerboard) to the target and onto morph.glb; put it after SOURCE TARGET or write --texture=IMAGE")
+          ->expected(0, 1);
   try {
     app.parse(argc, argv);
   } catch(const CLI::ParseError& e) {
@@ -98,6 +110,7 @@ int main(int argc, char** argv)
     target_file = (fs::path(PCP_GENERATED_DIR) / "animal_b.off").string();
   }
 
+  const bool textured = texture_option->count() > 0;
   const auto t_start = Clock::now();
   json report = empty_report();
   json& seconds = report["seconds"];
@@ -138,8 +151,12 @@ int main(int argc, char** argv)
       inputs.push_back(features_file);
     if(!polycube_file.empty())
       inputs.push_back(polycube_file);
+    if(!texture_image.empty())
+      inputs.push_back(texture_image);
     std::vector<std::string> names{"source_on_target.off", "remesh_source.off", "remesh_target.off", "morph.glb",
                                    "report.json"};
+    if(textured)
+      names.insert(names.end(), {"target.obj", "target.mtl", "source.obj", "source.mtl", "polycube_texture.png"});
     if(frames >= 2)
       for(std::size_t k = 0; k < frames; ++k)
         names.push_back(pcp::frame_file_name(k, frames));
@@ -161,6 +178,20 @@ int main(int argc, char** argv)
     const pcp::Mesh_check_report rs = pcp::read_closed_manifold_mesh(source_file, source);
     const pcp::Mesh_check_report rt = pcp::read_closed_manifold_mesh(target_file, target);
     pcp::check_same_genus(rs, rt);
+    // The texture of the source: an OBJ with UVs is used in its own vertex and face order (the
+    // order of its UV triangles).
+    pcp::Source_texture source_texture;
+    if(textured) {
+      source_texture = pcp::read_source_texture(source_file, texture_image);
+      if(source_texture.has_uvs && source_texture.textured.triangles.size() == num_faces(source))
+        source = pcp::make_surface_mesh(source_texture.textured);
+      else if(source_texture.has_uvs)
+        return fail(2, source_file + ": its " + std::to_string(source_texture.textured.triangles.size()) +
+                           " textured triangles are not the " + std::to_string(num_faces(source)) +
+                           " faces of the checked mesh (repaired on reading): the UVs cannot be used");
+      report["texture"] = {{"source", source_texture.has_image() ? "image" : "procedural 3D checkerboard"},
+                           {"image", source_texture.has_image() ? json(source_texture.image_file) : json(nullptr)}};
+    }
     report["source"] = {{"file", source_file}, {"vertices", num_vertices(source)}, {"faces", num_faces(source)},
                         {"genus", *rs.genus}};
     report["target"] = {{"file", target_file}, {"vertices", num_vertices(target)}, {"faces", num_faces(target)},
@@ -214,13 +245,8 @@ int main(int argc, char** argv)
       std::vector<Point> on_target;
       for(const pcp::Surface_location& l : cm.source_to_target)
         on_target.push_back(l.point);
-      std::vector<pcp::Index_triangle> tris;
-      for(auto f : faces(source)) {
-        const auto h = halfedge(f, source);
-        tris.push_back({{std::size_t(CGAL::source(h, source)), std::size_t(CGAL::target(h, source)),
-                         std::size_t(CGAL::target(next(h, source), source))}});
-      }
-      pcp::write_triangle_off((fs::path(out_dir) / "source_on_target.off").string(), on_target, tris);
+      pcp::write_triangle_off((fs::path(out_dir) / "source_on_target.off").string(), on_target,
+                              pcp::index_triangles(source));
     }
 
     stage_name = "remeshing";
@@ -258,9 +284,57 @@ int main(int argc, char** argv)
     const pcp::Linear_interpolation<Point> morph(cmesh.source_points, aligned);
     pcp::write_morph_frames_off(out_dir, cmesh.triangles, morph, frames);
     lap("frames");
-    pcp::write_morph_glb((fs::path(out_dir) / "morph.glb").string(), cmesh.triangles, morph, frames);
-    lap("gltf");
-    report["morph"] = {{"frames", frames}, {"interpolation", "linear"}, {"frame", "source"}};
+    if(!textured) {
+      pcp::write_morph_glb((fs::path(out_dir) / "morph.glb").string(), cmesh.triangles, morph, frames);
+      lap("gltf");
+    } else {
+      // The texture lives on the source polycube: baked once through F_S^-1, then every mesh
+      // with points on the source gets UVs from them (the target through the cross map, the
+      // remesh through its source locations), triangles split along the squarelets.
+      stage_name = "texture";
+      if(!cm.source_map->polycube())
+        return fail(3, "the source's polycube map has no voxel form for the atlas: " + cm.source_map->polycube_problem());
+      pcp::Polycube_texture_transfer<> transfer(*cm.source_map, source);
+      const pcp::Atlas_preimages& pre = transfer.bake_source(source, source_texture);
+      const std::string png = "polycube_texture.png";
+      const fs::path dir(out_dir);
+      transfer.atlas().write_png((dir / png).string());
+      const pcp::Polycube_uv_layout target_layout =
+          transfer.layout_of_locations(pcp::index_triangles(target), cm.target_to_source);
+      pcp::write_textured_obj((dir / "target.obj").string(),
+                              pcp::make_textured_mesh(target_layout.split, target_layout.triangles,
+                                                      pcp::vertex_points(target), transfer.atlas(), png));
+      const pcp::Polycube_uv_layout source_layout = transfer.layout_of_vertices(pcp::index_triangles(source));
+      pcp::write_textured_obj((dir / "source.obj").string(),
+                              pcp::make_textured_mesh(source_layout.split, source_layout.triangles,
+                                                      pcp::vertex_points(source), transfer.atlas(), png));
+      const pcp::Polycube_uv_layout morph_layout = transfer.layout_of_locations(cmesh.triangles, cmesh.source_locations);
+      lap("texture");
+      pcp::write_morph_glb((dir / "morph.glb").string(), pcp::make_morph_texture(morph_layout, transfer.atlas()), morph,
+                           frames);
+      lap("gltf");
+      auto layout_json = [](const pcp::Polycube_uv_layout& l) {
+        return json{{"triangles", l.triangles.size()}, {"pieces", l.split.triangles.size()},
+                    {"far_triangles", l.far.size()}, {"clamped_triangles", l.clamped.size()}};
+      };
+      json& tx = report["texture"];
+      tx["atlas"] = {{"width", transfer.atlas().width()},
+                     {"height", transfer.atlas().height()},
+                     {"tile_size", transfer.atlas().tile_size()},
+                     {"squarelets", transfer.surface().number_of_squarelets()},
+                     {"texels_rasterized", pre.rasterized},
+                     {"texels_located", pre.located}};
+      tx["target_layout"] = layout_json(target_layout);
+      tx["source_layout"] = layout_json(source_layout);
+      tx["morph_layout"] = layout_json(morph_layout);
+      std::cerr << "[polycube_morph] texture: " << (source_texture.has_image() ? source_texture.image_file
+                                                                              : std::string("procedural checkerboard"))
+                << " baked into a " << transfer.atlas().width() << " x " << transfer.atlas().height()
+                << " atlas; clamped triangles: target " << target_layout.clamped.size() << " of "
+                << target_layout.triangles.size() << ", morph " << morph_layout.clamped.size() << " of "
+                << morph_layout.triangles.size() << "\n";
+    }
+    report["morph"] = {{"frames", frames}, {"interpolation", "linear"}, {"frame", "source"}, {"textured", textured}};
     if(!r.bijective) {
       auto map_state = [](const std::shared_ptr<pcp::Polycube_map>& m) {
         return m->certificate().bijective ? std::string("certified")
@@ -284,6 +358,7 @@ int main(int argc, char** argv)
   write_report(0, "", "");
   std::cerr << "[polycube_morph] total: " << seconds["total"].get<double>() << " s\n";
   std::cout << "Output written to " << fs::absolute(out_dir).string()
-            << " (source_on_target.off, remesh_source.off, remesh_target.off, frame_*.off, morph.glb, report.json)\n";
+            << " (source_on_target.off, remesh_source.off, remesh_target.off, frame_*.off, morph.glb, report.json"
+            << (textured ? ", target.obj, source.obj, polycube_texture.png" : "") << ")\n";
   return 0;
 }

@@ -6,11 +6,14 @@
 #   (default 3.2); --y-up: the files are +Y up (imported
 #   with Blender's Y-up conversion); --also: more meshes, placed side by side along +X.
 # SPDX-License-Identifier: GPL-3.0-or-later
-import math
+import os
 import sys
 
 import bpy
 from mathutils import Vector
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from blender_scene import print_materials, render_objects  # noqa: E402
 
 argv = sys.argv[sys.argv.index('--') + 1:] if '--' in sys.argv else []
 if len(argv) < 2:
@@ -64,44 +67,8 @@ if not objects:
 for ob in objects:
     me = ob.data
     print('MESH', ob.name, 'vertices', len(me.vertices), 'faces', len(me.polygons), 'uv_layers', len(me.uv_layers))
-    for m in me.materials:
-        images = [n.image for n in m.node_tree.nodes if n.type == 'TEX_IMAGE' and n.image] if m and m.use_nodes else []
-        for im in images:
-            print('MATERIAL', m.name, 'image', im.filepath, im.size[0], 'x', im.size[1])
-        if not images:
-            print('MATERIAL', m.name if m else None, 'has no image')
+    print_materials(me)
 
-# Frame the objects: camera along `view` from the bounding-box centre.
 pts = [ob.matrix_world @ Vector(c) for ob in objects for c in ob.bound_box]
-lo = Vector((min(p.x for p in pts), min(p.y for p in pts), min(p.z for p in pts)))
-hi = Vector((max(p.x for p in pts), max(p.y for p in pts), max(p.z for p in pts)))
-centre, radius = (lo + hi) / 2, (hi - lo).length / 2
-scene = bpy.context.scene
-cam_data = bpy.data.cameras.new('camera')
-cam_data.lens = 50
-cam = bpy.data.objects.new('camera', cam_data)
-scene.collection.objects.link(cam)
-d = view.normalized()
-cam.location = centre + d * radius * distance
-cam.rotation_euler = (-d).to_track_quat('-Z', 'Y').to_euler()
-scene.camera = cam
-sun_data = bpy.data.lights.new('sun', 'SUN')
-sun_data.energy = 3.0
-sun = bpy.data.objects.new('sun', sun_data)
-sun.rotation_euler = (Vector((0.4, -0.6, 1.0))).normalized().to_track_quat('Z', 'Y').to_euler()
-scene.collection.objects.link(sun)
-world = bpy.data.worlds.new('world')
-world.use_nodes = True
-world.node_tree.nodes['Background'].inputs[0].default_value = (0.9, 0.9, 0.92, 1)
-world.node_tree.nodes['Background'].inputs[1].default_value = 0.8
-scene.world = world
-scene.render.engine = 'CYCLES'
-scene.cycles.device = 'CPU'
-scene.cycles.samples = samples
-scene.cycles.use_denoising = False
-scene.render.resolution_x, scene.render.resolution_y = width, height
-scene.render.film_transparent = False
-scene.view_settings.view_transform = 'Standard'
-scene.render.filepath = out_png
-bpy.ops.render.render(write_still=True)
+render_objects(pts, out_png, width, height, samples, view, distance)
 print('RENDERED', out_png)

@@ -14,6 +14,10 @@ two compatible meshes (one connectivity, two position sets), and the baseline
 
 #include <CGAL/Polycube_cross_param/Cross_parameterization_error.h>
 
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/properties.h>
+
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -26,6 +30,47 @@ namespace Polycube_cross_param {
 
 /// A triangle of a compatible mesh pair: three vertex indices, counter-clockwise seen from outside.
 using Index_triangle = std::array<std::size_t, 3>;
+
+/*!
+\brief returns the triangles of a triangle mesh as vertex indices, one per face in the order of
+`faces(mesh)`, its corners in the order `source(h)`, `target(h)`, `target(next(h))` of
+`h = halfedge(f)` (the corner order of the barycentric coordinates of `Surface_location`).
+\tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+\param mesh the mesh
+\return the triangles; vertex `i` is the i-th of `vertices(mesh)` (its initialized vertex index)
+*/
+template <class TriangleMesh>
+std::vector<Index_triangle> index_triangles(const TriangleMesh& mesh)
+{
+  const auto vim = CGAL::get_initialized_vertex_index_map(mesh);
+  std::vector<Index_triangle> out;
+  out.reserve(static_cast<std::size_t>(num_faces(mesh)));
+  for(auto f : faces(mesh)) {
+    const auto h = halfedge(f, mesh);
+    out.push_back({{static_cast<std::size_t>(get(vim, source(h, mesh))), static_cast<std::size_t>(get(vim, target(h, mesh))),
+                    static_cast<std::size_t>(get(vim, target(next(h, mesh), mesh)))}});
+  }
+  return out;
+}
+
+/*!
+\brief returns the positions of the vertices of a mesh, in the order of `vertices(mesh)` (the
+vertex indices of `index_triangles()`).
+\tparam Mesh a model of `VertexListGraph` with an internal vertex point map
+\param mesh the mesh
+\return the positions
+*/
+template <class Mesh>
+std::vector<typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::const_type>::value_type>
+vertex_points(const Mesh& mesh)
+{
+  const auto vpm = get(CGAL::vertex_point, mesh);
+  std::vector<typename boost::property_traits<decltype(vpm)>::value_type> out;
+  out.reserve(static_cast<std::size_t>(num_vertices(mesh)));
+  for(auto v : vertices(mesh))
+    out.push_back(get(vpm, v));
+  return out;
+}
 
 /*!
 \brief Base class of the shape interpolations: the vertex positions of one connectivity at any

@@ -14,6 +14,8 @@
 #include <CGAL/Polycube_cross_param/Polycube_map.h>
 #include <CGAL/Polycube_cross_param/Polycube_surface.h>
 #include <CGAL/Polycube_cross_param/Polycube_texture_atlas.h>
+#include <CGAL/Polycube_cross_param/Procedural_textures.h>
+#include <CGAL/Polycube_cross_param/Shape_interpolation.h>
 #include <CGAL/Polycube_cross_param/Squarelet_split.h>
 #include <CGAL/Polycube_cross_param/Texture_error.h>
 #include <CGAL/Polycube_cross_param/Textured_obj_io.h>
@@ -21,6 +23,10 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <filesystem>
+#include <memory>
 
 #include <algorithm>
 #include <array>
@@ -1106,6 +1112,274 @@ Morph_texture make_morph_texture(const Polycube_uv_layout& layout, const Polycub
   out.image = atlas.image();
   return out;
 }
+
+/*!
+\brief The texture a source mesh file brings: the OBJ's per-corner texture coordinates and the
+image they index (`read_source_texture()`).
+*/
+struct Source_texture
+{
+  /// The OBJ's vertices, triangles and per-corner UVs (empty when the file is not an OBJ).
+  Textured_mesh textured;
+  /// Every triangle of `textured` has three valid texture coordinates.
+  bool has_uvs = false;
+  /// The image of the UVs: the one given, else the MTL's `map_Kd` (a path); "" when there is none.
+  std::string image_file;
+
+  /// \return whether the source has an image texture (UVs and an image).
+  bool has_image() const { return has_uvs && !image_file.empty(); }
+};
+
+/*!
+\brief reads the texture of a source mesh file: for an OBJ, its per-corner texture coordinates
+(`read_textured_obj()`; the MTL named by `mtllib`, else the MTL of the same stem beside it) and
+the image of its material; nothing for other formats.
+\param mesh_file the source mesh file
+\param image_file an image to use instead of the MTL's `map_Kd` ("" for the MTL's)
+\return the texture; `has_image()` false when the file brings none
+\throws Texture_error `cannot_read_mesh` for an OBJ line that cannot be read,
+        `invalid_location` when `image_file` is given but the mesh has no UVs on every corner
+*/
+inline Source_texture read_source_texture(const std::string& mesh_file, const std::string& image_file = "")
+{
+  namespace fs = std::filesystem;
+  Source_texture out;
+  const std::string ext = fs::path(mesh_file).extension().string();
+  if(ext == ".obj" || ext == ".OBJ") {
+    const fs::path mtl = fs::path(mesh_file).replace_extension(".mtl");
+    const bool beside = fs::exists(mtl);
+    out.textured = read_textured_obj(mesh_file, beside ? mtl.string() : std::string());
+    out.has_uvs = !out.textured.uvs.empty() && out.textured.uv_triangles.size() == out.textured.triangles.size();
+    for(const auto& t : out.textured.uv_triangles)
+      for(std::size_t i : t)
+        out.has_uvs = out.has_uvs && i < out.textured.uvs.size();
+    if(out.has_uvs && !out.textured.texture.empty())
+      out.image_file = (fs::path(out.textured.material_file).parent_path() / out.textured.texture).string();
+  }
+  if(!image_file.empty()) {
+    if(!out.has_uvs)
+      throw Texture_error(Texture_error_code::invalid_location,
+                          "the image " + image_file + " needs a source OBJ with texture coordinates (vt) on every corner; " +
+                              mesh_file + " has none");
+    out.image_file = image_file;
+  }
+  return out;
+}
+
+/*!
+\brief The colour of a point of a mesh given by a function of its position: the adaptor of a
+procedural texture of space (`Checkerboard_3d`, `Position_color`) to
+`Polycube_map_texturing::bake()`, which asks for colours at a face and barycentric coordinates.
+\tparam PointColor a callable `Color(const Point_3&)` (`Point_3` of
+        `Exact_predicates_inexact_constructions_kernel`)
+*/
+template <class PointColor>
+class Surface_point_color
+{
+public:
+  /// The point type.
+  using Point_3 = Exact_predicates_inexact_constructions_kernel::Point_3;
+
+  /*!
+  \brief records the triangles and vertex positions of a mesh.
+  \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map
+  \param mesh the mesh (its faces in the order of `faces(mesh)`, corners from `halfedge(f)`)
+  \param colour the function of position
+  */
+  template <class TriangleMesh>
+  Surface_point_color(const TriangleMesh& mesh, PointColor colour)
+    : triangles_(index_triangles(mesh)), colour_(std::move(colour))
+  {
+    for(const auto& p : vertex_points(mesh))
+      points_.emplace_back(to_double(p.x()), to_double(p.y()), to_double(p.z()));
+  }
+
+  /*!
+  \brief returns the colour at a point of the mesh.
+  \param face a face index
+  \param b barycentric coordinates in it
+  \return the colour of its position
+  */
+  Color operator()(std::size_t face, const std::array<double, 3>& b) const
+  {
+    const Index_triangle& t = triangles_.at(face);
+    const Point_3 &p = points_[t[0]], &q = points_[t[1]], &r = points_[t[2]];
+    return colour_(Point_3(b[0] * p.x() + b[1] * q.x() + b[2] * r.x(), b[0] * p.y() + b[1] * q.y() + b[2] * r.y(),
+                           b[0] * p.z() + b[1] * q.z() + b[2] * r.z()));
+  }
+
+private:
+  std::vector<Index_triangle> triangles_;
+  std::vector<Point_3> points_;
+  PointColor colour_;
+};
+
+/*!
+\brief returns the procedural texture used when a source has none: a 3D checkerboard whose cubes
+have side `diagonal / cells` (the mesh's bounding-box diagonal), aligned with its bounding box.
+\tparam Mesh a model of `VertexListGraph` with an internal vertex point map
+\param mesh the mesh
+\param cells the number of cubes along the diagonal (at least 1)
+\return the checkerboard
+*/
+template <class Mesh>
+Checkerboard_3d checkerboard_of(const Mesh& mesh, int cells)
+{
+  double lo[3] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  double hi[3] = {-lo[0], -lo[0], -lo[0]};
+  for(const auto& p : vertex_points(mesh)) {
+    const double x[3] = {to_double(p.x()), to_double(p.y()), to_double(p.z())};
+    for(int a = 0; a < 3; ++a) {
+      lo[a] = (std::min)(lo[a], x[a]);
+      hi[a] = (std::max)(hi[a], x[a]);
+    }
+  }
+  const double diag = std::sqrt(CGAL::square(hi[0] - lo[0]) + CGAL::square(hi[1] - lo[1]) + CGAL::square(hi[2] - lo[2]));
+  Checkerboard_3d checker;
+  checker.cell_size = (diag > 0 ? diag : 1.0) / (std::max)(cells, 1);
+  checker.origin = {{lo[0], lo[1], lo[2]}};
+  return checker;
+}
+
+/// Options of `Polycube_texture_transfer`, with their defaults.
+struct Texture_transfer_options
+{
+  /// Tile size and target size of the atlas (default: tiles chosen so the atlas is about 1024 x 1024).
+  Texture_atlas_options atlas;
+  /// The polycube's grid is subdivided for the atlas into at most this many squarelets
+  /// (`subdivide_polycube_to()`: even texel density); 0 keeps the map's own polycube. Default 760.
+  std::size_t max_squarelets = 760;
+  /// Procedural texture (a source without one): checker cubes along the bounding-box diagonal. Default 12.
+  int checker_cells = 12;
+};
+
+/*!
+\brief Transfers a texture through the polycube map of a source mesh (ALGORITHM.md section 7):
+owns the polycube surface of the map's voxel form (subdivided for an even texel density), the
+atlas, the map's evaluation and the unfolder, bakes the source's texture into the atlas
+(`bake_source()`: its image with per-corner UVs, else a procedural checkerboard) and lays out on
+the atlas any mesh whose vertices are points of the source (`layout_of_vertices()`,
+`layout_of_locations()`: the source itself, the target through the cross map, a compatible remesh).
+\tparam GeomTraits the kernel of the polycube surface
+*/
+template <class GeomTraits = Exact_predicates_inexact_constructions_kernel>
+class Polycube_texture_transfer
+{
+public:
+  /// The polycube surface type.
+  using Surface = Polycube_surface<GeomTraits>;
+  /// The atlas type.
+  using Atlas = Polycube_texture_atlas<GeomTraits>;
+
+  /*!
+  \brief prepares the atlas on the polycube of a source map (not yet baked).
+  \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map
+  \param map the source's polycube map, with a voxel form (kept by pointer: it must outlive this object)
+  \param source the mesh the map was computed on (the same vertex and face order)
+  \param options atlas, subdivision and procedural texture options
+  \throws Texture_error `polycube_mismatch` when the map has no voxel form (with the map's
+          `polycube_problem()`), or as `Polycube_map_texturing` and `Polycube_texture_atlas`
+  */
+  template <class TriangleMesh>
+  Polycube_texture_transfer(const Polycube_map& map, const TriangleMesh& source,
+                            const Texture_transfer_options& options = Texture_transfer_options())
+    : options_(options)
+  {
+    if(!map.polycube())
+      throw Texture_error(Texture_error_code::polycube_mismatch,
+                          "the source's polycube map has no voxel form: " + map.polycube_problem());
+    surface_ = std::make_unique<Surface>(options.max_squarelets > 0 ? subdivide_polycube_to(*map.polycube(), options.max_squarelets)
+                                                                    : *map.polycube());
+    atlas_ = std::make_unique<Atlas>(*surface_, options.atlas);
+    texturing_ = std::make_unique<Polycube_map_texturing<GeomTraits>>(map, *surface_, source);
+    unfolder_ = std::make_unique<Squarelet_unfolder<GeomTraits>>(*surface_);
+  }
+
+  /*!
+  \brief bakes any function of the source surface into the atlas.
+  \tparam SurfaceColor a callable `Color(std::size_t face, const std::array<double, 3>& barycentric)`
+  \param colour the function
+  \return the preimages of the texels
+  */
+  template <class SurfaceColor>
+  const Atlas_preimages& bake(const SurfaceColor& colour)
+  {
+    preimages_ = texturing_->bake(*atlas_, colour);
+    return preimages_;
+  }
+
+  /*!
+  \brief bakes the source's own texture into the atlas: its image sampled at the per-corner UVs
+  when `texture.has_image()` (the source mesh must then be `make_surface_mesh(texture.textured)`),
+  else the procedural `checkerboard_of(source, checker_cells)`.
+  \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map
+  \param source the source mesh (the one given to the constructor)
+  \param texture the source's texture (`read_source_texture()`)
+  \return the preimages of the texels
+  \throws Texture_error `cannot_read_image` when the image cannot be read, or as `Uv_image_color`
+  */
+  template <class TriangleMesh>
+  const Atlas_preimages& bake_source(const TriangleMesh& source, const Source_texture& texture)
+  {
+    if(texture.has_image())
+      return bake(Uv_image_color(source, texture.textured, read_image(texture.image_file)));
+    return bake(Surface_point_color<Checkerboard_3d>(source, checkerboard_of(source, options_.checker_cells)));
+  }
+
+  /*!
+  \brief lays out triangles between vertices of the source on the atlas (`layout_on_polycube()`).
+  \param triangles triangles of source vertex indices (e.g. `index_triangles(source)`)
+  \return the layout
+  */
+  Polycube_uv_layout layout_of_vertices(const std::vector<Index_triangle>& triangles) const
+  {
+    std::vector<Polycube_point> points;
+    std::size_t n = 0;
+    for(const Index_triangle& t : triangles)
+      for(std::size_t v : t)
+        n = (std::max)(n, v + 1);
+    points.reserve(n);
+    for(std::size_t v = 0; v < n; ++v)
+      points.push_back(texturing_->point_of_vertex(v));
+    return layout_on_polycube(*unfolder_, triangles, points);
+  }
+
+  /*!
+  \brief lays out a mesh whose vertices are points of the source on the atlas.
+  \tparam Location a type with members `face` (a source face index) and `barycentric`
+          (`std::array<double, 3>`), e.g. `Surface_location`
+  \param triangles the mesh's triangles
+  \param locations every vertex's point on the source
+  \return the layout
+  */
+  template <class Location>
+  Polycube_uv_layout layout_of_locations(const std::vector<Index_triangle>& triangles,
+                                         const std::vector<Location>& locations) const
+  {
+    std::vector<Polycube_point> points;
+    points.reserve(locations.size());
+    for(const Location& l : locations)
+      points.push_back(texturing_->point_of_location(l.face, l.barycentric));
+    return layout_on_polycube(*unfolder_, triangles, points);
+  }
+
+  /// \return the polycube surface of the atlas.
+  const Surface& surface() const { return *surface_; }
+  /// \return the atlas.
+  const Atlas& atlas() const { return *atlas_; }
+  /// \return the evaluation of the source's map.
+  const Polycube_map_texturing<GeomTraits>& texturing() const { return *texturing_; }
+  /// \return the preimages of the last bake (empty before).
+  const Atlas_preimages& preimages() const { return preimages_; }
+
+private:
+  Texture_transfer_options options_;
+  std::unique_ptr<Surface> surface_;
+  std::unique_ptr<Atlas> atlas_;
+  std::unique_ptr<Polycube_map_texturing<GeomTraits>> texturing_;
+  std::unique_ptr<Squarelet_unfolder<GeomTraits>> unfolder_;
+  Atlas_preimages preimages_;
+};
 
 } // namespace Polycube_cross_param
 } // namespace CGAL

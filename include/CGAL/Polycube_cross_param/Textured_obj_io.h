@@ -35,6 +35,9 @@ struct Textured_mesh
   std::vector<std::array<std::size_t, 3>> uv_triangles;    ///< per-corner indices into `uvs`, one per triangle
   std::string material = "polycube_texture";               ///< material name (`newmtl` / `usemtl`)
   std::string texture;                                     ///< image file of `map_Kd`, relative to the MTL file
+  /// The MTL file `read_textured_obj()` read ("" when none; not used by `write_textured_obj()`):
+  /// `texture` is relative to its folder.
+  std::string material_file;
 };
 
 /*!
@@ -250,8 +253,10 @@ inline Textured_mesh read_textured_obj(const std::string& obj_path, const std::s
     mtl = mtl_path;
   else if(!mtllib.empty())
     mtl = std::filesystem::path(obj_path).parent_path() / mtllib;
-  if(!mtl.empty())
+  if(!mtl.empty()) {
     internal::read_mtl(mtl, mesh.material, mesh);
+    mesh.material_file = mtl.string();
+  }
   if(mesh.material.empty())
     mesh.material = "default";
   return mesh;
