@@ -50,3 +50,31 @@ def print_materials(mesh):
             print('MATERIAL', m.name, 'image', im.filepath or im.name, im.size[0], 'x', im.size[1])
         if not images:
             print('MATERIAL', m.name if m else None, 'has no image')
+
+
+class Render_options:
+    """The options both scripts share: --size W H, --samples N, --view x y z, --distance D."""
+
+    def __init__(self, width, height, samples, view, distance):
+        self.width, self.height, self.samples, self.view, self.distance = width, height, samples, view, distance
+
+    def parse(self, argv, i):
+        """Reads the shared option at argv[i]; returns the index after it, or None when argv[i]
+        is not one of them."""
+        if argv[i] == '--size':
+            self.width, self.height = int(argv[i + 1]), int(argv[i + 2])
+            return i + 3
+        if argv[i] == '--samples':
+            self.samples = int(argv[i + 1])
+            return i + 2
+        if argv[i] == '--view':
+            self.view = Vector((float(argv[i + 1]), float(argv[i + 2]), float(argv[i + 3])))
+            return i + 4
+        if argv[i] == '--distance':
+            self.distance = float(argv[i + 1])
+            return i + 2
+        return None
+
+    def render(self, points, out_png):
+        """render_objects() with these options."""
+        render_objects(points, out_png, self.width, self.height, self.samples, self.view, self.distance)

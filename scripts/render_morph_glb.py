@@ -15,24 +15,20 @@ import numpy
 from mathutils import Matrix, Vector
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from blender_scene import print_materials, render_objects  # noqa: E402
+from blender_scene import Render_options, print_materials  # noqa: E402
 
 argv = sys.argv[sys.argv.index('--') + 1:] if '--' in sys.argv else []
 if len(argv) < 2:
     print('usage: blender -b --python render_morph_glb.py -- MORPH.glb OUT.png [--frames K ...] [--size W H]')
     sys.exit(2)
 glb_path, out_png = argv[0], argv[1]
-width, height, samples, view, distance, frames = 1400, 600, 32, Vector((1.3, -0.35, 0.45)), 3.0, None
+opts = Render_options(1400, 600, 32, Vector((1.3, -0.35, 0.45)), 3.0)
+frames = None
 i = 2
 while i < len(argv):
-    if argv[i] == '--size':
-        width, height = int(argv[i + 1]), int(argv[i + 2]); i += 3
-    elif argv[i] == '--samples':
-        samples = int(argv[i + 1]); i += 2
-    elif argv[i] == '--view':
-        view = Vector((float(argv[i + 1]), float(argv[i + 2]), float(argv[i + 3]))); i += 4
-    elif argv[i] == '--distance':
-        distance = float(argv[i + 1]); i += 2
+    j = opts.parse(argv, i)
+    if j is not None:
+        i = j
     elif argv[i] == '--frames':
         i += 1
         frames = []
@@ -90,7 +86,7 @@ def world_box(o):
 
 # Side by side from left to right as the camera sees them (along the horizontal direction
 # perpendicular to the view), a gap of 10% of the largest extent between two of them.
-right_dir = Vector((-view.y, view.x, 0)).normalized()
+right_dir = Vector((-opts.view.y, opts.view.x, 0)).normalized()
 boxes = [world_box(o) for o in objects]
 gap = 0.1 * max((max(p[a] for p in bx) - min(p[a] for p in bx)) for bx in boxes for a in range(3))
 right = None
@@ -103,5 +99,5 @@ for o, pts in zip(objects, boxes):
         pts = world_box(o)
     right = max(p.dot(right_dir) for p in pts)
 
-render_objects([p for o in objects for p in world_box(o)], out_png, width, height, samples, view, distance)
+opts.render([p for o in objects for p in world_box(o)], out_png)
 print('RENDERED', out_png, 'frames', frames)

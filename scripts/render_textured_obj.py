@@ -13,25 +13,20 @@ import bpy
 from mathutils import Vector
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from blender_scene import print_materials, render_objects  # noqa: E402
+from blender_scene import Render_options, print_materials  # noqa: E402
 
 argv = sys.argv[sys.argv.index('--') + 1:] if '--' in sys.argv else []
 if len(argv) < 2:
     print('usage: blender -b --python render_textured_obj.py -- MESH.obj OUT.png [--size W H] [--samples N] [--view x y z]')
     sys.exit(2)
 obj_path, out_png = argv[0], argv[1]
-width, height, samples, view = 900, 700, 32, Vector((1.0, -1.3, 0.9))
-y_up, extra, distance = False, [], 3.2
+opts = Render_options(900, 700, 32, Vector((1.0, -1.3, 0.9)), 3.2)
+y_up, extra = False, []
 i = 2
 while i < len(argv):
-    if argv[i] == '--size':
-        width, height = int(argv[i + 1]), int(argv[i + 2]); i += 3
-    elif argv[i] == '--samples':
-        samples = int(argv[i + 1]); i += 2
-    elif argv[i] == '--view':
-        view = Vector((float(argv[i + 1]), float(argv[i + 2]), float(argv[i + 3]))); i += 4
-    elif argv[i] == '--distance':
-        distance = float(argv[i + 1]); i += 2
+    j = opts.parse(argv, i)
+    if j is not None:
+        i = j
     elif argv[i] == '--y-up':
         y_up = True; i += 1
     elif argv[i] == '--also':
@@ -70,5 +65,5 @@ for ob in objects:
     print_materials(me)
 
 pts = [ob.matrix_world @ Vector(c) for ob in objects for c in ob.bound_box]
-render_objects(pts, out_png, width, height, samples, view, distance)
+opts.render(pts, out_png)
 print('RENDERED', out_png)
