@@ -115,6 +115,13 @@ int main(int argc, char** argv)
       std::printf("    inverse: E_angle %.3f E_area %.3f; source %s; target %s\n", r.inverse_distortion.e_angle,
                   r.inverse_distortion.e_area, r.pairing.source_check.summary().c_str(),
                   r.pairing.target_check.summary().c_str());
+      // Phi chart by chart where it is not the direct mean-value map (or not one-to-one).
+      for(const auto* list : {&r.phi_charts, &r.phi_inverse_charts})
+        for(const pcp::Phi_chart_report& c : *list)
+          if(!c.one_to_one || c.method != "mean value")
+            std::printf("    %s chart %zu -> %zu (%zu corners): %s, %zu flipped, %zu bad boundary, %zu untangling moves%s\n",
+                        list == &r.phi_charts ? "phi" : "phi^-1", c.chart, c.image_chart, c.corners, c.method.c_str(),
+                        c.flipped, c.bad_boundary, c.untangle_moves, c.one_to_one ? "" : ", NOT one-to-one");
       const pcp::Embedding_quality& q = r.source_on_target;
       const pcp::Embedding_quality& b = r.target_on_source;
       std::printf("    embedding: source on target flipped %zu -> %zu, degenerate %zu -> %zu (%zu + %zu moves, %zu face "

@@ -13,15 +13,19 @@
 #include <CGAL/Polycube_cross_param/Polycube_map.h>
 #include <CGAL/Polycube_cross_param/internal/Pair_polycube/chart_embedding.h>
 #include <CGAL/Polycube_cross_param/internal/Pair_polycube/chart_map.h>
+#include <CGAL/Polycube_cross_param/internal/Pair_polycube/chart_untangling.h>
 #include <CGAL/Polycube_cross_param/internal/Pair_polycube/embedding_repair.h>
+#include <CGAL/Polycube_cross_param/internal/Pair_polycube/given_labelings.h>
 
 #include <boost/property_map/function_property_map.hpp>
 
 #include <array>
 #include <chrono>
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -67,6 +71,20 @@ struct Cross_map_options
   /// faces; kept when no incident triangle becomes bad and their symmetric Dirichlet energy
   /// decreases); 0 disables it.
   std::size_t embedding_smoothing_sweeps = 5;
+  /// A labeling of the source to use instead of the automatic one (0..5 per face, face index
+  /// order; it must be valid, see `check_polycube_labeling()`). Unset by default.
+  /// With `target_labels` also given, there is no automatic labeling and no pairing: the chart
+  /// correspondence of the two labelings is found by matching their chart structures (a seed
+  /// chart, then the cyclic order of neighbours around every matched chart; among several matches,
+  /// the one whose chart centroids are closest in the meshes' bounding boxes), checked by
+  /// `compare_chart_structures()`, and the cross map fails (`Cross_map_result::failure`) when the
+  /// two labelings do not share a structure. Alone, it replaces the source's automatic labeling and
+  /// the target is paired with it (`try_both_leaders` is then not used).
+  std::optional<std::vector<int>> source_labels;
+  /// A labeling of the ALIGNED target (the target after `target_to_source`; 0..5 per face of the
+  /// target, face index order; it must be valid). Unset by default. With `source_labels`, see
+  /// there; alone, the target leads: its labeling is carried to the source.
+  std::optional<std::vector<int>> target_labels;
 };
 
 /*!
@@ -89,6 +107,27 @@ struct Embedding_quality
 };
 
 /*!
+\brief How the map between the polycubes, \f$\Phi\f$ (or its inverse), was built and certified on one chart
+(`Cross_map_result::phi_charts`).
+*/
+struct Phi_chart_report
+{
+  std::size_t chart = 0;          ///< the chart of the map \f$\Phi\f$ starts from (its index in that map)
+  std::size_t image_chart = 0;    ///< the corresponding chart of the other map
+  std::size_t corners = 0;        ///< corners of the chart polygon (4 for a rectangle)
+  /// How the interior was placed: "mean value" (directly in the target polygon) or "through the
+  /// regular polygon" (both chart triangulations onto one convex polygon, composed), either followed
+  /// by ", relaxed" (one-to-one, then its symmetric Dirichlet energy lowered), ", untangled" (folded,
+  /// made one-to-one with the boundary fixed, then relaxed) or ", partly untangled"; or
+  /// "separable" (the polygons did not match) or "none" (no corresponding chart).
+  std::string method = "none";
+  std::size_t flipped = 0;        ///< image triangles not exactly positively oriented
+  std::size_t bad_boundary = 0;   ///< boundary edges off their side (+1 when the sides are not covered once)
+  std::size_t untangle_moves = 0; ///< interior vertices moved by the untangling (boundary fixed)
+  bool one_to_one = false;        ///< certified one-to-one onto the image chart's polygon
+};
+
+/*!
 \brief The cross map between two meshes with one polycube structure, and what each step did.
 
 The map between the polycubes, \f$\Phi: P_S \to P_T\f$, is defined chart by chart (same chart ids
@@ -104,8 +143,18 @@ exactly positively oriented (exact orientation predicate on the double coordinat
 polycube map certificate) and every boundary edge of the chart runs forward along one side of the
 target polygon with the sides covered once in total (exact coordinate comparisons; the corners are
 placed exactly): then the chart is mapped one-to-one onto the target polygon (argument
-principle). This always holds for a convex (rectangular) chart by Floater's theorem, usually for
-the others; charts that fail are counted in `charts_not_one_to_one`. For two equal polycubes it is the
+principle). This always holds for a convex (rectangular) chart by Floater's theorem. On a chart
+where it does not (a non-convex target polygon), both chart triangulations (the image triangles
+of \f$F_S\f$ in the source polygon and of \f$F_T\f$ in the target polygon) are mapped onto the
+regular polygon with as many corners (matched corners on the same corner, sides by arc length,
+interior by mean-value weights: one-to-one for both by Floater's theorem, the regular polygon
+being convex), and \f$\Phi\f$ at an interior source vertex is the first map composed with the
+inverse of the second (point location in the second's image); where the piecewise-affine
+interpolation of these values still folds a triangle, the chart is untangled with its boundary
+fixed (the untangling energy of Garanzha et al. 2021) and its symmetric Dirichlet energy lowered
+with flip-preventing steps; a one-to-one composed chart is relaxed likewise. The certificate is
+the same exact check; `phi_charts` and `phi_inverse_charts` tell what each chart needed, and
+charts that fail are counted in `charts_not_one_to_one`. For two equal polycubes it is the
 identity. A chart whose polygons do not have the same side directions (impossible with equal
 structures) falls back to the separable map \f$(\phi_u(u), \phi_v(v))\f$ through the corner
 coordinates or the bounding boxes. Every image point is then located on the target by the inverse
@@ -133,7 +182,11 @@ struct Cross_map_result
   std::vector<std::size_t> source_to_target_chart;
   std::size_t charts = 0;               ///< charts of the shared structure
   std::size_t corners = 0;              ///< corners of the shared structure
-  std::size_t charts_not_one_to_one = 0; ///< charts where \f$\Phi\f$ is not certified one-to-one (see above)
+  std::size_t charts_not_one_to_one = 0; ///< charts where \f$\Phi\f$ or its inverse is not certified one-to-one (see above)
+  /// For every source chart, how \f$\Phi\f$ was built there and its certificate.
+  std::vector<Phi_chart_report> phi_charts;
+  /// For every target chart, how \f$\Phi^{-1}\f$ was built there and its certificate.
+  std::vector<Phi_chart_report> phi_inverse_charts;
   bool source_certified = false;        ///< the source polycube map is certified bijective
   bool target_certified = false;        ///< the target polycube map is certified bijective
   /// Both maps certified, the structures equal and every chart map one-to-one.
@@ -176,7 +229,8 @@ std::vector<Surface_location> compose(const Polycube_map& from, const Polycube_m
                                       const std::vector<std::size_t>& chart_to, std::size_t n_vertices,
                                       const TriangleMesh& to_mesh, std::size_t& not_one_to_one, double& max_projection,
                                       std::vector<Polycube_map_point>& phi_of_refined,
-                                      std::vector<Exact_predicates_inexact_constructions_kernel::Point_3>& on_polycube)
+                                      std::vector<Exact_predicates_inexact_constructions_kernel::Point_3>& on_polycube,
+                                      std::vector<Phi_chart_report>& reports)
 {
   using Point_3 = Exact_predicates_inexact_constructions_kernel::Point_3;
   const auto& cf = from.image().charts;
@@ -189,16 +243,58 @@ std::vector<Surface_location> compose(const Polycube_map& from, const Polycube_m
   }
   std::vector<Chart_polygon_map> phi(cf.size());
   std::vector<Chart_embedding> embedding(cf.size());
+  reports.assign(cf.size(), Phi_chart_report());
   not_one_to_one = 0;
+  auto score = [](const Chart_embedding& e) {
+    return e.solved ? e.flipped + e.bad_boundary : std::numeric_limits<std::size_t>::max();
+  };
   for(std::size_t c = 0; c < cf.size(); ++c) {
+    Phi_chart_report& rep = reports[c];
+    rep.chart = c;
+    rep.corners = cf[c].polygon.size();
     if(chart_to[c] >= ct.size()) {
       ++not_one_to_one;
       continue;
     }
+    rep.image_chart = chart_to[c];
     phi[c].build(cf[c].polygon, ct[chart_to[c]].polygon, 1e-9 * diag);
-    if(phi[c].matched)
+    rep.method = "separable";
+    if(phi[c].matched) {
+      // Mean-value weights directly in the target polygon (one-to-one for a convex target); else
+      // through the regular n-gon (untangled if needed); else the first one untangled.
       embedding[c] = embed_chart(from.image(), c, cf[c].polygon, ct[chart_to[c]].polygon, phi[c].rotation, 1e-9 * diag);
-    if(!embedding[c].one_to_one())
+      rep.method = "mean value";
+      if(!embedding[c].one_to_one()) {
+        Chart_embedding e = embed_chart_through_convex(from.image(), c, cf[c].polygon, to.image(), chart_to[c],
+                                                       ct[chart_to[c]].polygon, phi[c].rotation);
+        if(score(e) < score(embedding[c])) {
+          embedding[c] = std::move(e);
+          rep.method = "through the regular polygon";
+        }
+        // Still folded: untangled with the boundary fixed (Garanzha et al.), then relaxed; a
+        // one-to-one map through the regular polygon is relaxed (its distortion), keeping it
+        // one-to-one.
+        if(embedding[c].solved && embedding[c].bad_boundary == 0) {
+          const bool was_one_to_one = embedding[c].one_to_one();
+          Chart_embedding d = embedding[c];
+          const Chart_triangles tris = chart_triangles(from.image(), c);
+          untangle_and_relax(from.image(), tris, ct[chart_to[c]].polygon, d.uv, 200);
+          certify_embedding(from.image(), tris, ct[chart_to[c]].polygon, d);
+          if(d.one_to_one()) {
+            embedding[c] = std::move(d);
+            rep.method += was_one_to_one ? ", relaxed" : ", untangled";
+          } else if(!was_one_to_one && score(d) < score(embedding[c])) {
+            embedding[c] = std::move(d);
+            rep.method += ", partly untangled";
+          }
+        }
+      }
+      rep.flipped = embedding[c].flipped;
+      rep.bad_boundary = embedding[c].bad_boundary;
+      rep.untangle_moves = embedding[c].untangle_moves;
+    }
+    rep.one_to_one = embedding[c].one_to_one();
+    if(!rep.one_to_one)
       ++not_one_to_one;
   }
   // Phi at every refined vertex of `from`: its embedding in the chart of its image (the arc-length
@@ -450,12 +546,119 @@ bool simplify_leading_labeling(const TriangleMesh& lead, const Polycube_map& lea
   return false;
 }
 
+// Whether a given labeling has one label in 0..5 per face of `tm` (else the reason in `failure`).
+template <class TriangleMesh>
+bool given_labels_fit(const TriangleMesh& tm, const std::vector<int>& labels, const std::string& which,
+                      std::string& failure)
+{
+  if(labels.size() != num_faces(tm)) {
+    failure = "the given " + which + " labeling has " + std::to_string(labels.size()) + " labels for " +
+              std::to_string(num_faces(tm)) + " faces";
+    return false;
+  }
+  for(std::size_t f = 0; f < labels.size(); ++f)
+    if(labels[f] < 0 || labels[f] > 5) {
+      failure = "the given " + which + " labeling has label " + std::to_string(labels[f]) + " at face " +
+                std::to_string(f) + " (labels are 0..5)";
+      return false;
+    }
+  return true;
+}
+
+// Both labelings given (Cross_map_options::source_labels and target_labels): the two maps, and
+// the chart correspondence of their labelings by structure matching (given_labelings.h). When a
+// map's boundary smoothing breaks the shared structure, both maps are rebuilt without it.
+template <class TriangleMesh>
+Cross_map_result maps_of_given_labelings(const TriangleMesh& source, const TriangleMesh& aligned,
+                                         const Cross_map_options& options)
+{
+  namespace il = internal::labeling;
+  using Clock = std::chrono::steady_clock;
+  Cross_map_result r;
+  r.pairing.route = "given labelings";
+  const std::vector<int>& ls = *options.source_labels;
+  const std::vector<int>& lt = *options.target_labels;
+  if(!given_labels_fit(source, ls, "source", r.failure) || !given_labels_fit(aligned, lt, "target", r.failure))
+    return r;
+  const il::Face_graph gs = il::make_face_graph(source, parameters::default_values());
+  const il::Face_graph gt = il::make_face_graph(aligned, parameters::default_values());
+  r.pairing.source_check = il::check(gs, ls);
+  r.pairing.target_check = il::check(gt, lt);
+  if(!r.pairing.source_check.valid() || !r.pairing.target_check.valid()) {
+    r.failure = std::string("the given ") + (r.pairing.source_check.valid() ? "target" : "source") +
+                " labeling is not valid: " +
+                (r.pairing.source_check.valid() ? r.pairing.target_check : r.pairing.source_check).summary();
+    return r;
+  }
+  {
+    const Chart_match m = match_given_charts(gs, il::analyse_charts(gs, ls), gt, il::analyse_charts(gt, lt));
+    if(m.target_chart_id.empty()) {
+      r.failure = "the given labelings do not share a polycube structure (" + m.message + ")";
+      return r;
+    }
+  }
+  double seconds_source = 0, seconds_target = 0;
+  for(int attempt = 0; attempt < 2; ++attempt) {
+    Polycube_map_options mo = options.map;
+    if(attempt == 1)
+      mo.boundary_smoothing_passes = 0;
+    try {
+      auto t0 = Clock::now();
+      r.source_map = std::make_shared<Polycube_map>(source, ls, mo);
+      seconds_source += std::chrono::duration<double>(Clock::now() - t0).count();
+      t0 = Clock::now();
+      r.target_map = std::make_shared<Polycube_map>(aligned, lt, mo);
+      seconds_target += std::chrono::duration<double>(Clock::now() - t0).count();
+    } catch(const Error& e) {
+      r.source_map.reset();
+      r.target_map.reset();
+      r.failure = std::string("map of a given labeling: ") + e.what();
+      continue;
+    }
+    const il::Chart_structure ss = il::analyse_charts(gs, r.source_map->labels());
+    const il::Chart_structure st = il::analyse_charts(gt, r.target_map->labels());
+    const Chart_match m = match_given_charts(gs, ss, gt, st);
+    if(m.target_chart_id.empty()) {
+      r.failure = "the maps' boundary smoothing broke the shared structure (" + m.message + ")";
+      r.source_map.reset();
+      r.target_map.reset();
+      continue;
+    }
+    r.failure.clear();
+    r.pairing.source_labels = r.source_map->labels();
+    r.pairing.target_labels = r.target_map->labels();
+    r.pairing.source_check = il::check(gs, r.pairing.source_labels);
+    r.pairing.target_check = il::check(gt, r.pairing.target_labels);
+    r.pairing.source_chart_of_face = ss.chart_of_face;
+    r.pairing.target_chart_of_face = m.target_chart_id;
+    r.pairing.structure = compare_chart_structures(source, r.pairing.source_labels, aligned, r.pairing.target_labels,
+                                                   m.target_chart_id);
+    r.pairing.shared = r.pairing.structure.same;
+    r.pairing.attempts = std::size_t(attempt + 1);
+    r.pairing.attempt_messages.push_back("given labelings: " + std::to_string(m.candidates) +
+                                         " structure match(es), the closest kept" +
+                                         (attempt == 1 ? " (maps without boundary smoothing)" : ""));
+    break;
+  }
+  r.seconds.emplace_back("source_labeling", 0.0);
+  r.seconds.emplace_back("source_map", seconds_source);
+  r.seconds.emplace_back("target_labeling", 0.0);
+  r.seconds.emplace_back("target_map", seconds_target);
+  if(!r.source_map || !r.target_map)
+    return r;
+  r.charts = r.pairing.structure.source_charts;
+  r.corners = r.pairing.structure.source_corners;
+  r.source_certified = r.source_map->certificate().bijective;
+  r.target_certified = r.target_map->certificate().bijective;
+  return r;
+}
+
 // The leading mesh `source` is labelled and mapped, the following mesh `aligned` (in the same
 // frame) gets a labeling with the same structure and its map (compute_cross_map() steps up to
 // the composition).
 template <class TriangleMesh>
 Cross_map_result lead_and_follow(const TriangleMesh& source, const TriangleMesh& aligned,
-                                 const Cross_map_options& options)
+                                 const Cross_map_options& options, const std::vector<int>* leading_labels = nullptr)
 {
   namespace ipp = internal::pair_polycube;
   using Clock = std::chrono::steady_clock;
@@ -468,14 +671,24 @@ Cross_map_result lead_and_follow(const TriangleMesh& source, const TriangleMesh&
   };
   // The source labeling: the automatic one; when its polycube cannot be realised, the attempts of
   // the compactness schedule one by one (the first valid labeling whose map can be built).
+  // A given leading labeling replaces the automatic one.
   std::vector<std::vector<double>> schedules{options.pairing.source_labeling.compactness};
-  for(double c : options.pairing.source_labeling.compactness)
-    schedules.push_back({c});
+  if(!leading_labels)
+    for(double c : options.pairing.source_labeling.compactness)
+      schedules.push_back({c});
   double seconds_map = 0;
   for(const std::vector<double>& schedule : schedules) {
-    Labeling_options lo = options.pairing.source_labeling;
-    lo.compactness = schedule;
-    const Labeling_result ls = compute_polycube_labeling(source, lo);
+    Labeling_result ls;
+    if(leading_labels) {
+      ls.labels = *leading_labels;
+      if(!ipp::given_labels_fit(source, ls.labels, "leading", r.failure))
+        break;
+      ls.check = check_polycube_labeling(source, ls.labels);
+    } else {
+      Labeling_options lo = options.pairing.source_labeling;
+      lo.compactness = schedule;
+      ls = compute_polycube_labeling(source, lo);
+    }
     const auto tm = Clock::now();
     if(!ls.check.valid()) {
       r.failure = "source labeling: " + ls.check.summary();
@@ -670,7 +883,10 @@ source labeling that the target does not carry are merged into neighbours
 (`Cross_map_options::max_chart_removals`) and the pairing is redone. When this gives no cross map or an uncertified one and
 `Cross_map_options::try_both_leaders` is set, the same steps are run with the roles exchanged (the
 aligned target labelled automatically, the source labelled with its structure) and the result with
-more certified maps is kept (`Cross_map_result::leader`).
+more certified maps is kept (`Cross_map_result::leader`). Given labelings
+(`Cross_map_options::source_labels`, `Cross_map_options::target_labels`) replace the automatic
+labeling (one given) or the labeling and the pairing (both given: the chart correspondence comes
+from the two chart structures, see there).
 \f$\Phi\f$ is the chart-by-chart map of `Cross_map_result`; every source vertex's image on
 \f$P_T\f$ is located on the target by the inverse evaluation of \f$F_T\f$ (`Polycube_map::locate()`),
 and likewise for the target vertices through \f$\Phi^{-1}\f$ and \f$F_S\f$.
@@ -700,9 +916,17 @@ Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMes
       return 0;
     return 1 + int(x.source_certified) + int(x.target_certified);
   };
-  Cross_map_result r = ipp::lead_and_follow(source, aligned, options);
+  const bool given_source = bool(options.source_labels), given_target = bool(options.target_labels);
+  Cross_map_result r;
+  if(given_source && given_target)
+    r = ipp::maps_of_given_labelings(source, aligned, options);
+  else if(given_target) {
+    r = ipp::lead_and_follow(aligned, source, options, &*options.target_labels);
+    ipp::swap_roles(r);
+  } else
+    r = ipp::lead_and_follow(source, aligned, options, given_source ? &*options.source_labels : nullptr);
   double seconds_other = 0;
-  if(options.try_both_leaders && score(r) < 3) {
+  if(options.try_both_leaders && !given_source && !given_target && score(r) < 3) {
     const auto ta = Clock::now();
     Cross_map_result b = ipp::lead_and_follow(aligned, source, options);
     seconds_other = std::chrono::duration<double>(Clock::now() - ta).count();
@@ -732,9 +956,10 @@ Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMes
   std::vector<Exact_predicates_inexact_constructions_kernel::Point_3> forward_on_polycube, backward_on_polycube;
   r.source_to_target = ipp::compose(*r.source_map, *r.target_map, r.source_to_target_chart, num_vertices(source),
                                     target, bad_forward, proj_forward, r.phi_of_source_refined_vertex,
-                                    forward_on_polycube);
+                                    forward_on_polycube, r.phi_charts);
   r.target_to_source = ipp::compose(*r.target_map, *r.source_map, t2s, num_vertices(target), source, bad_backward,
-                                    proj_backward, r.phi_inverse_of_target_refined_vertex, backward_on_polycube);
+                                    proj_backward, r.phi_inverse_of_target_refined_vertex, backward_on_polycube,
+                                    r.phi_inverse_charts);
   lap("composition");
   r.source_on_target = ipp::repair_embedding(source, target, *r.target_map, r.source_to_target, forward_on_polycube,
                                              options.embedding_repair_rounds, options.embedding_smoothing_sweeps);
