@@ -17,13 +17,11 @@
 #include <CGAL/Polycube_cross_param/Cross_map.h>
 #include <CGAL/Polycube_cross_param/Feature_pairs.h>
 #include <CGAL/Polycube_cross_param/Polycube_io.h>
-#include <CGAL/Polycube_cross_param/Procedural_textures.h>
 #include <CGAL/Polycube_cross_param/Shape_interpolation.h>
 #include <CGAL/Polycube_cross_param/Texture_transfer.h>
 #include <CGAL/Polycube_cross_param/check_mesh.h>
 
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <CLI/CLI.hpp>
@@ -45,44 +43,24 @@ namespace {
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::vector<std::array<std::size_t, 3>> triangles_of(const Mesh& m)
-{
-  std::vector<std::array<std::size_t, 3>> t;
-  for(auto f : m.faces()) {
-    const auto h = m.halfedge(f);
-    t.push_back({{std::size_t(m.source(h)), std::size_t(m.target(h)), std::size_t(m.target(m.next(h)))}});
-  }
-  return t;
-}
-
-std::vector<Kernel::Point_3> points_of(const Mesh& m)
-{
-  std::vector<Kernel::Point_3> p;
-  for(auto v : m.vertices())
-    p.push_back(m.point(v));
-  return p;
-}
-
 } // namespace
 
 int main(int argc, char** argv)
 {
   CLI::App app{"Transfer a texture from a source mesh to a target mesh through the polycube"};
   std::string source_file, target_file, polycube_file, features_file, texture_file, out_dir = "transfer_texture_out";
-  pcp::Texture_atlas_options atlas_options;
-  int checker_cells = 12;
+  pcp::Texture_transfer_options transfer_options;
   std::size_t frames = 9;
-  std::size_t squarelets = 760;
   app.add_option("source", source_file, "closed triangle mesh (OFF, OBJ, PLY, STL); an OBJ with vt and an MTL is textured")->required();
   app.add_option("target", target_file, "closed triangle mesh of the same genus")->required();
   app.add_option("--polycube", polycube_file, "a polycube file for both meshes (not available yet: exit 3)");
   app.add_option("--features", features_file, "feature pairs (README: feature files) for the alignment");
   app.add_option("--texture", texture_file, "image of the source's per-corner UVs (default: the MTL's map_Kd)");
   app.add_option("--out", out_dir, "output folder");
-  app.add_option("--tile", atlas_options.tile_size, "texels per squarelet side (power of two; 0: automatic)");
-  app.add_option("--size", atlas_options.target_size, "atlas side the automatic tile size aims at");
-  app.add_option("--checker", checker_cells, "procedural texture: checker cells along the bounding-box diagonal");
-  app.add_option("--squarelets", squarelets,
+  app.add_option("--tile", transfer_options.atlas.tile_size, "texels per squarelet side (power of two; 0: automatic)");
+  app.add_option("--size", transfer_options.atlas.target_size, "atlas side the automatic tile size aims at");
+  app.add_option("--checker", transfer_options.checker_cells, "procedural texture: checker cells along the bounding-box diagonal");
+  app.add_option("--squarelets", transfer_options.max_squarelets,
                  "subdivide the polycube's grid for the atlas into at most this many squarelets (even texel density; 0: the map's own polycube)");
   app.add_option("--frames", frames, "frames of the textured morph DIR/morph.glb (source connectivity, linear; 0: none)");
   try {
@@ -99,30 +77,16 @@ int main(int argc, char** argv)
     Mesh source, target;
     pcp::read_closed_manifold_mesh(source_file, source);
     pcp::read_closed_manifold_mesh(target_file, target);
-    pcp::Textured_mesh textured;
-    bool has_uvs = false;
-    std::string image_file = texture_file;
-    if(fs::path(source_file).extension() == ".obj" || fs::path(source_file).extension() == ".OBJ") {
-      // An OBJ without mtllib: the MTL of the same stem next to it, if any.
-      fs::path mtl = fs::path(source_file).replace_extension(".mtl");
-      textured = pcp::read_textured_obj(source_file, fs::exists(mtl) ? mtl.string() : std::string());
-      has_uvs = !textured.uvs.empty() && textured.triangles.size() == num_faces(source);
-      for(const auto& t : textured.uv_triangles)
-        for(std::size_t i : t)
-          if(i >= textured.uvs.size())
-            has_uvs = false;
-      if(has_uvs && image_file.empty() && !textured.texture.empty()) {
-        const fs::path base = fs::exists(mtl) ? mtl.parent_path() : fs::path(source_file).parent_path();
-        image_file = (base / textured.texture).string();
-      }
-      if(has_uvs)
-        source = pcp::make_surface_mesh(textured); // the OBJ's own vertex and face order
-    }
-    if(!texture_file.empty() && !has_uvs) {
-      std::cerr << "error: --texture needs a source OBJ with texture coordinates (vt) on every corner\n";
+    // An OBJ with UVs is used in its own vertex and face order (the order of its UV triangles).
+    const pcp::Source_texture texture = pcp::read_source_texture(source_file, texture_file);
+    if(texture.has_uvs && texture.textured.triangles.size() == num_faces(source))
+      source = pcp::make_surface_mesh(texture.textured);
+    else if(texture.has_uvs) {
+      std::cerr << "error: " << source_file << ": its textured triangles are not the faces of the checked mesh\n";
       return 2;
     }
-    const bool image_texture = has_uvs && !image_file.empty();
+    const bool image_texture = texture.has_image();
+    const std::string image_file = texture.image_file;
     report["texture"] = image_texture ? image_file : std::string("procedural 3D checkerboard");
     if(!polycube_file.empty()) {
       const pcp::Polycube user = pcp::read_polycube(polycube_file); // bad files: exit 2
@@ -163,49 +127,21 @@ int main(int argc, char** argv)
       return 3;
     }
 
-    // Bake.
+    // Bake, then apply: source and target UVs from their points on the source polycube.
     t0 = Clock::now();
-    const pcp::Polycube_surface<> surface(squarelets > 0 ? pcp::subdivide_polycube_to(*cm.source_map->polycube(), squarelets)
-                                                         : *cm.source_map->polycube());
-    pcp::Polycube_texture_atlas<> atlas(surface, atlas_options);
-    const pcp::Polycube_map_texturing<> texturing(*cm.source_map, surface, source);
-    pcp::Atlas_preimages pre;
-    if(image_texture) {
-      const pcp::Uv_image_color colour(source, textured, pcp::read_image(image_file));
-      pre = texturing.bake(atlas, colour);
-    } else {
-      const CGAL::Bbox_3 bb = CGAL::Polygon_mesh_processing::bbox(source);
-      const double diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
-                                    CGAL::square(bb.zmax() - bb.zmin()));
-      pcp::Checkerboard_3d checker;
-      checker.cell_size = diag / checker_cells;
-      checker.origin = {{bb.xmin(), bb.ymin(), bb.zmin()}};
-      const std::vector<std::array<std::size_t, 3>> tris = triangles_of(source);
-      const std::vector<Kernel::Point_3> pts = points_of(source);
-      pre = texturing.bake(atlas, [&](std::size_t f, const std::array<double, 3>& b) {
-        const auto& t = tris[f];
-        return checker(Kernel::Point_3(b[0] * pts[t[0]].x() + b[1] * pts[t[1]].x() + b[2] * pts[t[2]].x(),
-                                       b[0] * pts[t[0]].y() + b[1] * pts[t[1]].y() + b[2] * pts[t[2]].y(),
-                                       b[0] * pts[t[0]].z() + b[1] * pts[t[1]].z() + b[2] * pts[t[2]].z()));
-      });
-    }
+    pcp::Polycube_texture_transfer<> transfer(*cm.source_map, source, transfer_options);
+    const pcp::Atlas_preimages& pre = transfer.bake_source(source, texture);
+    const pcp::Polycube_texture_atlas<>& atlas = transfer.atlas();
     const double t_bake = since(t0);
-
-    // Apply: source and target UVs from their points on the source polycube.
     t0 = Clock::now();
-    const pcp::Squarelet_unfolder<> unfolder(surface);
-    std::vector<pcp::Polycube_point> source_points, target_points;
-    for(std::size_t v = 0; v < num_vertices(source); ++v)
-      source_points.push_back(texturing.point_of_vertex(v));
-    for(const pcp::Surface_location& l : cm.target_to_source)
-      target_points.push_back(texturing.point_of_location(l.face, l.barycentric));
-    const pcp::Polycube_uv_layout source_layout = pcp::layout_on_polycube(unfolder, triangles_of(source), source_points);
-    const pcp::Polycube_uv_layout target_layout = pcp::layout_on_polycube(unfolder, triangles_of(target), target_points);
+    const pcp::Polycube_uv_layout source_layout = transfer.layout_of_vertices(pcp::index_triangles(source));
+    const pcp::Polycube_uv_layout target_layout =
+        transfer.layout_of_locations(pcp::index_triangles(target), cm.target_to_source);
     const std::string png = "polycube_texture.png";
     const pcp::Textured_mesh source_out =
-      pcp::make_textured_mesh(source_layout.split, source_layout.triangles, points_of(source), atlas, png);
+      pcp::make_textured_mesh(source_layout.split, source_layout.triangles, pcp::vertex_points(source), atlas, png);
     const pcp::Textured_mesh target_out =
-      pcp::make_textured_mesh(target_layout.split, target_layout.triangles, points_of(target), atlas, png);
+      pcp::make_textured_mesh(target_layout.split, target_layout.triangles, pcp::vertex_points(target), atlas, png);
     const double t_apply = since(t0);
 
     t0 = Clock::now();
@@ -221,7 +157,7 @@ int main(int argc, char** argv)
         const std::array<double, 3> q = pcp::transform_point(alignment.matrix, {{l.point.x(), l.point.y(), l.point.z()}});
         to.emplace_back(q[0], q[1], q[2]);
       }
-      const pcp::Linear_interpolation<Kernel::Point_3> morph(points_of(source), to);
+      const pcp::Linear_interpolation<Kernel::Point_3> morph(pcp::vertex_points(source), to);
       pcp::write_morph_glb((dir / "morph.glb").string(), pcp::make_morph_texture(source_layout, atlas), morph, frames);
     }
     const double t_write = since(t0);
@@ -229,7 +165,7 @@ int main(int argc, char** argv)
     report["atlas"] = {{"width", atlas.width()},
                        {"height", atlas.height()},
                        {"tile_size", atlas.tile_size()},
-                       {"squarelets", surface.number_of_squarelets()},
+                       {"squarelets", transfer.surface().number_of_squarelets()},
                        {"texels_rasterized", pre.rasterized},
                        {"texels_located", pre.located},
                        {"clamped_corner_blocks", atlas.clamped_corners()}};
@@ -246,7 +182,7 @@ int main(int argc, char** argv)
     report["seconds"]["write"] = t_write;
     report["seconds"]["total"] = since(t_start);
     std::ofstream(dir / "report.json") << report.dump(2) << '\n';
-    std::cout << "atlas " << atlas.width() << " x " << atlas.height() << " (" << surface.number_of_squarelets()
+    std::cout << "atlas " << atlas.width() << " x " << atlas.height() << " (" << transfer.surface().number_of_squarelets()
               << " squarelets of " << atlas.tile_size() << "^2 texels; " << pre.rasterized << " texels rasterized, "
               << pre.located << " located), baked in " << t_bake << " s from "
               << (image_texture ? image_file : std::string("a procedural checkerboard")) << "\n"
