@@ -134,6 +134,47 @@ inline Features random_features(std::mt19937& rng, const Surface& s, std::size_t
   return f;
 }
 
+// Adds `m` feature pairs lying in two different planes: on polycube 0 inside a squarelet next to
+// a polycube edge, on polycube 1 inside the squarelet across that edge (another plane), both
+// at random distances from the edge.
+inline void add_cross_plane_features(std::mt19937& rng, const Surface& s0, const Surface& s1,
+                                     std::size_t m, Features& f)
+{
+  using P = Surface::Point_3;
+  const auto& mesh = s0.mesh();
+  std::vector<Surface::halfedge_descriptor> sides;
+  for(auto h : mesh.halfedges())
+    if(s0.plane_map()[mesh.face(h)] != s0.plane_map()[mesh.face(mesh.opposite(h))])
+      sides.push_back(h);
+  if(sides.empty())
+    return;
+  std::uniform_int_distribution<std::size_t> pick(0, sides.size() - 1);
+  std::uniform_real_distribution<double> along(0.1, 0.9), depth(0.1, 0.8);
+  auto point_in = [](const Surface& s, Surface::halfedge_descriptor h, double lambda, double mu) {
+    const auto& m = s.mesh();
+    const P a = m.point(m.source(h)), b = m.point(m.target(h));
+    P c(0, 0, 0);
+    double n = 0;
+    for(auto v : CGAL::vertices_around_face(h, m)) {
+      c = c + (m.point(v) - CGAL::ORIGIN);
+      ++n;
+    }
+    c = CGAL::ORIGIN + (c - CGAL::ORIGIN) / n;
+    const P e = CGAL::midpoint(a, b);
+    const P x = a + lambda * (b - a);
+    return s.locate(x + mu * (c - e));
+  };
+  for(std::size_t i = 0; i < m; ++i) {
+    const auto h = sides[pick(rng)];
+    const double lambda = along(rng);
+    const PCP::Polycube_point q0 = point_in(s0, h, lambda, depth(rng));
+    const PCP::Polycube_point q1 = point_in(s1, s1.mesh().opposite(h), 1 - lambda, depth(rng));
+    f.pairs.push_back({f.p0.size(), f.p1.size()});
+    f.p0.push_back(q0);
+    f.p1.push_back(q1);
+  }
+}
+
 } // namespace pcp_layout_test
 
 #endif

@@ -47,19 +47,31 @@ void independent_checks(const Layout& L, const Features& f, std::mt19937& rng)
         const auto& Lv = s.polycube().grid_lines(v);
         plane_area[p] += (Lu[g[u] + 1] - Lu[g[u]]) * (Lv[g[v] + 1] - Lv[g[v]]);
       }
+    const PCP::internal::Patch_layout_impl::Plane_geometry<Surface> geometry(s);
+    std::vector<std::size_t> partner(s.planes().size(), static_cast<std::size_t>(-1));
     for(const PCP::Layout_patch& t : L.patches()) {
-      const int a = s.planes()[t.plane].axis, u = (a + 1) % 3, v = (a + 2) % 3;
-      const auto& A = L.vertices()[t.vertices[0]].position[k];
-      const auto& B = L.vertices()[t.vertices[1]].position[k];
-      const auto& C = L.vertices()[t.vertices[2]].position[k];
-      double det = (B[u] - A[u]) * (C[v] - A[v]) - (B[v] - A[v]) * (C[u] - A[u]);
+      // Developed coordinates (the plane's own raw (u, v) for a single-plane patch).
+      const PCP::internal::Patch_layout_impl::Unfolding<Surface> U(geometry, t.plane,
+                                                                   t.developed_planes);
+      const auto A = U.raw(L.vertices()[t.vertices[0]].position[k]);
+      const auto B = U.raw(L.vertices()[t.vertices[1]].position[k]);
+      const auto C = U.raw(L.vertices()[t.vertices[2]].position[k]);
+      double det = (B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]);
       if(s.planes()[t.plane].sign < 0)
         det = -det;
       EXPECT_GT(det, 0.0);
       patch_area[t.plane] += 0.5 * det;
+      for(std::size_t q : t.developed_planes)
+        partner[q] = t.plane;
+    }
+    for(std::size_t p = 0; p < s.planes().size(); ++p) {
+      if(partner[p] != static_cast<std::size_t>(-1)) { // a developed region: all its planes' area
+        plane_area[partner[p]] += plane_area[p];
+        plane_area[p] = 0;
+      }
     }
     for(std::size_t p = 0; p < s.planes().size(); ++p)
-      EXPECT_NEAR(patch_area[p], plane_area[p], 1e-9 * plane_area[p])
+      EXPECT_NEAR(patch_area[p], plane_area[p], 1e-9 * (plane_area[p] + 1))
           << "plane " << p << " polycube " << k;
   }
   for(std::size_t i = 0; i < f.pairs.size(); ++i) {
@@ -133,6 +145,53 @@ TEST(PatchLayout, RingGenusOne)
   }
 }
 
+// The homology basis of the ring (genus 1): 2 dual loops; a closed curve around the hole on the
+// top plane meets them a non-zero number of times, a small triangle inside the plane none.
+TEST(PatchLayout, HomologyLoopsOnTheRing)
+{
+  std::vector<PCP::Cell> v;
+  for(int i = 0; i < 3; ++i)
+    for(int j = 0; j < 3; ++j)
+      if(i != 1 || j != 1)
+        v.push_back({{i, j, 0}});
+  std::mt19937 rng(21);
+  const Surface s(with_random_lines(rng, v, 0.5, 1.5));
+  ASSERT_EQ(s.genus(), 1);
+  using Basis = PCP::internal::Patch_layout_impl::Homology_basis<Surface>;
+  using Intersector = PCP::internal::Patch_layout_impl::Loop_intersector<Surface>;
+  const PCP::internal::Patch_layout_impl::Plane_geometry<Surface> g(s);
+  const Basis basis(s);
+  ASSERT_EQ(basis.size(), 2u);
+  const Intersector x(g, basis);
+  std::size_t top = s.planes().size();
+  for(std::size_t p = 0; p < s.planes().size(); ++p)
+    if(s.planes()[p].axis == 2 && s.planes()[p].sign > 0)
+      top = p;
+  ASSERT_LT(top, s.planes().size());
+  const auto& L = s.polycube().all_grid_lines();
+  const double z = L[2][1];
+  // A point at fraction f of cell c along axis a.
+  auto at = [&](int a, int c, double f) { return L[a][c] + f * (L[a][c + 1] - L[a][c]); };
+  // Around the hole, through the outer ring of squarelets (away from centres and midpoints).
+  const std::array<std::array<double, 3>, 4> around{{{{at(0, 0, 0.37), at(1, 0, 0.33), z}},
+                                                      {{at(0, 2, 0.61), at(1, 0, 0.33), z}},
+                                                      {{at(0, 2, 0.61), at(1, 2, 0.64), z}},
+                                                      {{at(0, 0, 0.37), at(1, 2, 0.64), z}}}};
+  std::vector<long> n(2, 0);
+  for(int i = 0; i < 4; ++i)
+    ASSERT_TRUE(x.add(top, around[i], around[(i + 1) % 4], n));
+  EXPECT_TRUE(n[0] != 0 || n[1] != 0) << n[0] << " " << n[1];
+  // A small triangle in one squarelet: contractible.
+  const std::array<std::array<double, 3>, 3> small{{{{at(0, 0, 0.15), at(1, 0, 0.12), z}},
+                                                     {{at(0, 0, 0.9), at(1, 0, 0.21), z}},
+                                                     {{at(0, 0, 0.3), at(1, 0, 0.85), z}}}};
+  std::vector<long> m(2, 0);
+  for(int i = 0; i < 3; ++i)
+    ASSERT_TRUE(x.add(top, small[i], small[(i + 1) % 3], m));
+  EXPECT_EQ(m[0], 0);
+  EXPECT_EQ(m[1], 0);
+}
+
 // The checker is not a rubber stamp: breaking a valid layout is detected.
 TEST(PatchLayout, CheckerRejectsBrokenLayouts)
 {
@@ -170,6 +229,54 @@ TEST(PatchLayout, CheckerRejectsBrokenLayouts)
     v[0].position[1][0] += 1e-3;
     EXPECT_FALSE(Checker({{&g0, &g1}}, v, L.paths()).run().valid);
   }
+}
+
+// Feature pairs in two adjacent planes: the planes are developed together around their common
+// edge, paths cross it in two pieces, the layouts are valid, features land exactly, and the
+// checker rejects a broken bend.
+TEST(PatchLayout, CrossPlaneFeatures)
+{
+  std::mt19937 rng(17);
+  std::size_t built = 0, two_piece = 0, developed = 0;
+  for(int c = 0; c < 6; ++c) {
+    const Surface s0(box(2, 2, 1, 0.1 * c, 0.2, 0.0)), s1(box(2, 2, 1, 0.0, 0.3, 0.05 * c));
+    Features f = random_features(rng, s0, 4 + static_cast<std::size_t>(c), 0.1, 0);
+    add_cross_plane_features(rng, s0, s1, 1 + static_cast<std::size_t>(c % 2), f);
+    try {
+      const Layout L(s0, s1, f.p0, f.p1, f.pairs);
+      ++built;
+      const PCP::Layout_validity v = L.validity();
+      ASSERT_TRUE(v.valid) << v.problem;
+      developed += L.number_of_developed_regions();
+      EXPECT_GT(L.number_of_developed_regions(), 0u);
+      independent_checks(L, f, rng);
+      // The checker covers the bend: moving one bend point along the edge past the other
+      // paths, or off the edge, is rejected.
+      using Checker = PCP::internal::Patch_layout_impl::Layout_checker<
+          Surface, PCP::Layout_vertex, PCP::Layout_path>;
+      using Geometry = PCP::internal::Patch_layout_impl::Plane_geometry<Surface>;
+      const Geometry g0(L.surface(0)), g1(L.surface(1));
+      for(std::size_t e = 0; e < L.paths().size(); ++e)
+        for(int k = 0; k < 2; ++k) {
+          if(L.paths()[e].pieces[k].size() != 2)
+            continue;
+          ++two_piece;
+          std::vector<PCP::Layout_path> paths = L.paths();
+          const int axis = L.surface(k).planes()[paths[e].pieces[k][0].plane].axis;
+          paths[e].pieces[k][0].target[axis] += 0.25; // off the common edge
+          paths[e].pieces[k][1].source = paths[e].pieces[k][0].target;
+          EXPECT_FALSE(
+              Checker({{&g0, &g1}}, L.vertices(), paths).run().valid);
+        }
+    } catch(const PCP::Patch_layout_error& e) {
+      EXPECT_NE(e.code(), PCP::Patch_layout_error_code::invalid_result) << e.what();
+      std::cout << "[ layout  ] cross-plane case " << c << ": " << e.what() << '\n';
+    }
+  }
+  std::cout << "[ layout  ] cross-plane boxes: " << built << " of 6 built, " << developed
+            << " developed regions, " << two_piece << " two-piece paths\n";
+  EXPECT_GE(built, 5u);
+  EXPECT_GT(two_piece, 0u);
 }
 
 PCP::Patch_layout_error_code code_of(const Surface& s0, const Surface& s1, const Features& f)
@@ -249,13 +356,18 @@ TEST(PatchLayout, ErrorCodes)
     EXPECT_EQ(code_of(s0, s1, f), C::invalid_point);
   }
   {
-    // A feature in another plane on polycube 1.
+    // A feature in a plane on polycube 1 not adjacent to its plane on polycube 0 (the opposite
+    // side of the box): the two planes cannot be developed together.
     Features f = base;
-    for(auto fd : s1.mesh().faces())
-      if(s1.plane_map()[fd] != s1.plane_map()[f.p1[0].squarelet]) {
+    const std::size_t p0 = s1.plane_map()[f.p1[0].squarelet];
+    const std::vector<std::size_t> adj = s1.adjacent_planes(p0);
+    for(auto fd : s1.mesh().faces()) {
+      const std::size_t q = s1.plane_map()[fd];
+      if(q != p0 && !std::binary_search(adj.begin(), adj.end(), q)) {
         f.p1[0].squarelet = fd;
         break;
       }
+    }
     EXPECT_EQ(code_of(s0, s1, f), C::feature_plane_mismatch);
   }
   {
@@ -354,14 +466,17 @@ struct Stress_result
   std::map<std::size_t, std::size_t> strategies;
 };
 
-Stress_result stress(const PCP::Patch_layout_options& base, bool independent)
+Stress_result stress(const PCP::Patch_layout_options& base, bool independent,
+                     std::size_t cross_plane = 0)
 {
   std::mt19937 rng(2026);
   Stress_result r;
   for(int c = 0; c < 200; ++c) {
     const Pair pair = random_pair(rng, 2 + c % 6);
     const std::size_t n = 3 + static_cast<std::size_t>(c * 37 % 38);
-    const Features f = random_features(rng, pair.s0, n, c % 4 == 3 ? 0.3 : 0.08, c % 4);
+    Features f = random_features(rng, pair.s0, n, c % 4 == 3 ? 0.3 : 0.08, c % 4);
+    if(cross_plane > 0)
+      add_cross_plane_features(rng, pair.s0, pair.s1, 1 + c % cross_plane, f);
     try {
       PCP::Patch_layout_options o = base;
       o.check_result = false; // the test checks
@@ -383,7 +498,8 @@ Stress_result stress(const PCP::Patch_layout_options& base, bool independent)
       }
     } catch(const PCP::Patch_layout_error& e) {
       ++r.specific;
-      ++r.codes[static_cast<int>(e.code())];
+      if(r.codes[static_cast<int>(e.code())]++ < 3 && cross_plane > 0)
+        std::cout << "[ layout  ]   configuration " << c << ": " << e.what() << '\n';
       EXPECT_NE(e.code(), PCP::Patch_layout_error_code::invalid_result);
     }
   }
@@ -410,6 +526,22 @@ TEST(PatchLayout, StressRandomConfigurations)
   print("default (margin 1e-2, exact, sounder start)", r);
   EXPECT_GE(r.valid, 190u);
   EXPECT_EQ(r.invalid, 0u);
+}
+
+// The same configurations plus 1 or 2 feature pairs lying in two adjacent planes each: accepted
+// (the planes developed together) unless a plane would be developed with two others or the
+// development overlaps itself, which have their own code; never an invalid layout.
+TEST(PatchLayout, StressCrossPlaneConfigurations)
+{
+  const Stress_result r = stress(PCP::Patch_layout_options(), true, 2);
+  print("with 1-2 cross-plane pairs", r);
+  std::size_t refused = 0;
+  for(const auto& kv : r.codes)
+    if(kv.first == static_cast<int>(PCP::Patch_layout_error_code::feature_plane_mismatch))
+      refused = kv.second;
+  EXPECT_EQ(r.invalid, 0u);
+  std::cout << "[ layout  ]   refused (feature_plane_mismatch): " << refused << '\n';
+  EXPECT_GE(r.valid, 115u); // measured 121 (before this construction: 0, every pair refused)
 }
 
 // Each strategy alone: how many configurations it solves (none may return an invalid layout).

@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -40,8 +41,9 @@ enum class Patch_layout_error_code : int {
   coincident_features,        ///< two features lie at the same point of one polycube
   feature_on_corner,          ///< a feature lies on a polycube corner
   feature_on_edge, ///< a feature lies on a polycube edge (between two planes) or where planes meet
-  feature_plane_mismatch,   ///< a feature pair lies in two different planes (not supported by this
-                            ///< construction)
+  feature_plane_mismatch,   ///< a feature pair lies in two planes that cannot be developed
+                            ///< together (not adjacent, already in two different developed
+                            ///< regions, or a development that is not embedded)
   unmatchable_cyclic_order, ///< the cyclic orders cannot be matched without soft constraints, which
                             ///< are disabled
   construction_failed,      ///< the construction found no compatible triangulation within its
@@ -73,7 +75,7 @@ inline const char* message(Patch_layout_error_code code)
   case C::feature_on_edge:
     return "a feature lies on a polycube edge";
   case C::feature_plane_mismatch:
-    return "the two features of a pair lie in different planes";
+    return "the two features of a pair lie in planes that cannot be developed together";
   case C::unmatchable_cyclic_order:
     return "the cyclic order of the features cannot be matched without soft constraints";
   case C::construction_failed:
@@ -164,12 +166,21 @@ struct Layout_path
   std::array<std::vector<Path_piece>, 2> pieces; ///< its pieces on polycube 0 and polycube 1
 };
 
-/// A patch: a triangle of both layouts, counterclockwise seen from outside, inside one plane.
+/*!
+\brief A patch: a triangle of both layouts, counterclockwise seen from outside, inside one plane
+or inside a region of planes developed together (a plane and some planes adjacent to it, each
+rotated around its common line with the first).
+*/
 struct Layout_patch
 {
   std::array<std::size_t, 3> vertices{}; ///< its corners (layout vertices)
   std::array<std::size_t, 3> paths{};    ///< its sides: path `i` joins corner `i` to corner `i+1`
-  std::size_t plane = 0;                 ///< the plane holding it on both polycubes
+  /// The plane of its region whose frame the region is developed in (the plane holding it on
+  /// both polycubes when the region is one plane).
+  std::size_t plane = 0;
+  /// The other planes of its region, each adjacent to `plane` and developed into its frame;
+  /// empty when the region is one plane.
+  std::vector<std::size_t> developed_planes;
 };
 
 /// The verdict of the independent validity check (`Patch_layout::validity()`).
@@ -223,6 +234,15 @@ struct Layout_optimization_options
   double energy_threshold = 4.4;
 };
 
+/*!
+\brief A metric on a polycube surface for the layouts' energy, e.g. a mesh's metric pulled back
+through its polycube map: at a point of the surface, the Gram matrix
+\f$(\langle J d_0, J d_0\rangle, \langle J d_0, J d_1\rangle, \langle J d_1, J d_1\rangle)\f$ of two
+unit tangent directions \f$d_0, d_1\f$ (3D vectors) under the map's Jacobian \f$J\f$.
+*/
+using Layout_metric = std::function<std::array<double, 3>(
+    const std::array<double, 3>& point, const std::array<std::array<double, 3>, 2>& directions)>;
+
 /// What an optimization step did: the layouts' energy before and after (`Patch_layout::energy()`).
 struct Layout_optimization_report
 {
@@ -238,16 +258,23 @@ connectivity, two embeddings (ALGORITHM.md section 4, Kraevoy & Sheffer 2004).
 
 Vertices are the hard feature pairs, every polycube corner and every flat vertex where three or
 more planes meet (both correspond canonically), and soft constraints added by the construction.
-Paths are straight segments inside one plane (the data model and the checker also accept paths
-over two adjacent planes; this construction makes only the former). Patches are triangles inside
-one plane, so each develops isometrically into the plane's 2D coordinates.
+Paths are straight segments inside one plane, or, for a feature pair whose two points lie in two
+adjacent planes, straight in the development of those two planes around their common line (the
+second plane rotated into the first one's plane): such a path is stored as two pieces bending on
+the polycube edge between them. Patches are triangles inside one plane or inside such a region
+of developed planes, so each develops isometrically into a planar triangle.
 
-Construction, plane by plane (the planes and their boundaries are the same on both polycubes):
-the plane's boundary paths are fixed, then greedy shortest-first path insertion valid in both
-layouts (exact predicates in the plane's coordinates: inside the plane, no crossing, no vertex on
-the path, the same cyclic order at both ends, no blocking: every other component of the plane's
-graph on the same side of the new path on both polycubes), then soft-constraint pairs in
-matching faces that are not triangles until both are triangulations.
+Construction, region by region (a region is one plane, or a centre plane with some adjacent
+planes, pairwise not adjacent, developed into its frame when feature pairs lie in two of them;
+the regions and their boundaries are the same on both polycubes): the region's boundary paths are
+fixed, then greedy shortest-first path insertion valid in both layouts (exact predicates in the
+region's developed coordinates: inside the region, crossing from the centre to a developed plane
+at most once and only where they are glued, no crossing, no vertex on the path, the same cyclic
+order at both ends, no blocking: every other component of the region's graph on the same side of
+the new path on both polycubes), then soft-constraint pairs in matching faces that are not
+triangles until both are triangulations. A region is kept only when its development is embedded
+(checked exactly on both polycubes); a feature pair whose planes cannot join one region fails with
+`feature_plane_mismatch`.
 
 \tparam GeomTraits the kernel of the polycube surfaces
 */
@@ -307,6 +334,10 @@ public:
           sounder start), the number of planes it succeeded on; strategies never used are absent
   */
   const std::map<std::size_t, std::size_t>& strategy_use() const { return strategy_use_; }
+
+  /// \return the number of regions made of several planes developed together (for feature pairs
+  /// lying in two different planes).
+  std::size_t number_of_developed_regions() const { return developed_regions_; }
 
   /// \return the number of soft-constraint pairs added.
   std::size_t number_of_soft_constraints() const
@@ -371,20 +402,23 @@ public:
   {
     const typename GeomTraits::Point_3 p = surface(k).point(q);
     const std::size_t plane = surface(k).plane_map()[q.squarelet];
-    const int a = surface(k).planes()[plane].axis, u = (a + 1) % 3, v = (a + 2) % 3;
-    const double x = CGAL::to_double(p[u]), y = CGAL::to_double(p[v]);
+    const internal::Patch_layout_impl::P3 p3{
+        {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
     Layout_location best;
     double best_min = -std::numeric_limits<double>::infinity();
     for(std::size_t t : patches_of_plane_[plane]) {
+      const auto& U = unfolding(k, t);
+      const std::array<double, 2> X = U.raw(p3);
+      const double x = X[0], y = X[1];
       const std::array<std::size_t, 3>& tv = patches_[t].vertices;
-      const auto& A = vertices_[tv[0]].position[k];
-      const auto& B = vertices_[tv[1]].position[k];
-      const auto& C = vertices_[tv[2]].position[k];
-      const double det = (B[u] - A[u]) * (C[v] - A[v]) - (B[v] - A[v]) * (C[u] - A[u]);
+      const std::array<double, 2> A = U.raw(vertices_[tv[0]].position[k]),
+                                  B = U.raw(vertices_[tv[1]].position[k]),
+                                  C = U.raw(vertices_[tv[2]].position[k]);
+      const double det = (B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]);
       if(det == 0)
         continue;
-      const double b1 = ((x - A[u]) * (C[v] - A[v]) - (y - A[v]) * (C[u] - A[u])) / det;
-      const double b2 = ((B[u] - A[u]) * (y - A[v]) - (B[v] - A[v]) * (x - A[u])) / det;
+      const double b1 = ((x - A[0]) * (C[1] - A[1]) - (y - A[1]) * (C[0] - A[0])) / det;
+      const double b2 = ((B[0] - A[0]) * (y - A[1]) - (B[1] - A[1]) * (x - A[0])) / det;
       const double b0 = 1 - b1 - b2;
       const double m = (std::min)({b0, b1, b2});
       if(m > best_min) {
@@ -413,14 +447,15 @@ public:
   Polycube_point map(int k, const Polycube_point& q) const
   {
     const Layout_location l = locate(k, q);
-    std::array<double, 3> p{{0, 0, 0}};
-    for(int i = 0; i < 3; ++i)
-      for(int c = 0; c < 3; ++c)
-        p[c] += l.barycentric[i] * vertices_[patches_[l.patch].vertices[i]].position[1 - k][c];
-    // Stay exactly on the plane of the patch.
-    const std::size_t plane = patches_[l.patch].plane;
-    const int a = surface(1 - k).planes()[plane].axis;
-    p[a] = vertices_[patches_[l.patch].vertices[0]].position[1 - k][a];
+    const auto& U = unfolding(1 - k, l.patch);
+    std::array<double, 2> r{{0, 0}};
+    for(int i = 0; i < 3; ++i) {
+      const std::array<double, 2> c = U.raw(vertices_[patches_[l.patch].vertices[i]].position[1 - k]);
+      r[0] += l.barycentric[i] * c[0];
+      r[1] += l.barycentric[i] * c[1];
+    }
+    // Exactly on a plane of the patch's region (folded back from the development).
+    const internal::Patch_layout_impl::P3 p = U.lift(r);
     return surface(1 - k).locate(typename GeomTraits::Point_3(p[0], p[1], p[2]));
   }
 
@@ -449,7 +484,7 @@ public:
   It is the area-weighted mean of Degener's energy \f$e_{angle}\,e_{area}^{\theta}\f$ (not
   halved, at least \f$2^{1+\theta}\f$) after scaling polycube 1 to the area of polycube 0; the
   weight of a patch is the mean of its two areas. It is measured in the polycubes' own flat
-  metric (not through maps from meshes).
+  metric, or through the metrics given to `set_metrics()` (e.g. through the maps from meshes).
   \param theta the weight of the area term
   \return the energy; infinity when a patch is degenerate or flipped
   */
@@ -464,6 +499,36 @@ public:
     }
     return den > 0 ? num / den : 0.0;
   }
+
+  /*!
+  \brief measures `energy()`, `relax()` and `refine()` through two metrics instead of the
+  polycubes' flat metric: each patch's map is then the mesh map
+  \f$G_1^{1/2} A\, G_0^{-1/2}\f$ (\f$A\f$ the affine map between its developed triangles, \f$G_k\f$
+  the metric of polycube `k` at the patch's centroid there), polycube 1 scaled to the total
+  metric area of polycube 0, and the weight of a patch is its mean metric area.
+  \param metric0 the metric on polycube 0
+  \param metric1 the metric on polycube 1
+  */
+  void set_metrics(const Layout_metric& metric0, const Layout_metric& metric1)
+  {
+    metrics_ = {{metric0, metric1}};
+    metric_scale_ = 1;
+    double a[2] = {0, 0};
+    for(std::size_t t = 0; t < patches_.size(); ++t)
+      for(int k = 0; k < 2; ++k)
+        a[k] += std::sqrt((std::max)(0.0, det2(metric_at(t, k)))) * patch_area(t, k);
+    metric_scale_ = a[1] > 0 ? std::sqrt(a[0] / a[1]) : 1.0;
+  }
+
+  /// goes back to the polycubes' flat metric for `energy()`, `relax()` and `refine()`.
+  void clear_metrics()
+  {
+    metrics_ = {{Layout_metric(), Layout_metric()}};
+    metric_scale_ = 1;
+  }
+
+  /// \return whether metrics are set (`set_metrics()`).
+  bool has_metrics() const { return static_cast<bool>(metrics_[0]); }
 
   /*!
   \brief moves the soft constraints and Steiner vertices on both polycubes (symmetrically: in
@@ -567,9 +632,17 @@ public:
 private:
   using Geometry = internal::Patch_layout_impl::Plane_geometry<Surface>;
 
+  // The development of the region holding patch t on polycube k.
+  const internal::Patch_layout_impl::Unfolding<Surface>& unfolding(int k, std::size_t t) const
+  {
+    return unfoldings_[k].at(patches_[t].plane);
+  }
+
   // The factor bringing the area of polycube 1 to that of polycube 0.
   double scale() const
   {
+    if(has_metrics())
+      return metric_scale_;
     double a[2] = {0, 0};
     for(int k = 0; k < 2; ++k)
       for(std::size_t t = 0; t < patches_.size(); ++t)
@@ -580,34 +653,97 @@ private:
   double patch_area(std::size_t t, int k) const
   {
     const Layout_patch& p = patches_[t];
-    const int a = surface(k).planes()[p.plane].axis, u = (a + 1) % 3, v = (a + 2) % 3;
-    const auto& A = vertices_[p.vertices[0]].position[k];
-    const auto& B = vertices_[p.vertices[1]].position[k];
-    const auto& C = vertices_[p.vertices[2]].position[k];
-    const double det = (B[u] - A[u]) * (C[v] - A[v]) - (B[v] - A[v]) * (C[u] - A[u]);
+    const auto& U = unfolding(k, t);
+    const std::array<double, 2> A = U.raw(vertices_[p.vertices[0]].position[k]),
+                                B = U.raw(vertices_[p.vertices[1]].position[k]),
+                                C = U.raw(vertices_[p.vertices[2]].position[k]);
+    const double det = (B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]);
     return 0.5 * std::abs(det);
   }
 
   bool patch_positive(std::size_t t, int k) const
   {
     const Layout_patch& p = patches_[t];
-    return CGAL::orientation(geometry_[k]->epoint(p.plane, vertices_[p.vertices[0]].position[k]),
-                             geometry_[k]->epoint(p.plane, vertices_[p.vertices[1]].position[k]),
-                             geometry_[k]->epoint(p.plane, vertices_[p.vertices[2]].position[k])) ==
-           CGAL::LEFT_TURN;
+    const auto& U = unfolding(k, t);
+    // Raw (u, v) frame of the region's first plane: clockwise seen from outside when its sign is
+    // negative.
+    return CGAL::orientation(U.point_exact(vertices_[p.vertices[0]].position[k]),
+                             U.point_exact(vertices_[p.vertices[1]].position[k]),
+                             U.point_exact(vertices_[p.vertices[2]].position[k])) ==
+           (surface(k).planes()[p.plane].sign > 0 ? CGAL::LEFT_TURN : CGAL::RIGHT_TURN);
   }
 
   // {Degener energy, weight} of one patch.
+  static double det2(const std::array<double, 3>& g) { return g[0] * g[2] - g[1] * g[1]; }
+
+  // The metric of polycube k at the centroid of patch t, in the developed frame of its region.
+  std::array<double, 3> metric_at(std::size_t t, int k) const
+  {
+    const auto& U = unfolding(k, t);
+    std::array<double, 2> c{{0, 0}};
+    for(std::size_t v : patches_[t].vertices) {
+      const std::array<double, 2> x = U.raw(vertices_[v].position[k]);
+      c[0] += x[0] / 3;
+      c[1] += x[1] / 3;
+    }
+    const internal::Patch_layout_impl::P3 x = U.lift(c);
+    return metrics_[k](x, U.tangent_axes(x));
+  }
+
+  // {Degener energy, weight} of the mesh map of patch t through the metrics.
+  std::array<double, 2> metric_patch_energy(std::size_t t, double theta, double sc) const
+  {
+    const Layout_patch& p = patches_[t];
+    std::array<std::array<double, 2>, 3> a, b;
+    for(int i = 0; i < 3; ++i) {
+      a[i] = unfolding(0, t).raw(vertices_[p.vertices[i]].position[0]);
+      b[i] = unfolding(1, t).raw(vertices_[p.vertices[i]].position[1]);
+    }
+    const std::array<double, 3> g0 = metric_at(t, 0), g1 = metric_at(t, 1);
+    const double w = 0.5 * (std::sqrt((std::max)(0.0, det2(g0))) * patch_area(t, 0) +
+                            sc * sc * std::sqrt((std::max)(0.0, det2(g1))) * patch_area(t, 1));
+    if(!patch_positive(t, 0) || !patch_positive(t, 1) || !(det2(g0) > 0) || !(det2(g1) > 0))
+      return {{std::numeric_limits<double>::infinity(), w}};
+    // A = E1 E0^-1 with E the edge matrices (columns b1 - b0, b2 - b0).
+    const double e00 = a[1][0] - a[0][0], e01 = a[2][0] - a[0][0], e10 = a[1][1] - a[0][1],
+                 e11 = a[2][1] - a[0][1];
+    const double f00 = b[1][0] - b[0][0], f01 = b[2][0] - b[0][0], f10 = b[1][1] - b[0][1],
+                 f11 = b[2][1] - b[0][1];
+    const double de = e00 * e11 - e01 * e10;
+    if(de == 0)
+      return {{std::numeric_limits<double>::infinity(), w}};
+    const double i00 = e11 / de, i01 = -e01 / de, i10 = -e10 / de, i11 = e00 / de;
+    const double A00 = f00 * i00 + f01 * i10, A01 = f00 * i01 + f01 * i11,
+                 A10 = f10 * i00 + f11 * i10, A11 = f10 * i01 + f11 * i11;
+    // H = sc^2 A^T G1 A; the squared singular values are the eigenvalues of G0^-1 H.
+    const double G00 = g1[0], G01 = g1[1], G11 = g1[2];
+    const double GA00 = G00 * A00 + G01 * A10, GA01 = G00 * A01 + G01 * A11,
+                 GA10 = G01 * A00 + G11 * A10, GA11 = G01 * A01 + G11 * A11;
+    const double s2 = sc * sc;
+    const double H00 = s2 * (A00 * GA00 + A10 * GA10), H01 = s2 * (A00 * GA01 + A10 * GA11),
+                 H11 = s2 * (A01 * GA01 + A11 * GA11);
+    const double d0 = det2(g0);
+    const double N00 = (g0[2] * H00 - g0[1] * H01) / d0, N11 = (-g0[1] * H01 + g0[0] * H11) / d0;
+    const double tr = N00 + N11, dt = (H00 * H11 - H01 * H01) / d0;
+    const double disc = std::sqrt((std::max)(0.0, 0.25 * tr * tr - dt));
+    const double l1 = 0.5 * tr + disc, l2 = 0.5 * tr - disc;
+    if(!(l2 > 0))
+      return {{std::numeric_limits<double>::infinity(), w}};
+    return {{degener_energy(std::sqrt(l1), std::sqrt(l2), theta), w}};
+  }
+
   std::array<double, 2> patch_energy(std::size_t t, double theta, double sc) const
   {
+    if(has_metrics())
+      return metric_patch_energy(t, theta, sc);
     using P = typename GeomTraits::Point_3;
     const Layout_patch& p = patches_[t];
     std::array<P, 3> a, b;
-    for(int i = 0; i < 3; ++i) {
-      const auto& x = vertices_[p.vertices[i]].position[0];
-      const auto& y = vertices_[p.vertices[i]].position[1];
-      a[i] = P(x[0], x[1], x[2]);
-      b[i] = P(sc * y[0], sc * y[1], sc * y[2]);
+    for(int i = 0; i < 3; ++i) { // in the developed frames (the same mirror on both sides)
+      const std::array<double, 2> x = unfolding(0, t).raw(vertices_[p.vertices[i]].position[0]);
+      const std::array<double, 2> y = unfolding(1, t).raw(vertices_[p.vertices[i]].position[1]);
+      a[i] = P(x[0], x[1], 0);
+      b[i] = P(sc * y[0], sc * y[1], 0);
     }
     const double w = 0.5 * (patch_area(t, 0) + sc * sc * patch_area(t, 1));
     if(!patch_positive(t, 0) || !patch_positive(t, 1))
@@ -648,8 +784,8 @@ private:
     const double sc = scale();
     const std::size_t plane = patches_[star.front()].plane;
     for(std::size_t t : star)
-      if(patches_[t].plane != plane)
-        return false;
+      if(patches_[t].plane != plane || !patches_[t].developed_planes.empty())
+        return false; // only vertices inside one single-plane region move
     const int a = surface(k).planes()[plane].axis, u = (a + 1) % 3, w = (a + 2) % 3;
     auto local = [&]() {
       double e = 0;
@@ -735,8 +871,9 @@ private:
       if(q != t &&
          (patches_[q].paths[0] == e || patches_[q].paths[1] == e || patches_[q].paths[2] == e))
         t2 = q;
-    if(t2 == npos)
-      return npos;
+    if(t2 == npos || !patches_[t].developed_planes.empty() ||
+       !patches_[t2].developed_planes.empty())
+      return npos; // developed regions are not refined
     const std::size_t a = paths_[e].source, b = paths_[e].target;
     Layout_vertex m;
     m.kind = Layout_vertex_kind::steiner;
@@ -814,7 +951,11 @@ private:
     const std::array<const std::vector<Polycube_point>*, 2> pts{{&points0, &points1}};
     std::array<std::set<std::size_t>, 2> used;
     std::vector<std::array<P3, 2>> fpos(features.size());
-    std::vector<std::size_t> fplane(features.size());
+    std::vector<std::array<std::size_t, 2>> fplane(features.size());
+    // Developed regions: the centre of every plane in one (npos for a plane alone) and the
+    // leaves of every centre.
+    std::vector<std::size_t> centre(s0.planes().size(), npos);
+    std::vector<std::vector<std::size_t>> leaves(s0.planes().size());
     std::vector<P3> canonical_image(features.size());
     for(std::size_t i = 0; i < features.size(); ++i) {
       const std::array<std::size_t, 2> idx{{features[i].first, features[i].second}};
@@ -863,12 +1004,71 @@ private:
               {CGAL::to_double(ci.x()), CGAL::to_double(ci.y()), CGAL::to_double(ci.z())}};
         }
       }
-      if(plane[0] != plane[1])
-        throw Patch_layout_error(C::feature_plane_mismatch,
-                                 "pair " + std::to_string(i) + ": planes " +
-                                     std::to_string(plane[0]) + " and " + std::to_string(plane[1]),
-                                 i);
-      fplane[i] = plane[0];
+      fplane[i] = plane;
+      if(plane[0] != plane[1]) {
+        // Develop the two planes together (paths straight in their unfolding around their
+        // common line): a region is a centre plane and leaves adjacent to it (pairwise not
+        // adjacent), and its development must be embedded on both polycubes.
+        const std::size_t a = plane[0], b = plane[1];
+        if(centre[a] != npos && centre[a] == centre[b])
+          continue; // already developed together
+        std::string why;
+        std::vector<std::pair<std::size_t, std::vector<std::size_t>>> tries;
+        const std::vector<std::size_t> adj = s0.adjacent_planes(a);
+        if(!std::binary_search(adj.begin(), adj.end(), b))
+          why = "not adjacent";
+        else if(centre[a] != npos && centre[b] != npos)
+          why = "already in two developed regions";
+        else {
+          const std::size_t in = centre[a] != npos ? a : b, out = in == a ? b : a;
+          if(centre[in] == npos) // two free planes
+            tries = {{a, {b}}, {b, {a}}};
+          else if(centre[in] == in) { // `in` is a centre: `out` becomes one of its leaves
+            std::vector<std::size_t> l = leaves[in];
+            l.push_back(out);
+            tries.push_back({in, l});
+          } else if(leaves[centre[in]].size() == 1) // {c, in}: centred on `in` with c and `out`
+            tries.push_back({in, {centre[in], out}});
+          else
+            why = "plane " + std::to_string(in) + " is a leaf of a region with several leaves";
+        }
+        bool done = false;
+        for(const auto& t : tries) {
+          std::string w;
+          for(int k = 0; k < 2 && w.empty(); ++k)
+            w = Unfolding<Surface>(*geometry_[k], t.first, t.second).problem();
+          if(w.empty()) {
+            // Install the region (dropping the old one it replaces).
+            for(std::size_t x : t.second)
+              if(centre[x] != npos && centre[x] != t.first) {
+                const std::size_t c = centre[x];
+                for(std::size_t y : leaves[c])
+                  centre[y] = npos;
+                leaves[c].clear();
+                centre[c] = npos;
+              }
+            if(centre[t.first] != npos && centre[t.first] != t.first) {
+              const std::size_t c = centre[t.first];
+              for(std::size_t y : leaves[c])
+                centre[y] = npos;
+              leaves[c].clear();
+              centre[c] = npos;
+            }
+            centre[t.first] = t.first;
+            leaves[t.first] = t.second;
+            for(std::size_t x : t.second)
+              centre[x] = t.first;
+            done = true;
+            break;
+          }
+          why = w;
+        }
+        if(!done)
+          throw Patch_layout_error(C::feature_plane_mismatch,
+                                   "pair " + std::to_string(i) + ": planes " + std::to_string(a) +
+                                       " and " + std::to_string(b) + ": " + why,
+                                   i);
+      }
     }
     for(int k = 0; k < 2; ++k) {
       std::map<P3, std::size_t> at;
@@ -912,7 +1112,9 @@ private:
     for(auto e : mesh.edges()) {
       const auto h = mesh.halfedge(e);
       const auto pq = between(h);
-      if(pq.first == pq.second || seen[static_cast<std::size_t>(e)])
+      if(pq.first == pq.second || seen[static_cast<std::size_t>(e)] ||
+         (centre[pq.first] != npos &&
+          centre[pq.first] == centre[pq.second])) // developed together: no path on their edge
         continue;
       seen[static_cast<std::size_t>(e)] = 1;
       // Walk forward from target(h) and backward from source(h) through flat two-plane vertices.
@@ -957,10 +1159,21 @@ private:
       boundary_planes_.push_back(pq);
       paths_.push_back(path);
     }
-    // Plane by plane.
+    // Region by region: one plane, or two adjacent planes developed together.
     const std::array<const Geometry*, 2> g{{geometry_[0].get(), geometry_[1].get()}};
     patches_of_plane_.assign(s0.planes().size(), {});
     for(std::size_t pl = 0; pl < s0.planes().size(); ++pl) {
+      if(centre[pl] != npos && centre[pl] != pl)
+        continue; // a leaf: done with its centre
+      const std::vector<std::size_t> developed = leaves[pl];
+      std::array<Unfolding<Surface>, 2> region;
+      for(int k = 0; k < 2; ++k) {
+        region[k] = Unfolding<Surface>(*g[k], pl, developed);
+        unfoldings_[k][pl] = region[k];
+      }
+      std::string name = "plane " + std::to_string(pl);
+      for(std::size_t x : developed)
+        name += " + " + std::to_string(x);
       // Strategies in turn, the first that succeeds is kept: with a clearance margin (no path
       // grazing a vertex, no sliver angle), then exact validity alone.
       std::vector<Plane_builder<Surface>> tried;
@@ -972,13 +1185,17 @@ private:
         const bool canonical = m == nm;
         if(canonical && !options.canonical_start)
           break;
-        Plane_builder<Surface> b(g, pl, canonical ? 0.0 : options.clearance_margins[m]);
+        Plane_builder<Surface> b(g, region, canonical ? 0.0 : options.clearance_margins[m]);
         std::map<std::size_t, std::size_t> local;
         std::vector<std::pair<std::size_t, P3>> targets;
         for(std::size_t v = 0; v < vertices_.size(); ++v) {
           const bool feature = vertices_[v].kind == Layout_vertex_kind::hard_feature;
-          const bool in = feature ? fplane[vertices_[v].feature] == pl
-                                  : g[0]->plane_contains(pl, vertices_[v].position[0]);
+          bool in = feature && region[0].has_plane(fplane[vertices_[v].feature][0]);
+          if(!feature) {
+            in = g[0]->plane_contains(pl, vertices_[v].position[0]);
+            for(std::size_t x : developed)
+              in = in || g[0]->plane_contains(x, vertices_[v].position[0]);
+          }
           if(!in)
             continue;
           std::array<P3, 2> pos = vertices_[v].position;
@@ -990,13 +1207,19 @@ private:
           if(canonical && feature)
             targets.back().first = local[v];
         }
-        for(std::size_t e = 0; e < boundary_planes_.size(); ++e)
-          if(boundary_planes_[e].first == pl || boundary_planes_[e].second == pl) {
-            const Layout_path& p = paths_[e];
-            const int left = g[0]->side_of_boundary(pl, vertices_[p.source].position[0],
-                                                    vertices_[p.target].position[0]);
-            b.add_boundary_edge(local.at(p.source), local.at(p.target), e, left);
-          }
+        for(std::size_t e = 0; e < boundary_planes_.size(); ++e) {
+          const std::pair<std::size_t, std::size_t>& bp = boundary_planes_[e];
+          const std::size_t inner = region[0].has_plane(bp.first)
+                                        ? bp.first
+                                        : (region[0].has_plane(bp.second) ? bp.second : npos);
+          if(inner == npos)
+            continue;
+          const Layout_path& p = paths_[e];
+          const int left = g[0]->side_of_boundary(inner, vertices_[p.source].position[0],
+                                                  vertices_[p.target].position[0]) *
+                           region[0].orientation_of(inner);
+          b.add_boundary_edge(local.at(p.source), local.at(p.target), e, left);
+        }
         done = b.run(options.max_soft_constraints_per_plane);
         if(done && canonical)
           done = b.move_to_targets(targets);
@@ -1006,14 +1229,16 @@ private:
         throw Patch_layout_error(C::construction_failed, "no strategy (empty clearance_margins)");
       if(!done) {
         if(options.max_soft_constraints_per_plane == 0)
-          throw Patch_layout_error(C::unmatchable_cyclic_order, "plane " + std::to_string(pl));
+          throw Patch_layout_error(C::unmatchable_cyclic_order, name);
         throw Patch_layout_error(C::construction_failed,
-                                 "plane " + std::to_string(pl) + " after " +
+                                 name + " after " +
                                      std::to_string(tried.back().soft_constraints()) +
                                      " soft constraints");
       }
       const Plane_builder<Surface>& b = tried.back();
       ++strategy_use_[tried.size() - 1];
+      if(!developed.empty())
+        ++developed_regions_;
       // Commit: soft vertices, new paths, patches.
       std::vector<std::size_t> global(b.vertices().size());
       for(std::size_t i = 0; i < b.vertices().size(); ++i) {
@@ -1034,11 +1259,18 @@ private:
           p.source = global[b.edges()[i].a];
           p.target = global[b.edges()[i].b];
           for(int k = 0; k < 2; ++k) {
-            Path_piece pc;
-            pc.plane = pl;
-            pc.source = vertices_[p.source].position[k];
-            pc.target = vertices_[p.target].position[k];
-            p.pieces[k].push_back(pc);
+            std::vector<Region_piece> pieces;
+            if(!region[k].segment(vertices_[p.source].position[k],
+                                  vertices_[p.target].position[k], &pieces))
+              throw Patch_layout_error(C::construction_failed,
+                                       "internal: an accepted path leaves " + name);
+            for(const Region_piece& rp : pieces) {
+              Path_piece pc;
+              pc.plane = rp.plane;
+              pc.source = rp.source;
+              pc.target = rp.target;
+              p.pieces[k].push_back(pc);
+            }
           }
           gedge[i] = paths_.size();
           paths_.push_back(p);
@@ -1048,6 +1280,7 @@ private:
       for(const auto& t : b.triangles()) {
         Layout_patch patch;
         patch.plane = pl;
+        patch.developed_planes = developed;
         for(int i = 0; i < 3; ++i) {
           patch.vertices[i] = global[t.first[i]];
           patch.paths[i] = gedge[t.second[i]];
@@ -1057,6 +1290,8 @@ private:
           patch.paths = {{patch.paths[2], patch.paths[1], patch.paths[0]}};
         }
         patches_of_plane_[pl].push_back(patches_.size());
+        for(std::size_t x : developed)
+          patches_of_plane_[x].push_back(patches_.size());
         patches_.push_back(patch);
       }
     }
@@ -1076,6 +1311,11 @@ private:
   std::vector<std::pair<std::size_t, std::size_t>> boundary_planes_;
   std::vector<std::vector<std::size_t>> patches_of_plane_;
   std::map<std::size_t, std::size_t> strategy_use_;
+  std::size_t developed_regions_ = 0;
+  std::array<Layout_metric, 2> metrics_;
+  double metric_scale_ = 1;
+  // The development of every region, by its centre plane.
+  std::array<std::map<std::size_t, internal::Patch_layout_impl::Unfolding<Surface>>, 2> unfoldings_;
 };
 
 } // namespace Polycube_cross_param

@@ -13,7 +13,9 @@
 #ifndef CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_PATCH_LAYOUT_LAYOUT_CHECKER_H
 #define CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_PATCH_LAYOUT_LAYOUT_CHECKER_H
 
+#include <CGAL/Polycube_cross_param/internal/Patch_layout/Homology.h>
 #include <CGAL/Polycube_cross_param/internal/Patch_layout/Plane_geometry.h>
+#include <CGAL/Polycube_cross_param/internal/Patch_layout/Unfolding.h>
 
 #include <CGAL/intersections.h>
 
@@ -269,6 +271,11 @@ public:
       r.fail("V - E + F = " + std::to_string(chi) + " does not match the genus");
       return r;
     }
+    if(g_[0]->surface().genus() > 0) {
+      check_homology(rot[0], r);
+      if(!r.valid)
+        return r;
+    }
     // Every patch a positive triangle of one plane on both polycubes.
     for(std::size_t t = 0; t < r.triangles.size(); ++t)
       for(int k = 0; k < 2; ++k) {
@@ -299,9 +306,13 @@ public:
                                g_[k]->epoint(pl, V_[tv[2]].position[k])) == CGAL::LEFT_TURN)
             ok = true;
         }
+        if(!ok)
+          ok = developed_positive(k, r.triangles[t], r.triangle_paths[t], in_plane[k]);
         if(!ok) {
           r.fail("patch " + std::to_string(t) +
-                 " is not a positive triangle of one plane (polycube " + std::to_string(k) + ")");
+                 " is not a positive triangle of one plane or of two adjacent planes developed "
+                 "together (polycube " +
+                 std::to_string(k) + ")");
           return r;
         }
       }
@@ -309,6 +320,123 @@ public:
   }
 
 private:
+  // Genus > 0: every fundamental cycle of the layout graph has the same intersection numbers
+  // with a homology basis of dual loops on both polycubes (Homology.h).
+  void check_homology(const std::vector<std::vector<std::pair<std::size_t, int>>>& rot,
+                      Check_result& r) const
+  {
+    const Homology_basis<Surface> basis(g_[0]->surface());
+    const std::size_t nb = basis.size(), nv = V_.size(), ne = E_.size();
+    if(nb != 2 * static_cast<std::size_t>(g_[0]->surface().genus())) {
+      r.fail("the homology basis has " + std::to_string(nb) + " loops");
+      return;
+    }
+    std::array<std::vector<std::vector<long>>, 2> I;
+    for(int k = 0; k < 2; ++k) {
+      const Loop_intersector<Surface> x(*g_[k], basis);
+      I[k].assign(ne, std::vector<long>(nb, 0));
+      for(std::size_t e = 0; e < ne; ++e)
+        for(const auto& pc : E_[e].pieces[k])
+          if(!x.add(pc.plane, pc.source, pc.target, I[k][e])) {
+            r.fail("path " + std::to_string(e) +
+                   " touches a homology loop degenerately (polycube " + std::to_string(k) + ")");
+            return;
+          }
+    }
+    // Spanning tree from vertex 0: P_k(v) is the sum along the tree path from the root to v.
+    std::array<std::vector<std::vector<long>>, 2> P;
+    for(int k = 0; k < 2; ++k)
+      P[k].assign(nv, std::vector<long>(nb, 0));
+    std::vector<char> seen(nv, 0), tree(ne, 0);
+    std::vector<std::size_t> queue{0};
+    seen[0] = 1;
+    for(std::size_t i = 0; i < queue.size(); ++i) {
+      const std::size_t v = queue[i];
+      for(const auto& he : rot[v]) {
+        const std::size_t e = he.first;
+        const std::size_t w = he.second == 0 ? E_[e].target : E_[e].source;
+        if(seen[w])
+          continue;
+        seen[w] = 1;
+        tree[e] = 1;
+        const long sgn = he.second == 0 ? 1 : -1; // e runs v -> w when v is its source
+        for(int k = 0; k < 2; ++k)
+          for(std::size_t j = 0; j < nb; ++j)
+            P[k][w][j] = P[k][v][j] + sgn * I[k][e][j];
+        queue.push_back(w);
+      }
+    }
+    for(std::size_t e = 0; e < ne; ++e) {
+      if(tree[e])
+        continue;
+      for(std::size_t j = 0; j < nb; ++j) {
+        const long c0 = P[0][E_[e].source][j] + I[0][e][j] - P[0][E_[e].target][j];
+        const long c1 = P[1][E_[e].source][j] + I[1][e][j] - P[1][E_[e].target][j];
+        if(c0 != c1) {
+          r.fail("the layouts are not images of each other under the canonical map up to "
+                 "homology: the cycle closed by path " +
+                 std::to_string(e) + " meets loop " + std::to_string(j) + " " +
+                 std::to_string(c0) + " and " + std::to_string(c1) + " times");
+          return;
+        }
+      }
+    }
+  }
+
+  // A face whose sides lie in exactly two adjacent planes: a positive triangle in their
+  // development around their common line (which must be embedded), every corner on one of them.
+  bool developed_positive(
+      int k, const std::array<std::size_t, 3>& tv, const std::array<std::size_t, 3>& te,
+      const std::vector<std::vector<std::pair<std::size_t, std::size_t>>>& in_plane)
+  {
+    // The planes holding every piece of the face's sides.
+    std::map<std::pair<std::size_t, std::size_t>, std::set<std::size_t>> holders;
+    std::set<std::size_t> candidates;
+    for(std::size_t pl = 0; pl < in_plane.size(); ++pl)
+      for(const auto& pp : in_plane[pl])
+        if(pp.first == te[0] || pp.first == te[1] || pp.first == te[2]) {
+          holders[pp].insert(pl);
+          candidates.insert(pl);
+        }
+    for(std::size_t p : candidates)
+      for(std::size_t q : candidates) {
+        if(q <= p)
+          continue;
+        const std::vector<std::size_t> adj = g_[k]->surface().adjacent_planes(p);
+        if(!std::binary_search(adj.begin(), adj.end(), q))
+          continue;
+        bool covered = true;
+        for(std::size_t e : te)
+          for(std::size_t i = 0; i < E_[e].pieces[k].size(); ++i) {
+            const auto it = holders.find({e, i});
+            covered = covered && it != holders.end() &&
+                      (it->second.count(p) != 0 || it->second.count(q) != 0);
+          }
+        if(!covered)
+          continue;
+        const auto key = std::make_pair(p, q);
+        auto it = unfoldings_[k].find(key);
+        if(it == unfoldings_[k].end()) {
+          Unfolding<Surface> u(*g_[k], p, q);
+          const bool embedded = u.problem().empty();
+          it = unfoldings_[k].emplace(key, std::make_pair(u, embedded)).first;
+        }
+        if(!it->second.second)
+          continue;
+        const Unfolding<Surface>& U = it->second.first;
+        bool on = true;
+        for(std::size_t v : tv)
+          on = on && (g_[k]->plane_contains(p, V_[v].position[k]) ||
+                      g_[k]->plane_contains(q, V_[v].position[k]));
+        if(on && CGAL::orientation(U.point_exact(V_[tv[0]].position[k]),
+                                   U.point_exact(V_[tv[1]].position[k]),
+                                   U.point_exact(V_[tv[2]].position[k])) ==
+                     (g_[k]->sign(p) > 0 ? CGAL::LEFT_TURN : CGAL::RIGHT_TURN))
+          return true;
+      }
+    return false;
+  }
+
   static bool same_cycle(const std::vector<std::pair<std::size_t, int>>& a,
                          const std::vector<std::pair<std::size_t, int>>& b)
   {
@@ -419,6 +547,8 @@ private:
   std::array<const Plane_geometry<Surface>*, 2> g_;
   const std::vector<Vertex>& V_;
   const std::vector<Path>& E_;
+  std::array<std::map<std::pair<std::size_t, std::size_t>, std::pair<Unfolding<Surface>, bool>>, 2>
+      unfoldings_;
 };
 
 } // namespace Patch_layout_impl

@@ -1,8 +1,9 @@
 // Copyright (c) 2026 The Polycube_cross_param authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Compatible triangulation of one plane of two polycubes with the same voxels (Kraevoy & Sheffer
-// 2004, greedy shortest-first insertion, restricted to one plane): the plane's boundary paths
+// Compatible triangulation of one region (one plane, or two adjacent planes developed together,
+// see Unfolding.h) of two polycubes with the same voxels (Kraevoy & Sheffer 2004, greedy
+// shortest-first insertion in the region's developed coordinates): the region's boundary paths
 // are fixed; candidate paths between its layout vertices, shortest first (sum of the lengths on
 // both polycubes), are accepted when on both polycubes they stay in the plane, cross no accepted
 // path, pass through no vertex, enter both end vertices between the same two paths, and split
@@ -14,6 +15,7 @@
 #define CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_PATCH_LAYOUT_PLANE_BUILDER_H
 
 #include <CGAL/Polycube_cross_param/internal/Patch_layout/Plane_geometry.h>
+#include <CGAL/Polycube_cross_param/internal/Patch_layout/Unfolding.h>
 
 #include <CGAL/intersections.h>
 
@@ -49,13 +51,11 @@ public:
 
   // margin > 0: also reject (in floating point) paths passing closer than margin * length to
   // another vertex or leaving a vertex at an angle below margin (radians) to another path.
-  Plane_builder(const std::array<const Plane_geometry<Surface>*, 2>& g, std::size_t plane,
-                double margin = 0)
-      : g_(g), plane_(plane), margin_(margin)
+  // The region is one plane or two adjacent planes developed together (on each polycube).
+  Plane_builder(const std::array<const Plane_geometry<Surface>*, 2>& g,
+                const std::array<Unfolding<Surface>, 2>& region, double margin = 0)
+      : g_(g), region_(region), margin_(margin)
   {
-    a_ = g_[0]->axis(plane);
-    u_ = (a_ + 1) % 3;
-    v_ = (a_ + 2) % 3;
   }
 
   std::size_t add_vertex(std::size_t global, const std::array<P3, 2>& pos)
@@ -64,7 +64,7 @@ public:
     lv.global = global;
     lv.position = pos;
     for(int k = 0; k < 2; ++k)
-      lv.p[k] = EPoint2(pos[k][u_], pos[k][v_]);
+      lv.p[k] = region_[k].point_exact(pos[k]);
     V_.push_back(lv);
     for(int k = 0; k < 2; ++k)
       rot_[k].emplace_back();
@@ -114,6 +114,7 @@ public:
   }
 
   std::size_t soft_constraints() const { return soft_added_; }
+  const Unfolding<Surface>& region(int k) const { return region_[k]; }
 
   // The sounder start: vertices added with their canonical images on polycube 1 were triangulated
   // there; move each to its target on polycube 1 along a straight line, keeping its star positive,
@@ -195,7 +196,7 @@ private:
   void set_position(int k, std::size_t v, const P3& x)
   {
     V_[v].position[k] = x;
-    V_[v].p[k] = EPoint2(x[u_], x[v_]);
+    V_[v].p[k] = region_[k].point_exact(x);
     resort(k, v);
     for(std::size_t e : rot_[k][v])
       resort(k, other(e, v));
@@ -236,7 +237,7 @@ private:
       const std::vector<std::size_t> R = rot_[k][f];
       double tmin = 2;
       std::size_t ea = npos, eb = npos;
-      const std::array<double, 2> c2{{cur[u_], cur[v_]}}, t2{{target[u_], target[v_]}};
+      const std::array<double, 2> c2 = region_[k].raw(cur), t2 = region_[k].raw(target);
       for(std::size_t i = 0; i < R.size(); ++i) {
         const std::size_t a = other(R[i], f), b = other(R[(i + 1) % R.size()], f);
         const std::array<double, 2> pa = raw(k, a), pb = raw(k, b);
@@ -262,7 +263,7 @@ private:
         const std::vector<std::size_t> R2 = rot_[k][f];
         for(std::size_t i = 0; i < R2.size() && ea == npos; ++i) {
           const std::size_t a = other(R2[i], f), b = other(R2[(i + 1) % R2.size()], f);
-          if(CGAL::orientation(EPoint2(target[u_], target[v_]), V_[a].p[k], V_[b].p[k]) !=
+          if(CGAL::orientation(region_[k].point_exact(target), V_[a].p[k], V_[b].p[k]) !=
              CGAL::LEFT_TURN) {
             ea = a;
             eb = b;
@@ -272,9 +273,10 @@ private:
           return false;
       }
       // Move half way to the blocking edge, then flip it.
-      P3 mid = cur;
-      mid[u_] = cur[u_] + 0.5 * tmin * (target[u_] - cur[u_]);
-      mid[v_] = cur[v_] + 0.5 * tmin * (target[v_] - cur[v_]);
+      const P3 mid = region_[k].lift(
+          {{c2[0] + 0.5 * tmin * (t2[0] - c2[0]), c2[1] + 0.5 * tmin * (t2[1] - c2[1])}});
+      if(g_[k]->classify(mid).kind != Point_class::plane_interior)
+        return false;
       if(mid != cur) {
         set_position(k, f, mid);
         if(!star_positive(k, f)) {
@@ -362,7 +364,7 @@ private:
     using ESeg = EK::Segment_2;
     if(margin_ > 0 && !clear(k, a, b))
       return false;
-    if(!g_[k]->plane_contains_segment(plane_, V_[a].position[k], V_[b].position[k]))
+    if(!region_[k].segment(V_[a].position[k], V_[b].position[k]))
       return false;
     const ESeg s(V_[a].p[k], V_[b].p[k]);
     for(std::size_t w = 0; w < V_.size(); ++w)
@@ -487,8 +489,8 @@ private:
       for(std::size_t b = a + 1; b < V_.size(); ++b) {
         double len = 0;
         for(int k = 0; k < 2; ++k) {
-          const double dx = V_[b].position[k][u_] - V_[a].position[k][u_];
-          const double dy = V_[b].position[k][v_] - V_[a].position[k][v_];
+          const std::array<double, 2> pa = raw(k, a), pb = raw(k, b);
+          const double dx = pb[0] - pa[0], dy = pb[1] - pa[1];
           len += std::sqrt(dx * dx + dy * dy);
         }
         cands.push_back({len, a, b});
@@ -552,7 +554,7 @@ private:
   {
     for(int k = 0; k < 2; ++k) {
       const Point_class pc = g_[k]->classify(c[k]);
-      if(pc.kind != Point_class::plane_interior || pc.plane != plane_)
+      if(pc.kind != Point_class::plane_interior || !region_[k].has_plane(pc.plane))
         return false;
       for(const Local_vertex& w : V_)
         if(w.position[k] == c[k])
@@ -563,15 +565,12 @@ private:
 
   std::array<double, 2> raw(int k, std::size_t w) const
   {
-    return {{V_[w].position[k][u_], V_[w].position[k][v_]}};
+    return region_[k].raw(V_[w].position[k]);
   }
 
   P3 lift(int k, const std::array<double, 2>& q) const
   {
-    P3 p = V_[0].position[k];
-    p[u_] = q[0];
-    p[v_] = q[1];
-    return p;
+    return region_[k].lift(q);
   }
 
   // Kernel of a counterclockwise polygon (half-plane clipping, floating point), or empty.
@@ -757,9 +756,8 @@ private:
   }
 
   std::array<const Plane_geometry<Surface>*, 2> g_;
-  std::size_t plane_;
+  std::array<Unfolding<Surface>, 2> region_;
   double margin_ = 0;
-  int a_ = 0, u_ = 1, v_ = 2;
   std::vector<Local_vertex> V_;
   std::vector<Local_edge> E_;
   std::array<std::vector<std::vector<std::size_t>>, 2> rot_;

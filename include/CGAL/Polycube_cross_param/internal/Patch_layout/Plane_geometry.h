@@ -245,7 +245,10 @@ public:
     return left ? 1 : -1;
   }
 
-private:
+  const Polycube::Grid_lines& lines() const { return lines_; }
+  const std::set<std::pair<int, int>>& cells(std::size_t plane) const { return cells_[plane]; }
+
+  // Whether the point (raw (u, v) coordinates of the plane, exact) lies in its closed region.
   bool contains_2(std::size_t plane, const EFT& x, const EFT& y) const
   {
     const int a = axis(plane), u = (a + 1) % 3, v = (a + 2) % 3;
