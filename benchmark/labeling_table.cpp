@@ -61,7 +61,7 @@ int main(int argc, char** argv)
   if(!out_dir.empty())
     fs::create_directories(out_dir);
   std::printf("| mesh | faces | charts (normals) | charts (graph cut) | charts (final) | repair rounds / edits / trials "
-              "| compactness, absorb ratio (attempts) | misfit (normals -> final) | result | graph cut s | repair s |\n|---|---:|---:|---:|---:|---|---|---|---|---:|---:|\n");
+              "| compactness, absorb ratio, fidelity weight (attempts) | misfit (normals -> final) | result | graph cut s | repair s |\n|---|---:|---:|---:|---:|---|---|---|---|---:|---:|\n");
   int status = 0;
   for(const std::string& file : files) {
     Mesh m;
@@ -73,10 +73,10 @@ int main(int argc, char** argv)
       continue;
     }
     const pcp::Labeling_result r = pcp::compute_polycube_labeling(m, options);
-    std::printf("| %s | %zu | %zu | %zu | %zu | %zu / %zu / %zu | %g, %g (%zu) | %.3f -> %.3f | %s | %.2f | %.2f |\n",
+    std::printf("| %s | %zu | %zu | %zu | %zu | %zu / %zu / %zu | %g, %g, %g (%zu) | %.3f -> %.3f | %s | %.2f | %.2f |\n",
                 fs::path(file).filename().string().c_str(), std::size_t(num_faces(m)), r.charts_by_normals,
                 r.charts_after_graph_cut, r.charts, r.repair_rounds, r.repair_edits, r.repair_trials,
-                r.compactness, r.absorb_ratio, r.attempts, r.misfit_by_normals, r.misfit, (r.check.summary() + (r.timed_out ? " (time budget spent)" : "")).c_str(), r.seconds_graph_cut,
+                r.compactness, r.absorb_ratio, r.fidelity_weight, r.attempts, r.misfit_by_normals, r.misfit, (r.check.summary() + (r.timed_out ? " (time budget spent)" : "")).c_str(), r.seconds_graph_cut,
                 r.seconds_repair);
     std::fflush(stdout);
     for(std::size_t k = 0; k < r.check.violations.size() && k < 5; ++k)

@@ -521,6 +521,12 @@ struct Labeling_options
   /// value (for each compactness), in order: the small ratio keeps the labeling close to the
   /// normals, the unbounded one (infinity) merges more readily and reaches validity more often.
   std::vector<double> absorb_ratios = {2.0, std::numeric_limits<double>::infinity()};
+  /// Further values of `repair_fidelity_weight`, each tried with the whole (compactness, absorb
+  /// ratio) schedule once every attempt with `repair_fidelity_weight` has stayed invalid: a
+  /// lower weight lets the repair move labels further from the normals (measured: blub_cinolib.obj
+  /// becomes valid with 3). Empty: no fallback. The attempts of a labeling found valid earlier are
+  /// unchanged.
+  std::vector<double> fallback_fidelity_weights = {3.0};
   /// Two-edit look-ahead of the repair, used in a round where no single edit lowers the
   /// objective: the number of best rejected edits each followed by a second edit (0: no
   /// look-ahead).
@@ -556,7 +562,8 @@ struct Labeling_result
   double misfit = 0;
   double compactness = 0;                 ///< the compactness of the returned attempt
   double absorb_ratio = 0;                ///< the absorb ratio of the returned attempt
-  std::size_t attempts = 0;               ///< number of (compactness, absorb ratio) attempts made
+  double fidelity_weight = 0;             ///< the repair fidelity weight of the returned attempt
+  std::size_t attempts = 0;               ///< number of (compactness, absorb ratio, fidelity weight) attempts made
   double seconds_graph_cut = 0;           ///< time of the graph cuts (all attempts)
   double seconds_repair = 0;              ///< time of the repair loops (all attempts)
   bool timed_out = false;                 ///< the `Labeling_options::max_seconds` budget was spent
@@ -577,7 +584,9 @@ edit around their violations (a two-edit look-ahead, bounded by `Labeling_option
 and `Labeling_options::lookahead_trials`). Each candidate edit is evaluated on an updated chart
 analysis: the charts the edit does not touch are kept, a big chart the edit only trims or extends
 is updated around the edit, and only the other touched charts are flooded again. The whole
-labeling stops at `Labeling_options::max_seconds`.
+labeling stops at `Labeling_options::max_seconds`. The attempts run the compactness schedule with
+every absorb ratio, first with `Labeling_options::repair_fidelity_weight`, then with each of
+`Labeling_options::fallback_fidelity_weights`, and stop at the first valid labeling.
 
 The result is checked independently; it may still be invalid (see `Labeling_result::check`).
 \tparam TriangleMesh a model of `FaceListGraph`
@@ -610,10 +619,18 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
   std::vector<double> ratios = options.absorb_ratios;
   if(ratios.empty())
     ratios.assign(1, std::numeric_limits<double>::infinity());
-  std::vector<std::pair<double, double>> attempts;
-  for(double compactness : schedule)
-    for(double ratio : ratios)
-      attempts.emplace_back(compactness, ratio);
+  struct Attempt
+  {
+    double compactness, ratio, fidelity_weight;
+  };
+  std::vector<Attempt> attempts;
+  std::vector<double> weights(1, options.repair_fidelity_weight);
+  if(options.repair)
+    weights.insert(weights.end(), options.fallback_fidelity_weights.begin(), options.fallback_fidelity_weights.end());
+  for(double w : weights)
+    for(double compactness : schedule)
+      for(double ratio : ratios)
+        attempts.push_back(Attempt{compactness, ratio, w});
   const auto start = Clock::now();
   const Clock::time_point deadline =
       options.max_seconds < 1e9
@@ -625,7 +642,7 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
       timed_out = true;
       break;
     }
-    const double compactness = attempt.first;
+    const double compactness = attempt.compactness;
     Labeling_result r;
     const auto t0 = Clock::now();
     r.labels = by_normals;
@@ -637,7 +654,7 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
     if(options.repair) {
       const il::Repair_statistics st =
           il::repair(g, r.labels, options.max_repair_rounds, options.min_chart_area_fraction,
-                     options.max_trials_per_round, options.repair_fidelity_weight, attempt.second,
+                     options.max_trials_per_round, attempt.fidelity_weight, attempt.ratio,
                      options.lookahead_width, options.lookahead_trials, deadline);
       timed_out = timed_out || st.timed_out;
       r.repair_rounds = st.iterations;
@@ -648,7 +665,8 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
     r.check = il::check(g, r.labels);
     r.charts = r.check.charts;
     r.compactness = compactness;
-    r.absorb_ratio = attempt.second;
+    r.absorb_ratio = attempt.ratio;
+    r.fidelity_weight = attempt.fidelity_weight;
     seconds_graph_cut += std::chrono::duration<double>(t1 - t0).count();
     seconds_repair += std::chrono::duration<double>(t2 - t1).count();
     ++best.attempts;
