@@ -523,10 +523,12 @@ struct Labeling_options
   std::vector<double> absorb_ratios = {2.0, std::numeric_limits<double>::infinity()};
   /// Further values of `repair_fidelity_weight`, each tried with the whole (compactness, absorb
   /// ratio) schedule once every attempt with `repair_fidelity_weight` has stayed invalid: a
-  /// lower weight lets the repair move labels further from the normals (measured: blub_cinolib.obj
-  /// becomes valid with 3). Empty: no fallback. The attempts of a labeling found valid earlier are
-  /// unchanged.
-  std::vector<double> fallback_fidelity_weights = {3.0};
+  /// lower weight lets the repair move labels further from the normals. The attempts of a
+  /// labeling found valid earlier are unchanged; a labeling that stays invalid costs one more
+  /// schedule per value. Empty by default: measured with {3}, blub_cinolib.obj becomes valid but
+  /// far from its normals (misfit 0.41 against 0.13), and the map stage cannot realise it; the
+  /// other invalid shared meshes stay invalid.
+  std::vector<double> fallback_fidelity_weights = {};
   /// Two-edit look-ahead of the repair, used in a round where no single edit lowers the
   /// objective: the number of best rejected edits each followed by a second edit (0: no
   /// look-ahead).
