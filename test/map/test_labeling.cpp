@@ -416,7 +416,8 @@ TEST(LabelingAutomatic, HardMeshesAreReportedHonestly)
     std::cout << file << ": " << r.check.summary() << "\n";
     const pcp::Labeling_check again = pcp::check_polycube_labeling(m, r.labels);
     EXPECT_EQ(again.violations.size(), r.check.violations.size());
-    // Measured: bunny 1 wrong_turning_number, genus2 6 degenerate_edge (13:55 UTC, 2026-12-13).
+    // Measured: bunny 1 wrong_turning_number, genus2 6 degenerate_edge (13:55 UTC, 2026-12-13);
+    // genus2 4 degenerate_edge and 1 wrong_turning_number with the updated analysis (16:00 UTC).
     EXPECT_LT(r.check.violations.size(), 8u) << file;
   }
 }

@@ -42,7 +42,7 @@ void expect_labeling_and_map(const std::string& name)
               << ", " << c.message << "\n";
     EXPECT_TRUE(c.bijective) << name << ": " << c.message;
     EXPECT_EQ(c.flipped, 0u);
-    EXPECT_EQ(map.genus(), name == "torus.off" ? 1 : 2);
+    EXPECT_EQ(map.genus(), name == "torus.off" ? 1 : name == "tanglecube.off" ? 5 : 2);
   } catch(const pcp::Error& e) {
     ADD_FAILURE() << name << ": the map of a valid labeling failed: " << e.what();
   }
@@ -55,5 +55,11 @@ void expect_labeling_and_map(const std::string& name)
 // the sign of noise ("the polygon of chart N is clockwise").
 TEST(LabelingMaps, GeneratedTorusHasACertifiedMap) { expect_labeling_and_map("torus.off"); }
 
-// Disabled: the repair leaves degenerate edges on genus2.off (see LabelingAutomatic.HardMeshesAreReportedHonestly).
+// Disabled: the repair leaves degenerate edges on genus2.off (see LabelingAutomatic.HardMeshesAreReportedHonestly;
+// measured 16:00 UTC 2026-12-13: 4 degenerate_edge at the thin strips cutting the rings, 1 wrong_turning_number).
 TEST(LabelingMaps, DISABLED_GeneratedGenus2HasACertifiedMap) { expect_labeling_and_map("genus2.off"); }
+
+// Disabled: the repair leaves tanglecube.off with two charts that are not disks (one with a
+// handle inside: Euler characteristic -1 and one boundary loop, which no strip between two loops
+// can cut) and degenerate edges (measured 15:48 UTC 2026-12-13).
+TEST(LabelingMaps, DISABLED_GeneratedTanglecubeHasACertifiedMap) { expect_labeling_and_map("tanglecube.off"); }
