@@ -54,12 +54,12 @@ struct Polycube_map_options
   /// Maximum number of projected-Newton iterations of the relaxation of every chart on its own
   /// (the symmetric Dirichlet energy with the polycube edges fixed, per-triangle Hessians made
   /// positive semidefinite, a line search that no triangle flips in; a chart stops when an
-  /// iteration lowers its energy by less than 1e-5 relative); 0 skips it.
-  int relaxation_iterations = 30;
+  /// iteration lowers its energy by less than 1e-4 relative); 0 skips it.
+  int relaxation_iterations = 100;
   /// Maximum number of projected-Newton iterations of the relaxation of the whole map that
   /// follows (the same energy, the vertices on polycube edges sliding along them when
-  /// `slide_boundary` is set; stops below 1e-6 relative gain); 0 skips it.
-  int global_relaxation_iterations = 100;
+  /// `slide_boundary` is set; stops below 1e-4 relative gain); 0 skips it.
+  int global_relaxation_iterations = 60;
   /// Let the vertices on polycube edges slide along them in the relaxation (each between its
   /// neighbours on the edge); false keeps their arc-length positions.
   bool slide_boundary = true;

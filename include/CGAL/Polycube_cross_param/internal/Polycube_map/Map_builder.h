@@ -785,7 +785,7 @@ public:
     const double E0 = P.symmetric_dirichlet(x, nullptr);
     if(const char* dump = std::getenv("PCP_MAP_DUMP"))
       P.save(dump, x);
-    const int done = minimize_projected_newton(P, x, iterations, 1e-6);
+    const int done = minimize_projected_newton(P, x, iterations, 1e-4);
     for(std::size_t i = 0; i < coords.size(); ++i)
       image[coords[i].first][std::size_t(coords[i].second)] = x[i];
     // Exact check; vertices of triangles that are not positive go back to their input positions.
@@ -1549,7 +1549,7 @@ private:
       x[i] = image[coords[i].first][std::size_t(coords[i].second)];
     const std::vector<double> x0 = x;
     const double E0 = P.symmetric_dirichlet(x, nullptr);
-    const int done = minimize_projected_newton(P, x, iterations, 1e-5);
+    const int done = minimize_projected_newton(P, x, iterations, 1e-4);
     for(std::size_t i = 0; i < coords.size(); ++i)
       image[coords[i].first][std::size_t(coords[i].second)] = x[i];
     const bool reverted = non_positive(faces) > 0;

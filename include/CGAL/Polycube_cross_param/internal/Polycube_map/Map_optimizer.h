@@ -388,12 +388,12 @@ inline int minimize_projected_newton(const Map_problem& P, std::vector<double>& 
   Eigen::SimplicialLDLT<SpMat> solver;
   bool analysed = false;
   std::vector<Eigen::Triplet<double>> trip;
-  std::vector<double> xn(n), d(n), gn;
+  std::vector<double> xn(n), d(n), gn, diag(n);
   int it = 0;
   for(; it < iterations; ++it) {
     trip.clear();
     trip.reserve(P.var.size() * 36 + n);
-    double diag = 0;
+    diag.assign(n, 0.0);
     for(std::size_t t = 0; t < P.var.size(); ++t) {
       if(!(P.area[t] > 0))
         continue;
@@ -442,16 +442,18 @@ inline int minimize_projected_newton(const Map_problem& P, std::vector<double>& 
       for(int a = 0; a < 6; ++a) {
         if(id[a] == Map_problem::none)
           continue;
-        diag = (std::max)(diag, K(a, a));
+        diag[id[a]] += K(a, a);
         for(int b = 0; b < 6; ++b)
           if(id[b] != Map_problem::none)
             trip.emplace_back(int(id[a]), int(id[b]), K(a, b));
       }
     }
-    // A tiny regularisation keeps variables of degenerate rest triangles only solvable.
-    const double reg = 1e-10 * (diag > 0 ? diag : 1.0);
+    // A tiny regularisation, relative to every variable's own diagonal (the entries span many
+    // orders of magnitude near nearly flat triangles), keeps the system definite; the absolute
+    // floor (the entries of a well-shaped triangle are of order 1) covers variables of degenerate
+    // rest triangles only.
     for(std::size_t i = 0; i < n; ++i)
-      trip.emplace_back(int(i), int(i), reg);
+      trip.emplace_back(int(i), int(i), 1e-9 * diag[i] + 1e-10);
     const Eigen::Index dim = static_cast<Eigen::Index>(n);
     SpMat A(dim, dim);
     A.setFromTriplets(trip.begin(), trip.end());
@@ -483,7 +485,8 @@ inline int minimize_projected_newton(const Map_problem& P, std::vector<double>& 
       if(!(slope < 0))
         break;
     }
-    double step = (std::min)(1.0, 0.9 * P.maximum_step(x, d));
+    const double limit = 0.9 * P.maximum_step(x, d);
+    double step = (std::min)(1.0, limit);
     double En = std::numeric_limits<double>::infinity();
     bool accepted = false;
     for(int ls = 0; ls < 50 && step > 0; ++ls, step *= 0.5) {
@@ -493,6 +496,30 @@ inline int minimize_projected_newton(const Map_problem& P, std::vector<double>& 
       if(std::isfinite(En) && En <= E + 1e-4 * step * slope) {
         accepted = true;
         break;
+      }
+    }
+    if(accepted && step == 1.0 && limit > 2) {
+      // Far from the minimum, the energy of a nearly flat triangle behaves as det^-2, on which a
+      // full Newton step only gains a factor 16/9: try longer steps (doubling, below the
+      // injectivity bound) while the energy keeps decreasing.
+      double best = En, best_step = 1.0;
+      for(double s = 2; s <= limit; s *= 2) {
+        for(std::size_t i = 0; i < n; ++i)
+          xn[i] = x[i] + s * d[i];
+        const double Es = P.symmetric_dirichlet(xn, nullptr);
+        if(!(Es < best))
+          break;
+        best = Es;
+        best_step = s;
+      }
+      if(best_step > 1.0) {
+        step = best_step;
+        for(std::size_t i = 0; i < n; ++i)
+          xn[i] = x[i] + step * d[i];
+        En = P.symmetric_dirichlet(xn, &gn);
+      } else {
+        for(std::size_t i = 0; i < n; ++i)
+          xn[i] = x[i] + d[i];
       }
     }
     if(std::getenv("PCP_MAP_DEBUG_NEWTON"))
