@@ -86,7 +86,8 @@ int main(int argc, char** argv)
   std::string texture_image;
   app.add_option("source", source_file, "source mesh (OFF, OBJ, PLY, STL); default: the generated animal_a.off");
   app.add_option("target", target_file, "target mesh; default: the generated animal_b.off");
-  app.add_option("--polycube", polycube_file, "one polycube file for both meshes (default: automatic)");
+  app.add_option("--polycube", polycube_file,
+                 "one polycube file for both meshes, with the source's orientation (default: automatic)");
   app.add_option("--features", features_file, "feature pairs (README: feature files); used for the alignment");
   app.add_option("--frames", frames, "number of morph frames, at least 2 (default 11)");
   app.add_option("--samples", samples, "samples per squarelet edge of the semi-regular mesh (default 4)");
@@ -208,13 +209,9 @@ int main(int argc, char** argv)
       if(p.genus() != *rs.genus)
         return fail(2, polycube_file + " has genus " + std::to_string(p.genus()) + ", the meshes " +
                            std::to_string(*rs.genus));
+      options.polycube = p;
     }
     lap("read");
-    if(!polycube_file.empty()) {
-      stage_name = "polycube";
-      return fail(3, "mapping both meshes onto a user polycube is not available in the cross map yet "
-                     "(the polycube file is valid and has the meshes' genus); run without --polycube");
-    }
 
     stage_name = "cross_parameterization";
     const pcp::Cross_parameterization_result r = CGAL::polycube_cross_parameterize(source, target, options);

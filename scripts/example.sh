@@ -7,9 +7,10 @@
 # the textured morph.glb.
 # Exit status of polycube_morph: 0 certified, 2 bad input, 3 the method cannot succeed (also a
 # cross map that is computed but not certified: its files are then written for inspection only).
-# Today (issue 6 open) the animal pair ends with 3: both polycube maps are certified but the map
-# between the polycubes folds on a few charts. This script then says so and still exits 0, since
-# every stage ran and reported honestly; any other failure (bad input, crash) fails the script.
+# Since commit 4b86b14 (Phi one-to-one on every chart) the animal pair is certified: exit 0 and
+# "CERTIFIED" (measured 16:30 UTC). An uncertified result (exit 3) is said as such and the script
+# still exits 0, since every stage ran and reported honestly; any other failure (bad input, crash)
+# fails the script.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh || exit $?

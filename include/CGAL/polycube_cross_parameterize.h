@@ -34,6 +34,7 @@ This header includes the stages the entry point needs (alignment and cross map).
 #include <CGAL/Polycube_cross_param/Cross_parameterization_error.h>
 #include <CGAL/Polycube_cross_param/Error.h>
 #include <CGAL/Polycube_cross_param/Feature_pairs.h>
+#include <CGAL/Polycube_cross_param/User_polycube_map.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Named_function_parameters.h>
@@ -73,6 +74,15 @@ struct Cross_parameterization_options
   Feature_file features;
   /// Options of the paired labeling and of the two polycube maps.
   Cross_map_options cross_map;
+  /// One user polycube for both meshes (e.g. `read_polycube()` of a file), with the source's
+  /// orientation (its X, Y, Z are the source's; position and scale are free). Unset by default:
+  /// the structure comes from the source's automatic labeling. When set, the source and the
+  /// aligned target are each labelled with its structure (`label_mesh_from_polycube()`), and
+  /// the cross map takes both labelings (`Cross_map_options::source_labels` and `target_labels`,
+  /// which replace those of `cross_map`).
+  std::optional<Polycube> polycube;
+  /// Options of `label_mesh_from_polycube()` when `polycube` is set.
+  User_polycube_options user_polycube;
 };
 
 /*!
@@ -115,12 +125,14 @@ struct Cross_parameterization_result
   /// (`Cross_map_result::bijective`).
   bool bijective = false;
   /// The stage that stopped the computation (`"source_labeling"`, `"source_map"`,
-  /// `"target_labeling"`, `"target_map"`), "" when the cross map was computed.
+  /// `"target_labeling"`, `"target_map"`; with a user polycube also
+  /// `"source_polycube_labeling"`, `"target_polycube_labeling"`), "" when the cross map was computed.
   std::string failed_stage;
   /// Why it stopped, in words ("" when the cross map was computed).
   std::string failure;
-  /// Wall-clock seconds per stage in order: `input`, `alignment`, then the steps of the cross map
-  /// (`source_labeling`, `source_map`, `target_labeling`, `target_map`, `composition`), then
+  /// Wall-clock seconds per stage in order: `input`, `alignment`, with a user polycube
+  /// `source_polycube_labeling` and `target_polycube_labeling`, then the steps of the cross map
+  /// (`source_labeling`, `source_map`, `target_labeling`, `target_map`, `composition`, ...), then
   /// `features` when there are feature pairs.
   std::vector<std::pair<std::string, double>> seconds;
   /// Total wall-clock seconds.
@@ -287,7 +299,10 @@ manifold triangle mesh each, same genus); the feature pairs of the options are l
 the target is aligned onto the source (`Polycube_cross_param::align_meshes()`: user matrix, else
 feature pairs, else automatic); then `Polycube_cross_param::compute_cross_map()` labels the source,
 gives the aligned target a labeling with the same chart structure, computes and certifies both
-polycube maps and composes \f$C = F_T^{-1} \circ \Phi \circ F_S\f$ and its inverse.
+polycube maps and composes \f$C = F_T^{-1} \circ \Phi \circ F_S\f$ and its inverse. With a user
+polycube (`Cross_parameterization_options::polycube`), both labelings come from it instead
+(`Polycube_cross_param::label_mesh_from_polycube()` on the source and on the aligned target) and
+the cross map matches their chart structures.
 
 A failure of the method (no valid labeling, no shared structure, a polycube that cannot be
 realised) is not an exception: `failed_stage` and `failure` of the result say which stage stopped
@@ -316,6 +331,8 @@ the seconds per stage
 \throws Polycube_cross_param::Cross_parameterization_error with code `not_closed_triangle_mesh` or
 `genus_mismatch` (kind `bad_input`), or as `read_feature_file()`/`locate_feature_pairs()`
 (`index_out_of_range` with `file:line`) and `align_meshes()`
+\throws Polycube_cross_param::User_polycube_error or Polycube_cross_param::Polycube_error as
+`label_mesh_from_polycube()` for a user polycube that does not fit (e.g. another genus)
 */
 template <class TriangleMesh, class SourceImageMap, class TargetImageMap,
           class NamedParameters1 = parameters::Default_named_parameters,
@@ -378,7 +395,33 @@ polycube_cross_parameterize(const TriangleMesh& source_mesh, const TriangleMesh&
   r.alignment = pcp::align_meshes(s.mesh, t.mesh, pairs, options.alignment);
   lap("alignment");
 
-  r.cross_map = pcp::compute_cross_map(s.mesh, t.mesh, r.alignment.matrix, options.cross_map);
+  pcp::Cross_map_options cross_options = options.cross_map;
+  if(options.polycube) {
+    // Both meshes labelled with the user polycube's structure: the source as it is, the target
+    // moved by the alignment (the polycube has the source's orientation).
+    const pcp::User_polycube_labeling ls = pcp::label_mesh_from_polycube(s.mesh, *options.polycube, options.user_polycube);
+    lap("source_polycube_labeling");
+    icp::Work_mesh aligned = t.mesh;
+    for(auto v : vertices(aligned)) {
+      const auto& p = aligned.point(v);
+      const std::array<double, 3> q = pcp::transform_point(r.alignment.matrix, {{p.x(), p.y(), p.z()}});
+      aligned.point(v) = icp::Work_kernel::Point_3(q[0], q[1], q[2]);
+    }
+    const pcp::User_polycube_labeling lt = pcp::label_mesh_from_polycube(aligned, *options.polycube, options.user_polycube);
+    lap("target_polycube_labeling");
+    for(const auto* l : {&ls, &lt})
+      if(!l->pairing.shared) {
+        const bool src = (l == &ls);
+        r.failed_stage = src ? "source_polycube_labeling" : "target_polycube_labeling";
+        r.failure = std::string(src ? "source" : "target") +
+                    " labeling from the user polycube does not have its structure: " + pcp::structure_problem(*l);
+        r.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+        return r;
+      }
+    cross_options.source_labels = ls.labels;
+    cross_options.target_labels = lt.labels;
+  }
+  r.cross_map = pcp::compute_cross_map(s.mesh, t.mesh, r.alignment.matrix, cross_options);
   for(const auto& st : r.cross_map.seconds)
     r.seconds.push_back(st);
   t0 = Clock::now();

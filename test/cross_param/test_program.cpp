@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -310,3 +311,215 @@ TEST(PolycubeMorphProgram, DISABLED_IdentityPairRemeshHasNoFlippedTriangle)
   EXPECT_EQ(j["cross_map"]["flipped"], 0);
 #endif
 }
+
+#if defined(PCP_HAVE_JSON) && defined(PCP_HAVE_TINYGLTF)
+namespace {
+
+// What a textured morph.glb holds: per-vertex UVs, a base-colour texture and its decoded image.
+struct Textured_glb
+{
+  std::size_t vertices = 0;
+  std::vector<float> uvs;
+  int image_width = 0, image_height = 0;
+  std::size_t distinct_colours = 0;
+  double two_main_colours = 0; // share of the pixels of the two most frequent colours
+  std::size_t morph_targets = 0;
+};
+
+Textured_glb read_textured_glb(const std::string& file)
+{
+  Textured_glb g;
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  EXPECT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, file)) << err;
+  if(model.meshes.size() != 1 || model.meshes[0].primitives.size() != 1) {
+    ADD_FAILURE() << file << ": one mesh with one primitive expected";
+    return g;
+  }
+  const tinygltf::Primitive& prim = model.meshes[0].primitives[0];
+  g.vertices = model.accessors.at(std::size_t(prim.attributes.at("POSITION"))).count;
+  g.morph_targets = prim.targets.size();
+  const auto uv = prim.attributes.find("TEXCOORD_0");
+  if(uv == prim.attributes.end()) {
+    ADD_FAILURE() << file << ": no TEXCOORD_0";
+    return g;
+  }
+  const tinygltf::Accessor& a = model.accessors.at(std::size_t(uv->second));
+  EXPECT_EQ(a.componentType, TINYGLTF_COMPONENT_TYPE_FLOAT);
+  EXPECT_EQ(a.type, TINYGLTF_TYPE_VEC2);
+  const tinygltf::BufferView& v = model.bufferViews.at(std::size_t(a.bufferView));
+  const std::vector<unsigned char>& data = model.buffers.at(std::size_t(v.buffer)).data;
+  const std::size_t stride = v.byteStride ? v.byteStride : 2 * sizeof(float);
+  g.uvs.resize(2 * a.count);
+  for(std::size_t i = 0; i < a.count; ++i)
+    std::memcpy(&g.uvs[2 * i], data.data() + v.byteOffset + a.byteOffset + i * stride, 2 * sizeof(float));
+  // The material's base colour texture, its image decoded by tinygltf.
+  const tinygltf::Material& m = model.materials.at(std::size_t(prim.material));
+  const int tex = m.pbrMetallicRoughness.baseColorTexture.index;
+  const tinygltf::Image& img = model.images.at(std::size_t(model.textures.at(std::size_t(tex)).source));
+  EXPECT_EQ(img.mimeType, "image/png");
+  g.image_width = img.width;
+  g.image_height = img.height;
+  const std::size_t c = std::size_t(std::max(img.component, 1));
+  std::vector<std::uint32_t> colours;
+  for(std::size_t i = 0; i + c <= img.image.size(); i += c) {
+    std::uint32_t x = 0;
+    for(std::size_t k = 0; k < std::min<std::size_t>(c, 3); ++k)
+      x = x * 256 + img.image[i + k];
+    colours.push_back(x);
+  }
+  std::sort(colours.begin(), colours.end());
+  std::vector<std::size_t> counts;
+  for(std::size_t i = 0; i < colours.size();) {
+    std::size_t j = i;
+    while(j < colours.size() && colours[j] == colours[i])
+      ++j;
+    counts.push_back(j - i);
+    i = j;
+  }
+  g.distinct_colours = counts.size();
+  std::sort(counts.rbegin(), counts.rend());
+  if(!colours.empty())
+    g.two_main_colours = double(counts[0] + (counts.size() > 1 ? counts[1] : 0)) / double(colours.size());
+  return g;
+}
+
+void expect_textured_outputs(const std::string& out, const nlohmann::json& j, const Textured_glb& g, std::size_t frames)
+{
+  for(const char* f : {"target.obj", "target.mtl", "source.obj", "source.mtl", "polycube_texture.png", "morph.glb"})
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  std::ifstream mtl(out + "/target.mtl");
+  std::stringstream ss;
+  ss << mtl.rdbuf();
+  EXPECT_NE(ss.str().find("map_Kd polycube_texture.png"), std::string::npos) << ss.str();
+  ASSERT_TRUE(j.contains("texture")) << j.dump(2);
+  const nlohmann::json& tx = j["texture"];
+  EXPECT_EQ(g.image_width, tx["atlas"]["width"].get<int>());
+  EXPECT_EQ(g.image_height, tx["atlas"]["height"].get<int>());
+  EXPECT_EQ(g.morph_targets, frames - 1);
+  // One textured vertex per remesh vertex and tile it touches: at least the remesh's vertices.
+  EXPECT_GE(g.vertices, j["remesh"]["vertices"].get<std::size_t>());
+  ASSERT_EQ(g.uvs.size(), 2 * g.vertices);
+  for(float u : g.uvs) {
+    EXPECT_GE(u, 0.0f);
+    EXPECT_LE(u, 1.0f);
+  }
+  EXPECT_EQ(tx["morph_layout"]["triangles"].get<std::size_t>(), j["remesh"]["faces"].get<std::size_t>());
+  EXPECT_TRUE(j["morph"]["textured"].get<bool>());
+}
+
+nlohmann::json read_json(const std::string& file)
+{
+  nlohmann::json j;
+  std::ifstream in(file);
+  EXPECT_NO_THROW(in >> j) << file;
+  return j;
+}
+
+} // namespace
+
+// --texture without a textured source: a procedural checkerboard (two colours in the atlas) on
+// the target, the source and a textured morph.glb.
+TEST(PolycubeMorphProgram, TextureOptionWithoutSourceTextureIsProcedural)
+{
+  const std::string dir = temp_dir("texture_procedural");
+  const std::string mesh = quote(pcp_test::generated_mesh("animal_a.off"));
+  const std::string out = dir + "/out";
+  const Program_run r = run(mesh + " " + mesh + " --frames 3 --samples 2 --out " + quote(out) + " --texture", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = read_json(out + "/report.json");
+  EXPECT_EQ(j["texture"]["source"], "procedural 3D checkerboard");
+  EXPECT_TRUE(j["texture"]["image"].is_null());
+  const Textured_glb g = read_textured_glb(out + "/morph.glb");
+  expect_textured_outputs(out, j, g, 3);
+  std::cout << "[cross_param] procedural textured glb: " << g.vertices << " vertices, atlas " << g.image_width << " x "
+            << g.image_height << ", " << g.distinct_colours << " distinct colours, the two main ones "
+            << g.two_main_colours << " of the pixels\n";
+  EXPECT_GE(g.distinct_colours, 2u);
+  // The checkerboard's two colours, but for the fill of unused atlas cells and filtered corners.
+  EXPECT_GE(g.two_main_colours, 0.9);
+  EXPECT_LE(g.distinct_colours, 64u);
+}
+
+// A source OBJ with per-corner UVs and an MTL naming an image keeps its own texture: the image is
+// baked (many colours), not the checkerboard.
+TEST(PolycubeMorphProgram, TexturedObjSourceKeepsItsImage)
+{
+  PCP_REQUIRE_MESH_DIR();
+  const std::string dir = temp_dir("texture_image");
+  const Off m = read_off(pcp_test::generated_mesh("animal_a.off"));
+  std::array<double, 3> lo{{1e300, 1e300, 1e300}}, hi{{-1e300, -1e300, -1e300}};
+  for(const auto& p : m.points)
+    for(int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], p[a]);
+      hi[a] = std::max(hi[a], p[a]);
+    }
+  {
+    // UVs: the x-y projection over the bounding box, one per vertex.
+    std::ofstream obj(dir + "/animal_textured.obj");
+    obj << "mtllib animal_textured.mtl\n";
+    for(const auto& p : m.points)
+      obj << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    for(const auto& p : m.points)
+      obj << "vt " << (p[0] - lo[0]) / (hi[0] - lo[0]) << ' ' << (p[1] - lo[1]) / (hi[1] - lo[1]) << '\n';
+    obj << "usemtl skin\n";
+    for(const auto& t : m.triangles)
+      obj << "f " << t[0] + 1 << '/' << t[0] + 1 << ' ' << t[1] + 1 << '/' << t[1] + 1 << ' ' << t[2] + 1 << '/'
+          << t[2] + 1 << '\n';
+    std::ofstream mtl(dir + "/animal_textured.mtl");
+    mtl << "newmtl skin\nKd 1 1 1\nmap_Kd " << pcp_test::shared_mesh("spot_texture.png") << '\n';
+  }
+  const std::string out = dir + "/out";
+  const Program_run r = run(quote(dir + "/animal_textured.obj") + " " + quote(pcp_test::generated_mesh("animal_a.off")) +
+                                " --frames 2 --samples 2 --out " + quote(out) + " --texture",
+                            dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = read_json(out + "/report.json");
+  EXPECT_EQ(j["texture"]["source"], "image");
+  EXPECT_NE(j["texture"]["image"].get<std::string>().find("spot_texture.png"), std::string::npos);
+  const Textured_glb g = read_textured_glb(out + "/morph.glb");
+  expect_textured_outputs(out, j, g, 2);
+  std::cout << "[cross_param] image textured glb: " << g.vertices << " vertices, " << g.distinct_colours
+            << " distinct colours, the two main ones " << g.two_main_colours << " of the pixels\n";
+  EXPECT_GE(g.distinct_colours, 100u) << "the image, not a checkerboard";
+  // An image for a source without UVs is bad input.
+  const Program_run bad = run(quote(pcp_test::generated_mesh("animal_a.off")) + " " +
+                                  quote(pcp_test::generated_mesh("animal_a.off")) + " --out " + quote(dir + "/bad") +
+                                  " --texture=" + quote(pcp_test::shared_mesh("spot_texture.png")),
+                              dir);
+  EXPECT_EQ(bad.status, 2) << bad.err;
+  EXPECT_NE(bad.err.find("vt"), std::string::npos) << bad.err;
+}
+#endif
+
+#ifdef PCP_HAVE_JSON
+// --polycube: both meshes of the generated animal pair labelled with the structure of the
+// shipped animal_a.polycube (26 planes), the cross map on the two given labelings.
+TEST(PolycubeMorphProgram, UserPolycubeLabelsBothMeshes)
+{
+  const std::string dir = temp_dir("user_polycube");
+  const std::string out = dir + "/out";
+  const Program_run r = run(quote(pcp_test::generated_mesh("animal_a.off")) + " " +
+                                quote(pcp_test::generated_mesh("animal_b.off")) + " --polycube " +
+                                quote(pcp_test::test_data("../../data/polycubes/animal_a.polycube")) +
+                                " --frames 2 --samples 2 --out " + quote(out),
+                            dir);
+  ASSERT_EQ(r.status, 0) << r.err; // certified since the cross map takes given labelings (measured 16:30 UTC)
+  nlohmann::json j;
+  {
+    std::ifstream in(out + "/report.json");
+    ASSERT_NO_THROW(in >> j);
+  }
+  EXPECT_TRUE(j["seconds"].contains("source_polycube_labeling")) << j["seconds"].dump();
+  EXPECT_TRUE(j["seconds"].contains("target_polycube_labeling")) << j["seconds"].dump();
+  EXPECT_EQ(j["status"]["exit_status"], 0);
+  EXPECT_TRUE(j["status"]["failed_stage"].is_null());
+  // Both labelings have the file's structure: the polycube has its 26 planes as faces and its 44 corners.
+  EXPECT_EQ(j["polycube"]["faces"], 26) << j["polycube"].dump();
+  EXPECT_EQ(j["polycube"]["corners"], 44) << j["polycube"].dump();
+  EXPECT_TRUE(j["source_map"]["bijective"].get<bool>());
+  EXPECT_TRUE(j["target_map"]["bijective"].get<bool>());
+  EXPECT_TRUE(j["cross_map"]["bijective"].get<bool>());
+}
+#endif
