@@ -55,15 +55,41 @@ const Pair_case& pair_case(const std::string& source, const std::string& target)
   return *cache.emplace(key, std::move(c)).first->second;
 }
 
-// The counts of the polycube surface that the remesh must have: V + (n-1) E + (n-1)^2 F vertices,
-// 2 n^2 F triangles.
-void expect_counts(const pcp::Compatible_meshes& r, const pcp::Polycube_map& fs, std::size_t n)
+// The counts of the polycube surface that the remesh must have: every squarelet cut into
+// n_u x n_v quads (n_a = r.cell_parts[a][cell]), its vertices shared along squarelet edges: V
+// corners, n_e - 1 per edge, (n_u - 1)(n_v - 1) inside every squarelet; 2 n_u n_v triangles per
+// squarelet. With uniform sampling (`uniform` true) every n is `n`.
+void expect_counts(const pcp::Compatible_meshes& r, const pcp::Polycube_map& fs, std::size_t n, bool uniform = true)
 {
   const pcp::Polycube_surface<> surface(*fs.polycube());
   const std::size_t V = num_vertices(surface.mesh()), E = num_edges(surface.mesh()), F = num_faces(surface.mesh());
   EXPECT_EQ(r.squarelets, F);
-  EXPECT_EQ(r.source_points.size(), V + (n - 1) * E + (n - 1) * (n - 1) * F);
-  EXPECT_EQ(r.triangles.size(), 2 * n * n * F);
+  for(int a = 0; a < 3; ++a) {
+    ASSERT_EQ(r.cell_parts[std::size_t(a)].size(), std::size_t(fs.polycube()->number_of_cells(a)));
+    for(std::size_t k : r.cell_parts[std::size_t(a)]) {
+      EXPECT_GE(k, 1u);
+      if(uniform) {
+        EXPECT_EQ(k, n);
+      }
+    }
+  }
+  std::size_t vertices = V, triangles = 0;
+  for(auto f : faces(surface.mesh())) {
+    const int a = surface.normal_axis_map()[f], u = (a + 1) % 3, v = (a + 2) % 3;
+    const pcp::Cell lo = surface.lower_grid_vertex(f);
+    const std::size_t nu = r.cell_parts[std::size_t(u)][std::size_t(lo[std::size_t(u)])];
+    const std::size_t nv = r.cell_parts[std::size_t(v)][std::size_t(lo[std::size_t(v)])];
+    triangles += 2 * nu * nv;
+    vertices += (nu - 1) * (nv - 1);
+    // Each squarelet edge seen from both of its squarelets: half of its inner samples per side.
+    vertices += (nu - 1) + (nv - 1); // two edges of each direction, each counted twice: (2 (nu-1) + 2 (nv-1)) / 2
+  }
+  if(uniform) {
+    EXPECT_EQ(vertices, V + (n - 1) * E + (n - 1) * (n - 1) * F);
+    EXPECT_EQ(triangles, 2 * n * n * F);
+  }
+  EXPECT_EQ(r.source_points.size(), vertices);
+  EXPECT_EQ(r.triangles.size(), triangles);
   EXPECT_EQ(r.target_points.size(), r.source_points.size());
   EXPECT_EQ(r.source_locations.size(), r.source_points.size());
   EXPECT_EQ(r.target_locations.size(), r.source_points.size());
@@ -134,11 +160,11 @@ void expect_identity(const std::string& name, double max_hausdorff_percent)
   ASSERT_TRUE(c.cross.failure.empty()) << name << ": " << c.cross.failure;
   ASSERT_TRUE(c.cross.bijective) << name;
   const double diag = bbox_diagonal(c.source);
-  for(std::size_t n : {1u, 2u, 4u, 8u}) {
+  for(std::size_t n : {1u, 2u, 3u, 4u, 8u}) {
     pcp::Compatible_remeshing_options o;
     o.samples = n;
     const pcp::Compatible_meshes r = pcp::compatible_remeshing(c.source, c.target, c.cross, o);
-    expect_counts(r, *c.cross.source_map, n);
+    expect_counts(r, *c.cross.source_map, n, false);
     expect_locations(r.source_locations, r.source_points, c.source);
     expect_locations(r.target_locations, r.target_points, c.target);
     double worst = 0;
@@ -233,18 +259,58 @@ TEST(CompatibleRemeshing, OrientationPredicateSign)
 // ~50 % margin for changes of the polycube map, and fail when a part of the surface is lost.
 TEST(CompatibleRemeshing, IdentityOnBlob) { expect_identity("blob.off", 4.0); }
 
-TEST(CompatibleRemeshing, IdentityOnAnimal) { expect_identity("animal_a.off", 2.0); }
+// The animal: with the default sampling by length, 1.5-1.9 % at samples 4 (thin legs get 1 part per
+// wall side, so fewer samples around them than the uniform grid's 1.0-1.2 %).
+TEST(CompatibleRemeshing, IdentityOnAnimal) { expect_identity("animal_a.off", 2.5); }
 
-// Known failure: on the animal some source-side flips survive the repair (19 of 5824 triangles
-// at samples 4, 57 of 23296 at 8, measured 2026-12-13); they lie where the polycube map is
-// strongly anisotropic. Enable when the map's distortion or the repair removes them.
-TEST(CompatibleRemeshing, DISABLED_NoFlippedTriangleOnAnimal)
+// The generated animal mapped to itself, default options (sampling by length, edge flips and
+// vertex moves): no flipped triangle on either side at samples 3, 4 and 8 (uniform sampling
+// leaves 1-4 at 3 and 4, 18-19 at 8; before the edge flips and the sampling by length, 7, 13 and
+// 42 were left of 21, 35 and 81; measured 2026-12-13 under load, RepairAndSamplingOnAnimal).
+TEST(CompatibleRemeshing, NoFlippedTriangleOnAnimal)
 {
   const Pair_case& c = pair_case("animal_a.off", "animal_a.off");
   ASSERT_TRUE(c.cross.failure.empty()) << c.cross.failure;
-  const pcp::Compatible_meshes r = pcp::compatible_remeshing(c.source, c.target, c.cross);
-  EXPECT_EQ(r.source_flipped, 0u);
-  EXPECT_EQ(r.target_flipped, 0u);
+  for(std::size_t n : {3u, 4u, 8u}) {
+    pcp::Compatible_remeshing_options o;
+    o.samples = n;
+    const pcp::Compatible_meshes r = pcp::compatible_remeshing(c.source, c.target, c.cross, o);
+    EXPECT_EQ(r.polycube_flipped, 0u) << "samples " << n;
+    EXPECT_EQ(r.source_flipped, 0u) << "samples " << n;
+    EXPECT_EQ(r.target_flipped, 0u) << "samples " << n;
+  }
+}
+
+// The flip repair and the sampling on the identity animal: flipped triangles before and after
+// the repair with every combination (uniform or by-length sampling, edge flips on or off), for
+// samples 3, 4 and 8, printed with the Hausdorff distance; what holds whatever the numbers.
+TEST(CompatibleRemeshing, RepairAndSamplingOnAnimal)
+{
+  const Pair_case& c = pair_case("animal_a.off", "animal_a.off");
+  ASSERT_TRUE(c.cross.failure.empty()) << c.cross.failure;
+  for(pcp::Remesh_sampling sampling : {pcp::Remesh_sampling::uniform, pcp::Remesh_sampling::by_length})
+    for(bool flips : {false, true})
+      for(std::size_t n : {3u, 4u, 8u}) {
+        pcp::Compatible_remeshing_options o;
+        o.samples = n;
+        o.sampling = sampling;
+        o.edge_flips = flips;
+        const pcp::Compatible_meshes r = pcp::compatible_remeshing(c.source, c.target, c.cross, o);
+        expect_counts(r, *c.cross.source_map, n, sampling == pcp::Remesh_sampling::uniform);
+        EXPECT_EQ(r.polycube_flipped, 0u);
+        EXPECT_LE(r.source_flipped, r.source_flipped_before_repair);
+        if(!flips) {
+          EXPECT_EQ(r.flipped_edges, 0u);
+        }
+        const pcp::Remeshing_hausdorff h = pcp::remeshing_hausdorff(c.source, c.target, r);
+        std::printf("[ remesh   ] animal identity %s, edge flips %s, samples %zu: %zu triangles; flipped source "
+                    "%zu -> %zu, target %zu -> %zu (%zu vertices moved, %zu edges flipped); Hausdorff %.3f %% / "
+                    "%.3f %%; %.2f s\n",
+                    sampling == pcp::Remesh_sampling::uniform ? "uniform" : "by length", flips ? "on" : "off", n,
+                    r.triangles.size(), r.source_flipped_before_repair, r.source_flipped,
+                    r.target_flipped_before_repair, r.target_flipped, r.repaired_vertices, r.flipped_edges,
+                    h.source.percent, h.target.percent, r.seconds);
+      }
 }
 
 TEST(CompatibleRemeshing, RejectsAnotherMesh)
@@ -274,7 +340,7 @@ TEST(CompatibleRemeshing, AnimalPair)
     pcp::Compatible_remeshing_options o;
     o.samples = n;
     const pcp::Compatible_meshes r = pcp::compatible_remeshing(c.source, c.target, c.cross, o);
-    expect_counts(r, *c.cross.source_map, n);
+    expect_counts(r, *c.cross.source_map, n, false);
     expect_locations(r.source_locations, r.source_points, c.source);
     expect_locations(r.target_locations, r.target_points, c.target);
     EXPECT_EQ(r.polycube_flipped, 0u);
@@ -292,10 +358,10 @@ TEST(CompatibleRemeshing, AnimalPair)
   }
 }
 
-// Known failure: the quality the pair should reach (measured 2026-12-13 with samples 4: 14 of 5824
-// triangles flipped on the source after repair, 74 on the target, gathered at the neck where 4
-// chart maps of Phi are not one-to-one; Hausdorff 1.4 % / 2.0 %). Enable when the cross map is
-// bijective and the flips are gone.
+// Known failure: the quality the pair should reach. Measured 2026-12-13 16:37 (default options,
+// sampling by length): both maps certified, no chart of Phi left not one-to-one, source side 0
+// flipped at samples 2, 4 and 8, target side 0, 5 of 4044 and 30 of 12936 after the repair (10, 35
+// and 118 before); Hausdorff 1.8 % / 2.4 % at samples 4. Enable when the target flips are gone.
 TEST(CompatibleRemeshing, DISABLED_AnimalPairQuality)
 {
   const Pair_case& c = pair_case("animal_a.off", "animal_b.off");

@@ -30,9 +30,11 @@ of each to its original.
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -99,14 +101,45 @@ private:
 };
 
 /*!
+\brief How the squarelet edges of the source polycube are subdivided by `compatible_remeshing()`.
+*/
+enum class Remesh_sampling : int {
+  /// `Compatible_remeshing_options::samples` parts on every squarelet edge (Fan et al.'s regular grid).
+  uniform = 0,
+  /// Per grid slab (the squarelet edges along one axis between two consecutive grid lines), a
+  /// number of parts proportional to the mean length of its squarelet edges on the source mesh
+  /// (their preimages by \f$F_S\f$), `samples` for the mean over all squarelet edges, between
+  /// `Compatible_remeshing_options::min_parts_fraction` and `Compatible_remeshing_options::max_parts_factor`
+  /// times `samples`: squarelets thin on the mesh get fewer rows (no slivers), and every squarelet
+  /// edge keeps one subdivision on both of its squarelets.
+  by_length = 1
+};
+
+/*!
 \brief Options of the compatible remeshing, with their defaults.
 */
 struct Compatible_remeshing_options
 {
-  /// Samples per squarelet edge (at least 1): every squarelet becomes `samples` x `samples`
-  /// quads, each split into two triangles.
+  /// Samples per squarelet edge (at least 1): with `Remesh_sampling::uniform` every squarelet
+  /// becomes `samples` x `samples` quads, each split into two triangles; with
+  /// `Remesh_sampling::by_length` it is the number of parts of a squarelet edge of mean length.
   std::size_t samples = 4;
-  /// Passes of flip repair on each side (0 disables it). Source side first: every vertex of a
+  /// How the squarelet edges are subdivided.
+  Remesh_sampling sampling = Remesh_sampling::by_length;
+  /// With `Remesh_sampling::by_length`, the most parts of a slab, as a multiple of `samples`.
+  std::size_t max_parts_factor = 3;
+  /// With `Remesh_sampling::by_length`, the fewest parts of a slab, as a fraction of `samples`
+  /// (rounded up, at least 1): thin parts of the shape (legs, ears) keep enough samples around
+  /// them for the chord error, at the cost of thinner triangles there (measured on the generated
+  /// animal mapped to itself, samples 4: 0 leaves 1.8 % Hausdorff distance and no flipped triangle,
+  /// 1/2 leaves 0.75 % and none; at samples 8, 0 gives 0.62 % and none, 1/2 0.33 % and 4-6 flipped).
+  double min_parts_fraction = 0;
+  /// Rounds of flip repair (0 disables it). A round is: edge flips, then vertex moves on the source
+  /// side, then on the target side; the repair stops when a round changes nothing.
+  /// Edge flips: an edge of a triangle flipped on either side, between two triangles of one plane of
+  /// the source polycube, is flipped when both new triangles are positive on the polycube and the
+  /// flipped triangles do not increase on either side and decrease in total (the connectivity is
+  /// shared, so a flip changes both sides alike). Vertex moves, source side: every vertex of a
   /// triangle whose normal opposes the source's normal is moved towards the centroid of its
   /// neighbours' source positions (full step, half, quarter), projected onto the source and carried
   /// to both polycubes and the target; a move is kept when it lowers the flipped triangles around
@@ -114,7 +147,10 @@ struct Compatible_remeshing_options
   /// polycube. Then the target side likewise, in the target's metric (through \f$F_T\f$ and
   /// \f$\Phi^{-1}\f$, `Cross_map_result::phi_inverse_of_target_refined_vertex`), a move being kept
   /// when it lowers the target flips around the vertex without adding any on the source or polycube.
+  /// Every kept change lowers (source flips, target flips) lexicographically, so the repair ends.
   std::size_t repair_passes = 20;
+  /// Whether the repair flips edges (the vertex moves alone when false).
+  bool edge_flips = true;
 };
 
 /*!
@@ -147,13 +183,18 @@ struct Compatible_meshes
   /// `Polycube_surface::mesh()` built on `Polycube_map::polycube()`).
   std::vector<std::size_t> triangle_squarelet;
   std::size_t squarelets = 0;       ///< squarelets of the source polycube
-  std::size_t samples = 0;          ///< samples per squarelet edge used
+  std::size_t samples = 0;          ///< `Compatible_remeshing_options::samples` used
+  /// Parts of every grid cell of the source polycube along each axis (`cell_parts[a][i]` for the
+  /// cell between grid lines `i` and `i + 1` of axis `a`): every squarelet is cut into
+  /// `cell_parts[u][i] x cell_parts[v][j]` quads (u, v its two tangent axes, i, j its cells).
+  std::array<std::vector<std::size_t>, 3> cell_parts;
   std::size_t polycube_flipped = 0; ///< triangles not positively oriented on the polycube (0 by construction)
   std::size_t source_flipped = 0;   ///< source-side triangles whose normal opposes the source's normal there
   std::size_t target_flipped = 0;   ///< target-side triangles whose normal opposes the target's normal there
   std::size_t source_flipped_before_repair = 0; ///< `source_flipped` of the regular grid, before the flip repair
   std::size_t target_flipped_before_repair = 0; ///< `target_flipped` of the regular grid, before the flip repair
   std::size_t repaired_vertices = 0; ///< vertices moved off the regular grid by the flip repair
+  std::size_t flipped_edges = 0;     ///< edges flipped by the flip repair
   std::vector<std::size_t> source_flipped_triangles; ///< the triangles counted in `source_flipped`
   std::vector<std::size_t> target_flipped_triangles; ///< the triangles counted in `target_flipped`
   /// Largest distance from a sample's image \f$\Phi(p)\f$ to the target polycube, over the
@@ -249,9 +290,12 @@ inline std::array<double, 3> barycentric(const Point_3& a, const Point_3& b, con
 polycube, placed on the source and, through the cross map, on the target.
 
 Every squarelet of the source polycube (the voxel form of the source map, `Polycube_map::polycube()`,
-whose surface is the image of \f$F_S\f$) is split into `samples` x `samples` quads, each into two
-triangles (counterclockwise seen from outside); samples on squarelet edges and corners are
-shared, so the result is a closed mesh with the polycube's genus, with
+whose surface is the image of \f$F_S\f$) is split into \f$n_u \times n_v\f$ quads, each into two
+triangles (counterclockwise seen from outside), \f$n_a\f$ being the parts of its grid cell along
+its tangent axis \f$a\f$ (`Compatible_meshes::cell_parts`): `samples` everywhere with
+`Remesh_sampling::uniform`, else from the lengths of the squarelet edges on the source
+(`Remesh_sampling::by_length`, the default). Samples on squarelet edges and corners are shared,
+so the result is a closed mesh with the polycube's genus; with uniform sampling it has
 \f$V_P + (n-1) E_P + (n-1)^2 F_P\f$ vertices and \f$2 n^2 F_P\f$ triangles (\f$V_P, E_P, F_P\f$ the
 vertices, edges and squarelets of the polycube surface, \f$n\f$ = `samples`). Each sample \f$p\f$
 is located on the source by the inverse evaluation of \f$F_S\f$ (`Polycube_map::locate()`: a
@@ -264,10 +308,11 @@ coordinates).
 
 Where the polycube map is strongly anisotropic, the straight triangle through three surface
 points can oppose the surface normal although the map itself is one-to-one (the image of a small
-grid triangle bends across an edge of the map's triangulation). Such flips are repaired, on the
-source side then on the target side, by moving vertices off the grid (`Compatible_remeshing_options::repair_passes`): the
-connectivity is unchanged, every vertex stays a point of \f$P_S\f$ with its images on both
-meshes, and the counts before and after are reported.
+grid triangle bends across an edge of the map's triangulation). Such flips are repaired
+(`Compatible_remeshing_options::repair_passes`) by edge flips inside the polycube's planes (one
+connectivity for both sides) and by moving vertices off the grid: every vertex stays a point of
+\f$P_S\f$ with its images on both meshes, every triangle stays positive on \f$P_S\f$, and the
+counts before and after are reported.
 \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map (e.g. `Surface_mesh`)
 \param source the source mesh of `cross`
 \param target the target mesh of `cross`, in its own frame (as given to `compute_cross_map()`)
@@ -312,7 +357,6 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
     throw Compatible_remeshing_error(Code::no_cross_map, "Phi is not stored at the source map's refined vertices");
 
   const Polycube_surface<> surface(*fs.polycube());
-  const icr::Squarelet_grid grid = icr::sample_squarelets(surface, options.samples);
   const auto source_corners = icr::face_corners(source);
   const auto target_corners = icr::face_corners(target);
   const Polycube_map_image& image = fs.image();
@@ -365,6 +409,50 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
   Compatible_meshes r;
   r.squarelets = surface.number_of_squarelets();
   r.samples = options.samples;
+  r.cell_parts = icr::uniform_counts(surface.polycube(), options.samples);
+  if(options.sampling == Remesh_sampling::by_length) {
+    // Mean source length of the squarelet edges of every slab (each edge seen from both of its
+    // squarelets), from 8 straight pieces between preimages of points along it.
+    std::array<std::vector<double>, 3> length, count;
+    for(std::size_t a = 0; a < 3; ++a) {
+      length[a].assign(r.cell_parts[a].size(), 0);
+      count[a].assign(r.cell_parts[a].size(), 0);
+    }
+    double total = 0, edges = 0;
+    for(auto f : faces(surface.mesh())) {
+      const int a = surface.normal_axis_map()[f];
+      const Cell lo = surface.lower_grid_vertex(f);
+      for(int k = 1; k <= 2; ++k) {
+        const std::size_t along = std::size_t((a + k) % 3);
+        for(int side = 0; side < 2; ++side) {
+          const int pieces = 8;
+          double l = 0;
+          Point_3 prev;
+          for(int i = 0; i <= pieces; ++i) {
+            const double x = double(i) / pieces;
+            const Polycube_point q = k == 1 ? Polycube_point{f, x, double(side)} : Polycube_point{f, double(side), x};
+            const Point_3 p = icr::to_surface_location(fs.locate(surface.point(q)), source_corners).point;
+            if(i > 0)
+              l += std::sqrt(CGAL::squared_distance(prev, p));
+            prev = p;
+          }
+          length[along][std::size_t(lo[along])] += l;
+          count[along][std::size_t(lo[along])] += 1;
+          total += l;
+          edges += 1;
+        }
+      }
+    }
+    const double mean = edges > 0 ? total / edges : 0;
+    const double most = double(std::max<std::size_t>(1, options.max_parts_factor) * options.samples);
+    const double least = std::max(1.0, std::ceil(options.min_parts_fraction * double(options.samples) - 1e-9));
+    for(std::size_t a = 0; a < 3; ++a)
+      for(std::size_t i = 0; i < r.cell_parts[a].size(); ++i)
+        if(count[a][i] > 0 && mean > 0)
+          r.cell_parts[a][i] = std::size_t(
+              std::clamp(std::round(double(options.samples) * length[a][i] / count[a][i] / mean), least, most));
+  }
+  const icr::Squarelet_grid grid = icr::sample_squarelets(surface, r.cell_parts);
   const std::size_t n = grid.points.size();
   std::vector<Sample> samples;
   samples.reserve(n);
@@ -374,6 +462,8 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
   for(const auto& t : grid.triangles)
     r.triangles.push_back(Index_triangle{{t[0], t[1], t[2]}});
   r.triangle_squarelet = grid.triangle_squarelet;
+  // The outward normal of the polycube plane of every triangle (edge flips keep each in its plane).
+  std::vector<std::array<double, 3>> plane_normal = grid.triangle_normal;
 
   std::vector<std::array<double, 3>> source_normals, target_normals;
   for(const auto& t : source_corners)
@@ -381,8 +471,7 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
   for(const auto& t : target_corners)
     target_normals.push_back(icr::unit_normal(t));
   // Orientation of one triangle on each side, against the normals of the faces its vertices lie in.
-  auto side_flipped = [&](std::size_t f, bool target_side) {
-    const Index_triangle& t = r.triangles[f];
+  auto triangle_flipped = [&](const Index_triangle& t, bool target_side) {
     std::array<double, 3> nn{{0, 0, 0}};
     for(std::size_t v : t) {
       const Surface_location& l = target_side ? samples[v].target : samples[v].source;
@@ -393,17 +482,106 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
     auto P = [&](std::size_t v) { return target_side ? samples[v].target.point : samples[v].source.point; };
     return icr::flipped(P(t[0]), P(t[1]), P(t[2]), nn);
   };
-  auto polycube_flipped = [&](std::size_t f) {
-    const Index_triangle& t = r.triangles[f];
-    return icr::flipped(samples[t[0]].polycube.point, samples[t[1]].polycube.point, samples[t[2]].polycube.point,
-                        grid.triangle_normal[f]);
+  auto side_flipped = [&](std::size_t f, bool target_side) { return triangle_flipped(r.triangles[f], target_side); };
+  auto triangle_polycube_flipped = [&](const Index_triangle& t, const std::array<double, 3>& normal) {
+    return icr::flipped(samples[t[0]].polycube.point, samples[t[1]].polycube.point, samples[t[2]].polycube.point, normal);
   };
+  auto polycube_flipped = [&](std::size_t f) { return triangle_polycube_flipped(r.triangles[f], plane_normal[f]); };
   for(std::size_t f = 0; f < r.triangles.size(); ++f) {
     r.source_flipped_before_repair += side_flipped(f, false) ? 1 : 0;
     r.target_flipped_before_repair += side_flipped(f, true) ? 1 : 0;
   }
 
-  // Flip repair, source side then target side: the vertices of flipped triangles move towards the
+  // Edge flips. The triangles on both sides of every edge (the mesh is closed and manifold).
+  const std::size_t none = std::size_t(-1);
+  auto edge_key = [](std::size_t a, std::size_t b) { return a < b ? std::make_pair(a, b) : std::make_pair(b, a); };
+  std::map<std::pair<std::size_t, std::size_t>, std::array<std::size_t, 2>> edge_triangles;
+  auto build_edges = [&]() {
+    edge_triangles.clear();
+    for(std::size_t f = 0; f < r.triangles.size(); ++f)
+      for(std::size_t k = 0; k < 3; ++k) {
+        auto ins = edge_triangles.emplace(edge_key(r.triangles[f][k], r.triangles[f][(k + 1) % 3]),
+                                          std::array<std::size_t, 2>{{f, none}});
+        if(!ins.second)
+          ins.first->second[1] = f;
+      }
+  };
+  auto replace_triangle = [&](std::size_t a, std::size_t b, std::size_t from, std::size_t to) {
+    auto& e = edge_triangles.at(edge_key(a, b));
+    for(std::size_t& x : e)
+      if(x == from) {
+        x = to;
+        return;
+      }
+  };
+  // The squarelet holding the centroid of a triangle on the polycube, among two.
+  auto squarelet_of = [&](const Index_triangle& t, std::size_t s0, std::size_t s1) {
+    if(s0 == s1)
+      return s0;
+    std::array<double, 3> c{{0, 0, 0}};
+    for(std::size_t v : t)
+      for(int i = 0; i < 3; ++i)
+        c[std::size_t(i)] += samples[v].polycube.point.cartesian(i) / 3;
+    try {
+      const Polycube_point q = surface.locate(Point_3(c[0], c[1], c[2]));
+      if(std::size_t(q.squarelet) == s1)
+        return s1;
+    } catch(const Polycube_error&) {
+    }
+    return s0;
+  };
+  // One pass of flips over the triangles flipped on either side; the number of flips made.
+  auto flip_edges = [&]() {
+    build_edges();
+    std::size_t flips = 0;
+    for(bool progress = true; progress;) {
+      progress = false;
+      for(std::size_t f = 0; f < r.triangles.size(); ++f) {
+        if(!side_flipped(f, false) && !side_flipped(f, true))
+          continue;
+        for(std::size_t k = 0; k < 3; ++k) {
+          const Index_triangle t = r.triangles[f];
+          const std::size_t a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+          const auto& e = edge_triangles.at(edge_key(a, b));
+          const std::size_t g = e[0] == f ? e[1] : e[0];
+          if(g == none || plane_normal[g] != plane_normal[f])
+            continue;
+          std::size_t d = none;
+          for(std::size_t w : r.triangles[g])
+            if(w != a && w != b)
+              d = w;
+          if(d == none || d == c || edge_triangles.count(edge_key(c, d)) > 0)
+            continue;
+          const Index_triangle t1{{c, a, d}}, t2{{d, b, c}};
+          if(triangle_polycube_flipped(t1, plane_normal[f]) || triangle_polycube_flipped(t2, plane_normal[f]))
+            continue;
+          const int s0 = int(side_flipped(f, false)) + int(side_flipped(g, false));
+          const int g0 = int(side_flipped(f, true)) + int(side_flipped(g, true));
+          const int s1 = int(triangle_flipped(t1, false)) + int(triangle_flipped(t2, false));
+          const int g1 = int(triangle_flipped(t1, true)) + int(triangle_flipped(t2, true));
+          if(!(s1 <= s0 && g1 <= g0 && s1 + g1 < s0 + g0))
+            continue;
+          // (a, d) moves from g to t1 (kept at f), (b, c) from f to t2 (kept at g).
+          edge_triangles.erase(edge_key(a, b));
+          edge_triangles.emplace(edge_key(c, d), std::array<std::size_t, 2>{{f, g}});
+          replace_triangle(a, d, g, f);
+          replace_triangle(b, c, f, g);
+          const std::size_t q0 = r.triangle_squarelet[f], q1 = r.triangle_squarelet[g];
+          r.triangles[f] = t1;
+          r.triangles[g] = t2;
+          r.triangle_squarelet[f] = squarelet_of(t1, q0, q1);
+          r.triangle_squarelet[g] = squarelet_of(t2, q1, q0);
+          ++flips;
+          progress = true;
+          if(!side_flipped(f, false) && !side_flipped(f, true))
+            break;
+        }
+      }
+    }
+    return flips;
+  };
+
+  // Vertex moves, source side then target side: the vertices of flipped triangles move towards the
   // centroid of their neighbours on that mesh, projected onto its polycube map's refined mesh and
   // carried to P_S (by F_S, or by F_T and Phi^-1 on the target side, which is affine on the target
   // map's image triangles), then evaluated again on both meshes.
@@ -414,14 +592,9 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
     using Refined = Polycube_map::Mesh;
     using Primitive = AABB_face_graph_triangle_primitive<Refined>;
     using Tree = AABB_tree<AABB_traits<Exact_predicates_inexact_constructions_kernel, Primitive>>;
+    std::vector<std::unique_ptr<Tree>> trees(2);
     std::vector<std::vector<std::size_t>> incident(n);
     std::vector<std::set<std::size_t>> neighbours(n);
-    for(std::size_t f = 0; f < r.triangles.size(); ++f)
-      for(std::size_t k = 0; k < 3; ++k) {
-        incident[r.triangles[f][k]].push_back(f);
-        neighbours[r.triangles[f][k]].insert(r.triangles[f][(k + 1) % 3]);
-        neighbours[r.triangles[f][k]].insert(r.triangles[f][(k + 2) % 3]);
-      }
     std::vector<char> moved(n, 0);
     auto count_around = [&](std::size_t v, std::array<std::size_t, 3>& c) {
       c = {{0, 0, 0}};
@@ -431,15 +604,26 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
         c[2] += side_flipped(f, true) ? 1 : 0;
       }
     };
-    for(int side = 0; side < 2; ++side) {
-      const bool on_target = side == 1;
-      if(on_target && !target_repair)
-        break;
+    // One pass of moves on one side; whether a vertex moved.
+    auto move_vertices = [&](bool on_target) {
+      for(std::size_t v = 0; v < n; ++v) {
+        incident[v].clear();
+        neighbours[v].clear();
+      }
+      for(std::size_t f = 0; f < r.triangles.size(); ++f)
+        for(std::size_t k = 0; k < 3; ++k) {
+          incident[r.triangles[f][k]].push_back(f);
+          neighbours[r.triangles[f][k]].insert(r.triangles[f][(k + 1) % 3]);
+          neighbours[r.triangles[f][k]].insert(r.triangles[f][(k + 2) % 3]);
+        }
       const Polycube_map& map = on_target ? ft : fs;
       const Refined& rm = map.refined_mesh();
       const Polycube_map_image& im = map.image();
-      Tree tree(faces(rm).first, faces(rm).second, rm);
-      tree.accelerate_distance_queries();
+      std::unique_ptr<Tree>& tree = trees[on_target ? 1 : 0];
+      if(!tree) {
+        tree = std::make_unique<Tree>(faces(rm).first, faces(rm).second, rm);
+        tree->accelerate_distance_queries();
+      }
       // The point of P_S of a point of the refined mesh of `map` (face f, barycentric bc).
       auto to_source_polycube = [&](std::size_t f, const std::array<double, 3>& bc) {
         std::array<double, 3> x{{0, 0, 0}};
@@ -458,56 +642,75 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
       };
       auto position = [&](std::size_t v) { return on_target ? samples[v].aligned : samples[v].source.point; };
       const std::size_t key = on_target ? 2 : 1;
-      for(std::size_t pass = 0; pass < options.repair_passes; ++pass) {
-        std::set<std::size_t> todo;
-        for(std::size_t f = 0; f < r.triangles.size(); ++f)
-          if(side_flipped(f, on_target))
-            todo.insert(r.triangles[f].begin(), r.triangles[f].end());
-        if(todo.empty())
-          break;
-        bool any = false;
-        for(std::size_t v : todo) {
-          std::array<std::size_t, 3> before, after;
-          count_around(v, before);
-          if(before[key] == 0)
-            continue;
-          std::array<double, 3> c{{0, 0, 0}};
-          for(std::size_t w : neighbours[v])
-            for(int i = 0; i < 3; ++i)
-              c[std::size_t(i)] += position(w).cartesian(i) / double(neighbours[v].size());
-          const Sample old = samples[v];
-          const Point_3 o = position(v);
-          // The centroid, else points between the vertex and it, projected onto the mesh.
-          for(double step : {1.0, 0.5, 0.25}) {
+      std::set<std::size_t> todo;
+      for(std::size_t f = 0; f < r.triangles.size(); ++f)
+        if(side_flipped(f, on_target))
+          todo.insert(r.triangles[f].begin(), r.triangles[f].end());
+      bool any = false;
+      for(std::size_t v : todo) {
+        std::array<std::size_t, 3> before, after;
+        count_around(v, before);
+        if(before[key] == 0)
+          continue;
+        std::array<double, 3> c{{0, 0, 0}};
+        for(std::size_t w : neighbours[v])
+          for(int i = 0; i < 3; ++i)
+            c[std::size_t(i)] += position(w).cartesian(i) / double(neighbours[v].size());
+        const Sample old = samples[v];
+        const Point_3 o = position(v);
+        // The centroid, else points between the vertex and it, else points towards one neighbour
+        // (half and a quarter of the way), projected onto the mesh.
+        std::vector<std::array<double, 3>> candidates;
+        for(double step : {1.0, 0.5, 0.25}) {
+          std::array<double, 3> x;
+          for(int i = 0; i < 3; ++i)
+            x[std::size_t(i)] = (1 - step) * o.cartesian(i) + step * c[std::size_t(i)];
+          candidates.push_back(x);
+        }
+        for(double step : {0.5, 0.25})
+          for(std::size_t w : neighbours[v]) {
             std::array<double, 3> x;
             for(int i = 0; i < 3; ++i)
-              x[std::size_t(i)] = (1 - step) * o.cartesian(i) + step * c[std::size_t(i)];
-            const auto hit = tree.closest_point_and_primitive(Point_3(x[0], x[1], x[2]));
-            const std::size_t f = std::size_t(hit.second);
-            const auto& tv = im.triangles[f];
-            auto P = [&](std::size_t k) { return rm.point(Refined::Vertex_index(static_cast<Refined::size_type>(tv[k]))); };
-            samples[v] = evaluate(to_source_polycube(f, icr::barycentric(P(0), P(1), P(2), hit.first)));
-            count_around(v, after);
-            // Kept when it flips nothing more on the polycube and on the side already repaired,
-            // and fewer on this side (the source side: or as many, and fewer on the target).
-            const bool better = after[0] <= before[0] &&
-                                (on_target ? after[1] <= before[1] && after[2] < before[2]
-                                           : after[1] < before[1] || (after[1] == before[1] && after[2] < before[2]));
-            if(better) {
-              moved[v] = 1;
-              any = true;
-              break;
-            }
-            samples[v] = old;
+              x[std::size_t(i)] = (1 - step) * o.cartesian(i) + step * position(w).cartesian(i);
+            candidates.push_back(x);
           }
+        for(const std::array<double, 3>& x : candidates) {
+          const auto hit = tree->closest_point_and_primitive(Point_3(x[0], x[1], x[2]));
+          const std::size_t f = std::size_t(hit.second);
+          const auto& tv = im.triangles[f];
+          auto P = [&](std::size_t k) { return rm.point(Refined::Vertex_index(static_cast<Refined::size_type>(tv[k]))); };
+          samples[v] = evaluate(to_source_polycube(f, icr::barycentric(P(0), P(1), P(2), hit.first)));
+          count_around(v, after);
+          // Kept when it flips nothing more on the polycube and on the side already repaired,
+          // and fewer on this side (the source side: or as many, and fewer on the target).
+          const bool better = after[0] <= before[0] &&
+                              (on_target ? after[1] <= before[1] && after[2] < before[2]
+                                         : after[1] < before[1] || (after[1] == before[1] && after[2] < before[2]));
+          if(better) {
+            moved[v] = 1;
+            any = true;
+            break;
+          }
+          samples[v] = old;
         }
-        if(!any)
-          break;
       }
+      return any;
+    };
+    for(std::size_t round = 0; round < options.repair_passes; ++round) {
+      bool changed = false;
+      if(options.edge_flips) {
+        const std::size_t flips = flip_edges();
+        r.flipped_edges += flips;
+        changed = flips > 0;
+      }
+      changed = move_vertices(false) || changed;
+      if(target_repair)
+        changed = move_vertices(true) || changed;
+      if(!changed)
+        break;
     }
     r.repaired_vertices = std::size_t(std::count(moved.begin(), moved.end(), char(1)));
   }
-
   r.source_points.reserve(n);
   r.target_points.reserve(n);
   r.source_locations.reserve(n);
