@@ -2,8 +2,20 @@
 # frames the given objects with a camera, lights them with a sun and a grey world, and renders
 # them with Cycles on the CPU.
 # SPDX-License-Identifier: GPL-3.0-or-later
+import sys
+
 import bpy
 from mathutils import Vector
+
+
+def script_arguments(usage, count=2):
+    """The arguments after '--' on Blender's command line; prints `usage` and exits with 2 when
+    there are fewer than `count`."""
+    argv = sys.argv[sys.argv.index('--') + 1:] if '--' in sys.argv else []
+    if len(argv) < count:
+        print(usage)
+        sys.exit(2)
+    return argv
 
 
 def render_objects(points, out_png, width, height, samples, view, distance):

@@ -15,12 +15,9 @@ import numpy
 from mathutils import Matrix, Vector
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from blender_scene import Render_options, print_materials  # noqa: E402
+from blender_scene import Render_options, print_materials, script_arguments  # noqa: E402
 
-argv = sys.argv[sys.argv.index('--') + 1:] if '--' in sys.argv else []
-if len(argv) < 2:
-    print('usage: blender -b --python render_morph_glb.py -- MORPH.glb OUT.png [--frames K ...] [--size W H]')
-    sys.exit(2)
+argv = script_arguments('usage: blender -b --python render_morph_glb.py -- MORPH.glb OUT.png [--frames K ...] [--size W H]')
 glb_path, out_png = argv[0], argv[1]
 opts = Render_options(1400, 600, 32, Vector((1.3, -0.35, 0.45)), 3.0)
 frames = None

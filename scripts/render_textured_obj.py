@@ -13,12 +13,9 @@ import bpy
 from mathutils import Vector
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from blender_scene import Render_options, print_materials  # noqa: E402
+from blender_scene import Render_options, print_materials, script_arguments  # noqa: E402
 
-argv = sys.argv[sys.argv.index('--') + 1:] if '--' in sys.argv else []
-if len(argv) < 2:
-    print('usage: blender -b --python render_textured_obj.py -- MESH.obj OUT.png [--size W H] [--samples N] [--view x y z]')
-    sys.exit(2)
+argv = script_arguments('usage: blender -b --python render_textured_obj.py -- MESH.obj OUT.png [--size W H] [--samples N] [--view x y z]')
 obj_path, out_png = argv[0], argv[1]
 opts = Render_options(900, 700, 32, Vector((1.0, -1.3, 0.9)), 3.2)
 y_up, extra = False, []
