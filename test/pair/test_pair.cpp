@@ -1,5 +1,6 @@
 // Tests of Pair_polycube.h and Cross_map.h: shared structure, identity on a mesh paired with
-// itself, the generated animal pair, and the chart polygon map.
+// itself, the non-rigid deformation of the pairing, the generated animal pair, a shared-mesh pair
+// (cow/horse), and the chart polygon map.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <CGAL/Polycube_cross_param/Alignment.h>
 #include <CGAL/Polycube_cross_param/Cross_map.h>
@@ -12,6 +13,7 @@
 #include "test_support.h"
 #include "../cross_tools/cross_test_util.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -192,6 +194,89 @@ TEST(PairPolycube, DISABLED_AnimalPairBijective)
   ASSERT_TRUE(r.failure.empty()) << r.failure;
   EXPECT_EQ(r.charts_not_one_to_one, 0u);
   EXPECT_TRUE(r.bijective);
+}
+
+TEST(PairPolycube, DeformationKeepsAMeshOnItselfAndFollowsABentCopy)
+{
+  namespace ipp = pcp::internal::pair_polycube;
+  namespace il = pcp::internal::labeling;
+  const Mesh a = load(pcp_test::generated_mesh("animal_a.off"));
+  ASSERT_GT(num_faces(a), 0u);
+  const il::Face_graph g = il::make_face_graph(a, CGAL::parameters::default_values());
+  const double diag = diagonal(a);
+  ipp::Deformation_parameters p;
+  p.iterations = 10;
+  // Onto itself: every vertex is its own nearest point both ways, so nothing moves.
+  const std::vector<ipp::Point3> same = ipp::deform_onto(g, g.points, g, p);
+  ASSERT_EQ(same.size(), g.points.size());
+  double worst = 0;
+  for(std::size_t v = 0; v < same.size(); ++v)
+    worst = std::max(worst, pcp_cross_test::distance(same[v], g.points[v]));
+  EXPECT_LE(worst, 1e-12 * diag);
+  // Onto a copy bent along x (x += 0.08 L t^2, t the height in [0, 1]): the mean distance from a
+  // vertex to the nearest vertex of the copy must fall well below the distance before.
+  Mesh bent = a;
+  double ymin = 1e300, ymax = -1e300;
+  for(auto v : bent.vertices()) {
+    ymin = std::min(ymin, bent.point(v).y());
+    ymax = std::max(ymax, bent.point(v).y());
+  }
+  for(auto v : bent.vertices()) {
+    const auto q = bent.point(v);
+    const double t = (q.y() - ymin) / (ymax - ymin);
+    bent.point(v) = Kernel::Point_3(q.x() + 0.08 * diag * t * t, q.y(), q.z());
+  }
+  const il::Face_graph gb = il::make_face_graph(bent, CGAL::parameters::default_values());
+  auto mean_gap = [&](const std::vector<ipp::Point3>& x) {
+    double sum = 0;
+    for(const ipp::Point3& q : x) {
+      double best = 1e300;
+      for(const ipp::Point3& r : gb.points)
+        best = std::min(best, pcp_cross_test::distance(q, r));
+      sum += best;
+    }
+    return sum / double(x.size());
+  };
+  const double before = mean_gap(g.points);
+  const double after = mean_gap(ipp::deform_onto(g, g.points, gb, p));
+  std::printf("deformation onto the bent copy: mean gap %.5f -> %.5f of the diagonal\n", before / diag, after / diag);
+  EXPECT_GT(before, 0.01 * diag);
+  EXPECT_LT(after, 0.25 * before);
+}
+
+// A pair of shared meshes whose structure is shared since the deformation of the pairing (with
+// the bounding-box map alone the horse gets 8-10 charts for the cow's 13): both maps certified,
+// and the structures of the two maps' own labelings compared independently.
+TEST(PairPolycube, CowHorseShareOneStructure)
+{
+  PCP_REQUIRE_MESH_DIR();
+  const Mesh s = load(pcp_test::shared_mesh("cow_libigl.off"));
+  const Mesh t = load(pcp_test::shared_mesh("horse_closed_vhacd.off"));
+  const pcp::Alignment al = pcp::align_meshes(s, t, {}, pcp::Alignment_options());
+  const pcp::Cross_map_result r = pcp::compute_cross_map(s, t, al.matrix);
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_TRUE(r.pairing.shared) << r.pairing.structure.message;
+  EXPECT_TRUE(r.source_certified) << r.source_map->certificate().message;
+  EXPECT_TRUE(r.target_certified) << r.target_map->certificate().message;
+  std::printf("cow/horse: %zu charts, %zu corners, leader %s, route %s, %zu charts merged, %zu charts of Phi not "
+              "one to one\n",
+              r.charts, r.corners, r.leader.c_str(), r.pairing.route.c_str(), r.chart_removals,
+              r.charts_not_one_to_one);
+  Mesh aligned = t;
+  pcp::transform_mesh(aligned, al.matrix);
+  const std::vector<std::size_t>& target_chart = r.target_map->labeling_check().chart_of_face;
+  ASSERT_EQ(r.source_to_target_chart.size(), r.source_map->number_of_charts());
+  std::vector<std::size_t> source_of(r.target_map->number_of_charts(), std::size_t(-1));
+  for(std::size_t c = 0; c < r.source_to_target_chart.size(); ++c)
+    if(r.source_to_target_chart[c] < source_of.size())
+      source_of[r.source_to_target_chart[c]] = c;
+  std::vector<std::size_t> ids(target_chart.size());
+  for(std::size_t f = 0; f < ids.size(); ++f)
+    ids[f] = source_of[target_chart[f]];
+  const pcp::Chart_structure_comparison cmp =
+      pcp::compare_chart_structures(s, r.source_map->labels(), aligned, r.target_map->labels(), ids);
+  EXPECT_TRUE(cmp.same) << cmp.message;
+  EXPECT_EQ(cmp.source_charts, r.charts);
 }
 
 TEST(PairPolycube, StructureComparisonDetectsAMissingChart)
