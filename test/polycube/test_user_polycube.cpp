@@ -268,7 +268,60 @@ TEST(UserPolycube, ShippedPolycubeOfTheGeneratedAnimal)
   EXPECT_EQ(r.labeling.planes.size(), 26u);
   EXPECT_EQ(r.map->number_of_charts(), 26u);
   EXPECT_TRUE(r.map->certificate().bijective) << r.map->certificate().message;
+  // The map is computed on the file's plane coordinates (Polycube_map_options::
+  // imposed_plane_coordinates) and lands there: certified, every chart on its plane, every image
+  // vertex on the placed polycube (expect_consistent).
+  EXPECT_TRUE(r.coordinates_in_map) << r.in_map_problem;
+  EXPECT_TRUE(r.on_user_polycube) << r.on_polycube.problem << r.certificate.message;
   expect_consistent(r, "animal_a onto its polycube");
+  for(std::size_t c = 0; c < r.map->image().charts.size(); ++c)
+    EXPECT_EQ(r.map->image().charts[c].coordinate, r.labeling.planes[r.chart_plane[c]].coordinate) << "chart " << c;
   const pcp::Distortion_result d = r.map->distortion();
-  std::cout << "animal_a (mesh plane coordinates): E_angle " << d.e_angle << ", E_area " << d.e_area << "\n";
+  std::cout << "animal_a on the file's plane coordinates (" << r.on_polycube.method << "): E_angle " << d.e_angle
+            << ", E_area " << d.e_area << "; map " << r.seconds_map << " s\n";
+  EXPECT_LT(d.e_angle, 2.5); // measured 1.96 (2.10-2.22 on the mesh's own coordinates, moved afterwards)
+}
+
+// What polycube_morph --polycube FILE does for a pair: one file labels both meshes. With
+// animal_a.polycube both animal_a and animal_b reach the file's structure, and the two labelings
+// have one structure under the plane correspondence (checked independently with
+// compare_chart_structures(), the chart of animal_b's faces being the chart of animal_a on the
+// same plane); animal_b's map onto the file is then checked for what it claims. With
+// animal_b.polycube only animal_b reaches it (measured 2026-12-13: animal_a's best attempt has 25
+// charts for 26): printed, not asserted.
+TEST(UserPolycube, OneFileLabelsBothAnimals)
+{
+  const Mesh a = read_mesh(pcp_test::generated_mesh("animal_a.off"));
+  const Mesh b = read_mesh(pcp_test::generated_mesh("animal_b.off"));
+  for(const std::string name : {"animal_a.polycube", "animal_b.polycube"}) {
+    const pcp::Polycube p = pcp::read_polycube(std::string(PCP_TEST_DATA_DIR) + "/../../data/polycubes/" + name);
+    const pcp::User_polycube_labeling la = pcp::label_mesh_from_polycube(a, p);
+    const pcp::User_polycube_labeling lb = pcp::label_mesh_from_polycube(b, p);
+    std::cout << name << ": animal_a " << (la.pairing.shared ? "reaches" : "misses") << " the structure ("
+              << la.pairing.route << ", " << la.seconds_labeling << " s), animal_b "
+              << (lb.pairing.shared ? "reaches" : "misses") << " it (" << lb.pairing.route << ", "
+              << lb.seconds_labeling << " s)\n";
+    if(name != "animal_a.polycube")
+      continue;
+    ASSERT_TRUE(la.pairing.shared) << name << ": " << pcp::structure_problem(la);
+    ASSERT_TRUE(lb.pairing.shared) << name << ": " << pcp::structure_problem(lb);
+    ASSERT_EQ(la.planes.size(), lb.planes.size());
+    const pcp::Labeling_check ca = pcp::check_polycube_labeling(a, la.labels);
+    ASSERT_TRUE(ca.valid()) << ca.summary();
+    std::vector<std::size_t> chart_of_plane(la.planes.size(), std::size_t(-1));
+    for(std::size_t f = 0; f < la.plane_of_face.size(); ++f)
+      chart_of_plane[la.plane_of_face[f]] = ca.chart_of_face[f];
+    std::vector<std::size_t> id(lb.plane_of_face.size());
+    for(std::size_t f = 0; f < id.size(); ++f)
+      id[f] = chart_of_plane[lb.plane_of_face[f]];
+    const pcp::Chart_structure_comparison cmp = pcp::compare_chart_structures(a, la.labels, b, lb.labels, id);
+    EXPECT_TRUE(cmp.same) << name << ": " << cmp.message;
+    EXPECT_EQ(cmp.source_charts, la.planes.size());
+    EXPECT_EQ(cmp.source_corners, cmp.target_corners);
+    const pcp::User_polycube_map mb = pcp::map_onto_user_polycube(b, lb);
+    std::cout << name << " on animal_b: map certified " << mb.map->certificate().bijective << " ("
+              << mb.map->certificate().message << "), on the file's coordinates " << mb.on_user_polycube << " ("
+              << (mb.coordinates_in_map ? "imposed in the map" : mb.in_map_problem) << ")\n";
+    expect_consistent(mb, "animal_b onto " + name);
+  }
 }

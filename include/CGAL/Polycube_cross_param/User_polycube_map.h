@@ -167,6 +167,12 @@ struct User_polycube_options
   Pair_polycube_options pairing = internal::user_polycube::default_pairing();
   /// Options of the polycube map.
   Polycube_map_options map;
+  /// Whether `map_onto_user_polycube()` computes the map directly on the placed polycube's plane
+  /// coordinates (`Polycube_map_options::imposed_plane_coordinates` filled from the plane of every
+  /// face, so that the embedding and the relaxation happen on the user's geometry). When that map
+  /// cannot be built or is not certified, the map on the mesh's own coordinates is computed and
+  /// moved afterwards (`impose_plane_coordinates()`). False: only the latter route.
+  bool impose_in_map = true;
 };
 
 /*!
@@ -808,8 +814,16 @@ struct User_polycube_map
   std::optional<Polycube_map> map;
   /// For every chart of `map->image()`, the polycube plane it lies on (index of `labeling.planes`).
   std::vector<std::size_t> chart_plane;
-  /// The map moved onto the placed polycube's plane coordinates (`imposed` false when the orders differ).
+  /// The map moved onto the placed polycube's plane coordinates (`imposed` false when the orders
+  /// differ); when `map` was computed on them (`coordinates_in_map`), the same images, with
+  /// `method` "imposed in the map".
   Imposed_plane_coordinates on_polycube;
+  /// Whether `map` was computed on the placed polycube's plane coordinates
+  /// (`User_polycube_options::impose_in_map`) and is certified there.
+  bool coordinates_in_map = false;
+  /// Why the map on the placed polycube's coordinates was not used ("" when `coordinates_in_map`
+  /// or when it was not tried).
+  std::string in_map_problem;
   /// The certificate of `on_polycube.image` (not bijective when not imposed).
   Polycube_map_certificate certificate;
   /// Largest relative difference between the area of a chart polygon of `on_polycube.image` and
@@ -826,12 +840,15 @@ struct User_polycube_map
 
 /*!
 \brief maps a mesh with a labeling from a user polycube onto that polycube: `compute_polycube_map()`
-on the labeling, then `impose_plane_coordinates()` with the placed polycube's plane coordinates,
-certified again (`certify_polycube_map()`), and the distortion measured on the placed polycube.
+on the labeling with the placed polycube's plane coordinates imposed
+(`User_polycube_options::impose_in_map`), else on the mesh's own coordinates followed by
+`impose_plane_coordinates()`; certified again (`certify_polycube_map()`), and the distortion
+measured on the placed polycube.
 
-When the mesh's own plane order differs from the polycube's, the map stays on the mesh's plane
-coordinates (a polycube with the user's structure): `on_user_polycube` is false and `distortion`
-and the certificate are those of `map`.
+When neither route reaches the polycube's coordinates (the map with imposed coordinates cannot be
+built or is not certified, and the mesh's own plane order differs from the polycube's), the map
+stays on the mesh's plane coordinates (a polycube with the user's structure): `on_user_polycube`
+is false and `distortion` and the certificate are those of `map`.
 \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map
 \param tm the closed triangle mesh
 \param labeling the result of `label_mesh_from_polycube()` on `tm`
@@ -850,7 +867,26 @@ User_polycube_map map_onto_user_polycube(const TriangleMesh& tm, const User_poly
   User_polycube_map r;
   r.labeling = labeling;
   auto t0 = Clock::now();
-  r.map.emplace(tm, r.labeling.labels, options.map);
+  if(options.impose_in_map && options.map.imposed_plane_coordinates.empty()) {
+    Polycube_map_options o = options.map;
+    o.imposed_plane_coordinates.reserve(r.labeling.plane_of_face.size());
+    for(std::size_t pl : r.labeling.plane_of_face)
+      o.imposed_plane_coordinates.push_back(r.labeling.planes[pl].coordinate);
+    try {
+      r.map.emplace(tm, r.labeling.labels, o);
+      if(r.map->certificate().bijective)
+        r.coordinates_in_map = true;
+      else {
+        r.in_map_problem = "not certified: " + r.map->certificate().message;
+        r.map.reset();
+      }
+    } catch(const Polycube_map_error& e) {
+      r.in_map_problem = e.what();
+      r.map.reset();
+    }
+  }
+  if(!r.map)
+    r.map.emplace(tm, r.labeling.labels, options.map);
   const Polycube_map& m = *r.map;
   r.seconds_map = std::chrono::duration<double>(Clock::now() - t0).count();
   t0 = Clock::now();
@@ -877,6 +913,8 @@ User_polycube_map map_onto_user_polycube(const TriangleMesh& tm, const User_poly
     wanted[c] = r.labeling.planes[r.chart_plane[c]].coordinate;
   }
   r.on_polycube = impose_plane_coordinates(im, wanted);
+  if(r.coordinates_in_map && r.on_polycube.imposed)
+    r.on_polycube.method = "imposed in the map";
   const Polycube_map_image& used = r.on_polycube.imposed ? r.on_polycube.image : im;
   r.certificate = r.on_polycube.imposed ? certify_polycube_map(used) : m.certificate();
   // Plane areas of the placed polycube against the chart polygons.
