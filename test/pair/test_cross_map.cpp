@@ -1,0 +1,294 @@
+// Tests of the map between the two polycubes (Phi) and of the cross map of Cross_map.h: Phi
+// through a convex polygon on hand-made non-convex charts, the untangling with the boundary
+// fixed, Phi certified one-to-one on the generated animal pair, determinism (two runs in one
+// process give identical results), and given labelings (Cross_map_options::source_labels and
+// target_labels).
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Polycube_cross_param/Alignment.h>
+#include <CGAL/Polycube_cross_param/Cross_map.h>
+#include <CGAL/Polycube_cross_param/Polycube_labeling.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include "test_support.h"
+#include "../cross_tools/cross_test_util.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace pcp = CGAL::Polycube_cross_param;
+namespace ipp = CGAL::Polycube_cross_param::internal::pair_polycube;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using P2 = ipp::P2;
+
+namespace {
+
+// An L-shaped chart triangulated on a grid: the unit cells (i, j) of [0,3) x [0,3) outside
+// [1,3) x [1,3), each cut into k x k squares of two triangles; coordinates through the monotone
+// breakpoint maps x(0..3) and y(0..3) (so the polygon is an L with other proportions). The
+// polygon corners (counterclockwise): (0,0) (3,0) (3,1) (1,1) (1,3) (0,3).
+struct L_chart
+{
+  pcp::Polycube_map_image image;
+  std::vector<P2> polygon;
+};
+
+L_chart make_l_chart(std::size_t k, const std::array<double, 4>& xs, const std::array<double, 4>& ys, bool flip_diagonal)
+{
+  L_chart c;
+  const std::size_t n = 3 * k + 1;
+  auto coord = [&](std::size_t i, const std::array<double, 4>& b) {
+    const std::size_t cell = std::min<std::size_t>(i / k, 2);
+    const double t = double(i - cell * k) / double(k);
+    return b[cell] + t * (b[cell + 1] - b[cell]);
+  };
+  auto inside = [&](std::size_t ci, std::size_t cj) { return ci < 3 && cj < 3 && (ci < 1 || cj < 1); };
+  auto id = [&](std::size_t i, std::size_t j) { return i * n + j; };
+  for(std::size_t i = 0; i + 1 < n; ++i)
+    for(std::size_t j = 0; j + 1 < n; ++j) {
+      if(!inside(i / k, j / k))
+        continue;
+      const std::size_t a = id(i, j), b = id(i + 1, j), d = id(i + 1, j + 1), e = id(i, j + 1);
+      auto add = [&](std::size_t p, std::size_t q, std::size_t r) {
+        c.image.triangles.push_back({{p, q, r}});
+        c.image.triangle_chart.push_back(0);
+        std::array<std::array<double, 2>, 3> uv;
+        for(std::size_t m = 0; m < 3; ++m) {
+          const std::size_t v = m == 0 ? p : (m == 1 ? q : r);
+          uv[m] = {{coord(v / n, xs), coord(v % n, ys)}};
+        }
+        c.image.triangle_coordinates.push_back(uv);
+      };
+      if(flip_diagonal) {
+        add(a, b, e);
+        add(b, d, e);
+      } else {
+        add(a, b, d);
+        add(a, d, e);
+      }
+    }
+  c.polygon = {{{xs[0], ys[0]}}, {{xs[3], ys[0]}}, {{xs[3], ys[1]}}, {{xs[1], ys[1]}}, {{xs[1], ys[3]}}, {{xs[0], ys[3]}}};
+  return c;
+}
+
+// Whether two cross-map results are bit-identical in everything the later stages use.
+void expect_identical(const pcp::Cross_map_result& a, const pcp::Cross_map_result& b)
+{
+  ASSERT_EQ(a.failure, b.failure);
+  EXPECT_EQ(a.pairing.source_labels, b.pairing.source_labels);
+  EXPECT_EQ(a.pairing.target_labels, b.pairing.target_labels);
+  EXPECT_EQ(a.charts_not_one_to_one, b.charts_not_one_to_one);
+  ASSERT_EQ(a.source_to_target.size(), b.source_to_target.size());
+  ASSERT_EQ(a.target_to_source.size(), b.target_to_source.size());
+  std::size_t differ = 0, differ_back = 0;
+  for(std::size_t v = 0; v < a.source_to_target.size(); ++v)
+    differ += a.source_to_target[v].face != b.source_to_target[v].face ||
+              a.source_to_target[v].barycentric != b.source_to_target[v].barycentric;
+  for(std::size_t v = 0; v < a.target_to_source.size(); ++v)
+    differ_back += a.target_to_source[v].face != b.target_to_source[v].face ||
+                   a.target_to_source[v].barycentric != b.target_to_source[v].barycentric;
+  EXPECT_EQ(differ, 0u) << "source vertices whose image differs between two runs";
+  EXPECT_EQ(differ_back, 0u) << "target vertices whose image differs between two runs";
+  ASSERT_EQ(a.phi_of_source_refined_vertex.size(), b.phi_of_source_refined_vertex.size());
+  std::size_t differ_phi = 0;
+  for(std::size_t v = 0; v < a.phi_of_source_refined_vertex.size(); ++v)
+    differ_phi += a.phi_of_source_refined_vertex[v].point != b.phi_of_source_refined_vertex[v].point;
+  EXPECT_EQ(differ_phi, 0u) << "refined vertices where Phi differs between two runs";
+  EXPECT_EQ(a.source_on_target.flipped, b.source_on_target.flipped);
+  EXPECT_EQ(a.distortion.e_angle, b.distortion.e_angle);
+}
+
+const pcp::Cross_map_result& animal_pair()
+{
+  static const pcp::Cross_map_result r = [] {
+    const Mesh a = pcp_cross_test::read_mesh(pcp_test::generated_mesh("animal_a.off"));
+    const Mesh b = pcp_cross_test::read_mesh(pcp_test::generated_mesh("animal_b.off"));
+    const pcp::Alignment al = pcp::align_meshes(a, b, {}, pcp::Alignment_options());
+    return pcp::compute_cross_map(a, b, al.matrix);
+  }();
+  return r;
+}
+
+} // namespace
+
+// Two L-shaped charts with very different arm proportions and different triangulations: Phi
+// through the regular hexagon is certified one-to-one, the corners go to the matched corners and
+// every boundary vertex lies on the target polygon.
+TEST(PhiThroughConvex, LShapesWithOtherProportions)
+{
+  const L_chart s = make_l_chart(6, {{0, 1, 2, 3}}, {{0, 1, 2, 3}}, false);
+  const L_chart t = make_l_chart(5, {{0, 0.2, 4, 9}}, {{0, 3, 3.5, 4}}, true);
+  ipp::Chart_embedding e = ipp::embed_chart_through_convex(s.image, 0, s.polygon, t.image, 0, t.polygon, 0);
+  ASSERT_TRUE(e.solved);
+  EXPECT_TRUE(e.through_convex);
+  EXPECT_EQ(e.bad_boundary, 0u);
+  // The composition may fold a few triangles of this extreme case (measured: 1 of 360); the
+  // untangling with the boundary fixed, as in compose(), makes it one-to-one.
+  EXPECT_LE(e.flipped, 5u);
+  const ipp::Chart_triangles cs = ipp::chart_triangles(s.image, 0);
+  ipp::untangle_and_relax(s.image, cs, t.polygon, e.uv, 50);
+  ipp::certify_embedding(s.image, cs, t.polygon, e);
+  EXPECT_EQ(e.flipped, 0u);
+  EXPECT_TRUE(e.one_to_one());
+  // Vertex ids of the corners on the source grid (n = 19): (0,0) (18,0) (18,6) (6,6) (6,18) (0,18).
+  const std::size_t n = 19;
+  const std::array<std::size_t, 6> corner{{0, 18 * n, 18 * n + 6, 6 * n + 6, 6 * n + 18, 18}};
+  for(std::size_t i = 0; i < 6; ++i) {
+    ASSERT_TRUE(e.uv.count(corner[i]));
+    EXPECT_EQ(e.uv.at(corner[i])[0], t.polygon[i][0]) << "corner " << i;
+    EXPECT_EQ(e.uv.at(corner[i])[1], t.polygon[i][1]) << "corner " << i;
+  }
+  // Every image point inside the target's bounding box.
+  for(const auto& v : e.uv) {
+    EXPECT_GE(v.second[0], 0.0);
+    EXPECT_LE(v.second[0], 9.0);
+    EXPECT_GE(v.second[1], 0.0);
+    EXPECT_LE(v.second[1], 4.0);
+  }
+  // With a rotation of the corners that does not match the side directions the boundary check
+  // fails (the test can fail: the check is not vacuous).
+  const ipp::Chart_embedding wrong = ipp::embed_chart_through_convex(s.image, 0, s.polygon, t.image, 0, t.polygon, 2);
+  EXPECT_FALSE(wrong.one_to_one());
+}
+
+// The untangling with the boundary fixed: one interior vertex of a regular grid thrown outside
+// its link is brought back, and every triangle is positive again.
+TEST(PhiThroughConvex, UntanglingMovesAFoldedVertexBack)
+{
+  const L_chart s = make_l_chart(4, {{0, 1, 2, 3}}, {{0, 1, 2, 3}}, false);
+  const ipp::Chart_triangles c = ipp::chart_triangles(s.image, 0);
+  ipp::Chart_embedding e = ipp::embed_chart(s.image, 0, s.polygon, s.polygon, 0, 0);
+  ASSERT_TRUE(e.one_to_one());
+  const std::size_t n = 13, v = 2 * n + 2; // an interior grid vertex
+  ASSERT_FALSE(c.boundary.count(v));
+  e.uv[v] = {{e.uv[v][0] + 0.6, e.uv[v][1] + 0.45}};
+  ipp::certify_embedding(s.image, c, s.polygon, e);
+  ASSERT_GT(e.flipped, 0u);
+  EXPECT_GT(ipp::untangle_fixed_boundary(s.image, c, e.uv), 0u);
+  ipp::certify_embedding(s.image, c, s.polygon, e);
+  EXPECT_EQ(e.flipped, 0u);
+  EXPECT_TRUE(e.one_to_one());
+}
+
+// Phi (and its inverse) certified one-to-one on every chart of the generated animal pair, so the
+// cross map is bijective.
+TEST(CrossMap, AnimalPairPhiCertified)
+{
+  const pcp::Cross_map_result& r = animal_pair();
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  ASSERT_EQ(r.phi_charts.size(), r.source_map->number_of_charts());
+  ASSERT_EQ(r.phi_inverse_charts.size(), r.target_map->number_of_charts());
+  std::size_t non_rectangular = 0;
+  for(const auto* list : {&r.phi_charts, &r.phi_inverse_charts})
+    for(const pcp::Phi_chart_report& c : *list) {
+      EXPECT_TRUE(c.one_to_one) << "chart " << c.chart << " (" << c.corners << " corners, " << c.method << "): "
+                                << c.flipped << " flipped, " << c.bad_boundary << " bad boundary";
+      non_rectangular += c.corners > 4;
+      if(c.method != "mean value")
+        std::printf("chart %zu -> %zu (%zu corners): %s, %zu untangling moves\n", c.chart, c.image_chart, c.corners,
+                    c.method.c_str(), c.untangle_moves);
+    }
+  EXPECT_GT(non_rectangular, 0u); // the pair has non-convex charts: the check is not vacuous
+  EXPECT_EQ(r.charts_not_one_to_one, 0u);
+  EXPECT_TRUE(r.source_certified);
+  EXPECT_TRUE(r.target_certified);
+  EXPECT_TRUE(r.bijective);
+}
+
+// The same cross map computed twice in one process gives bit-identical results.
+TEST(CrossMap, AnimalPairDeterministic)
+{
+  const pcp::Cross_map_result& first = animal_pair();
+  const Mesh a = pcp_cross_test::read_mesh(pcp_test::generated_mesh("animal_a.off"));
+  const Mesh b = pcp_cross_test::read_mesh(pcp_test::generated_mesh("animal_b.off"));
+  const pcp::Alignment al = pcp::align_meshes(a, b, {}, pcp::Alignment_options());
+  const pcp::Cross_map_result second = pcp::compute_cross_map(a, b, al.matrix);
+  expect_identical(first, second);
+}
+
+// Both labelings given (those the automatic pairing found): no labeling and no pairing, the
+// chart correspondence from the structures, the same certified cross map.
+TEST(CrossMap, GivenLabelingsOnAnimalPair)
+{
+  const pcp::Cross_map_result& first = animal_pair();
+  ASSERT_TRUE(first.failure.empty()) << first.failure;
+  const Mesh a = pcp_cross_test::read_mesh(pcp_test::generated_mesh("animal_a.off"));
+  const Mesh b = pcp_cross_test::read_mesh(pcp_test::generated_mesh("animal_b.off"));
+  const pcp::Alignment al = pcp::align_meshes(a, b, {}, pcp::Alignment_options());
+  pcp::Cross_map_options o;
+  o.source_labels = first.pairing.source_labels;
+  o.target_labels = first.pairing.target_labels;
+  const pcp::Cross_map_result r = pcp::compute_cross_map(a, b, al.matrix, o);
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_EQ(r.pairing.route, "given labelings");
+  EXPECT_TRUE(r.pairing.shared) << r.pairing.structure.message;
+  EXPECT_EQ(r.charts, first.charts);
+  EXPECT_EQ(r.corners, first.corners);
+  EXPECT_EQ(r.leader, "source");
+  EXPECT_TRUE(r.source_certified);
+  EXPECT_TRUE(r.target_certified);
+  EXPECT_EQ(r.charts_not_one_to_one, first.charts_not_one_to_one);
+  EXPECT_EQ(r.bijective, first.bijective);
+  ASSERT_EQ(r.source_to_target_chart.size(), r.source_map->number_of_charts());
+  for(std::size_t c = 0; c < r.source_to_target_chart.size(); ++c) {
+    ASSERT_LT(r.source_to_target_chart[c], r.target_map->number_of_charts());
+    EXPECT_EQ(r.source_map->image().charts[c].axis, r.target_map->image().charts[r.source_to_target_chart[c]].axis);
+    EXPECT_EQ(r.source_map->image().charts[c].sign, r.target_map->image().charts[r.source_to_target_chart[c]].sign);
+  }
+}
+
+// A mesh with the same labeling twice (identity alignment): the identity, exactly the given route.
+TEST(CrossMap, GivenLabelingsIdentity)
+{
+  const Mesh m = pcp_cross_test::read_mesh(pcp_test::generated_mesh("blob.off"));
+  const pcp::Labeling_result l = pcp::compute_polycube_labeling(m);
+  ASSERT_TRUE(l.check.valid()) << l.check.summary();
+  pcp::Cross_map_options o;
+  o.source_labels = l.labels;
+  o.target_labels = l.labels;
+  const pcp::Affine_matrix id{{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}};
+  const pcp::Cross_map_result r = pcp::compute_cross_map(m, m, id, o);
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_EQ(r.pairing.route, "given labelings");
+  EXPECT_TRUE(r.bijective);
+  const double tol = 1e-6 * pcp_cross_test::bbox_diagonal(m);
+  double worst = 0;
+  for(auto v : m.vertices())
+    worst = std::max(worst, std::sqrt(CGAL::squared_distance(m.point(v), r.source_to_target[std::size_t(v)].point)));
+  EXPECT_LE(worst, tol);
+}
+
+// Labelings without a shared structure, or of the wrong size: a clear failure, no cross map.
+TEST(CrossMap, GivenLabelingsWithoutSharedStructure)
+{
+  const Mesh a = pcp_cross_test::read_mesh(pcp_test::generated_mesh("animal_a.off"));
+  const pcp::Labeling_result l = pcp::compute_polycube_labeling(a);
+  ASSERT_TRUE(l.check.valid());
+  // The same mesh, labelled by its face normals' dominant direction after a quarter turn about z:
+  // the chart count or the directions differ from the automatic labeling's.
+  std::vector<int> other = l.labels;
+  for(int& x : other)
+    x = x < 2 ? x + 2 : (x < 4 ? x - 2 : x); // exchange the X and Y directions
+  const pcp::Labeling_check oc = pcp::check_polycube_labeling(a, other);
+  pcp::Cross_map_options o;
+  o.source_labels = l.labels;
+  o.target_labels = other;
+  const pcp::Affine_matrix id{{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}};
+  const pcp::Cross_map_result r = pcp::compute_cross_map(a, a, id, o);
+  EXPECT_FALSE(r.failure.empty());
+  EXPECT_TRUE(r.source_to_target.empty());
+  EXPECT_FALSE(r.bijective);
+  if(oc.valid())
+    EXPECT_NE(r.failure.find("do not share a polycube structure"), std::string::npos) << r.failure;
+  else
+    EXPECT_NE(r.failure.find("is not valid"), std::string::npos) << r.failure;
+  o.target_labels = std::vector<int>(3, 0);
+  const pcp::Cross_map_result s = pcp::compute_cross_map(a, a, id, o);
+  EXPECT_NE(s.failure.find("3 labels for"), std::string::npos) << s.failure;
+}
