@@ -134,7 +134,7 @@ TEST(PairPolycube, AnimalPairSharesOneStructure)
   EXPECT_EQ(r.pairing.structure.source_charts, r.pairing.structure.target_charts);
   EXPECT_EQ(r.pairing.structure.source_corners, r.pairing.structure.target_corners);
   EXPECT_TRUE(r.source_certified) << r.source_map->certificate().message;
-  // r.target_certified is asserted in AnimalPairTargetMapCertified, r.bijective in DISABLED_AnimalPairBijective.
+  // r.target_certified is asserted in AnimalPairTargetMapCertified, r.bijective in AnimalPairBijective.
   // Every source vertex lands on the target: a valid face, barycentric coordinates in [0,1] summing
   // to 1, and the point is that combination of the face's corners.
   ASSERT_EQ(r.source_to_target.size(), num_vertices(a));
@@ -182,10 +182,9 @@ TEST(PairPolycube, AnimalPairTargetMapCertified)
   EXPECT_TRUE(r.target_certified) << r.target_map->certificate().message;
 }
 
-// Known failure (issue 6, open): both polycube maps of the animal pair are certified, but the
-// mean-value chart map Phi has non-positive image triangles on 4 non-rectangular charts, so the
-// exact one-to-one check rejects them. Enable when Phi is untangled there.
-TEST(PairPolycube, DISABLED_AnimalPairBijective)
+// Both polycube maps of the animal pair certified and Phi certified one-to-one on every chart
+// (the 4 non-rectangular charts that folded go through the regular polygon and are untangled).
+TEST(PairPolycube, AnimalPairBijective)
 {
   const Mesh a = load(pcp_test::generated_mesh("animal_a.off"));
   const Mesh b = load(pcp_test::generated_mesh("animal_b.off"));
