@@ -88,7 +88,7 @@ int main(int argc, char** argv)
   app.add_option("target", target_file, "target mesh; default: the generated animal_b.off");
   app.add_option("--polycube", polycube_file,
                  "one polycube file for both meshes, with the source's orientation (default: automatic)");
-  app.add_option("--features", features_file, "feature pairs (README: feature files); used for the alignment");
+  app.add_option("--features", features_file, "feature pairs (README: feature files): the alignment and the feature-constrained cross map");
   app.add_option("--frames", frames, "number of morph frames, at least 2 (default 11)");
   app.add_option("--samples", samples, "samples per squarelet edge of the semi-regular mesh (default 4)");
   app.add_option("--out", out_dir, "output folder (default polycube_morph_out)");
@@ -263,6 +263,15 @@ int main(int argc, char** argv)
     const pcp::Remeshing_hausdorff hd = pcp::remeshing_hausdorff(source, target, cmesh);
     json cross = quality_json(pcp::make_map_quality(r.bijective, d));
     cross["feature_max_error"] = r.feature_max_error ? json(*r.feature_max_error) : json(nullptr);
+    if(r.feature_pairs > 0) {
+      cross["feature_max_error_without_layout"] =
+          r.feature_max_error_without_layout ? json(*r.feature_max_error_without_layout) : json(nullptr);
+      cross["feature_layout"] = r.feature_layout;
+      cross["feature_layout_failure"] = r.feature_layout_failure.empty() ? json(nullptr) : json(r.feature_layout_failure);
+      if(!r.feature_layout)
+        std::cerr << "[polycube_morph] feature layouts not built (the plain cross map is kept): "
+                  << r.feature_layout_failure << "\n";
+    }
     cross["hausdorff_source_pct"] = hd.source.percent;
     cross["hausdorff_target_pct"] = hd.target.percent;
     cross["charts_not_one_to_one"] = cm.charts_not_one_to_one;

@@ -33,6 +33,7 @@ This header includes the stages the entry point needs (alignment and cross map).
 #include <CGAL/Polycube_cross_param/Cross_map.h>
 #include <CGAL/Polycube_cross_param/Cross_parameterization_error.h>
 #include <CGAL/Polycube_cross_param/Error.h>
+#include <CGAL/Polycube_cross_param/Feature_cross_map.h>
 #include <CGAL/Polycube_cross_param/Feature_pairs.h>
 #include <CGAL/Polycube_cross_param/User_polycube_map.h>
 
@@ -68,10 +69,14 @@ struct Cross_parameterization_options
   /// least 3), then the automatic alignment (default) or the identity (see `align_meshes()`).
   Alignment_options alignment;
   /// Feature pairs (`read_feature_file()` or `parse_feature_pairs()`); empty by default. They are
-  /// located on the meshes, used for the alignment, and the cross map's error on them is
-  /// measured (`Cross_parameterization_result::feature_max_error`). They are not yet constraints
-  /// of the map (feature patch layouts come with issue 7).
+  /// located on the meshes and used for the alignment; then the feature-constrained cross map
+  /// (`compute_feature_cross_map()`: compatible patch layouts on the source polycube) replaces
+  /// the vertex images of the cross map when it can be built (else the plain cross map is kept
+  /// and `Cross_parameterization_result::feature_layout_failure` says why), and the error on
+  /// the features is measured (`Cross_parameterization_result::feature_max_error`).
   Feature_file features;
+  /// Options of `compute_feature_cross_map()` when there are feature pairs.
+  Feature_cross_map_options feature_map;
   /// Options of the paired labeling and of the two polycube maps.
   Cross_map_options cross_map;
   /// One user polycube for both meshes (e.g. `read_polycube()` of a file), with the source's
@@ -117,8 +122,15 @@ struct Cross_parameterization_result
   /// Largest distance between the image of a source feature point under the cross map (the
   /// barycentric combination of the images of its face's corners) and its target partner, over
   /// the target's bounding-box diagonal; empty without feature pairs or when the map was not
-  /// computed.
+  /// computed. With the feature-constrained map it is that map's error
+  /// (`Feature_cross_map_result::feature_max_error`, about 1e-9 when the layouts hold).
   std::optional<double> feature_max_error;
+  /// The same error for the plain cross map (before the feature layouts); empty as `feature_max_error`.
+  std::optional<double> feature_max_error_without_layout;
+  /// Whether the vertex images of `cross_map` are those of the feature-constrained map.
+  bool feature_layout = false;
+  /// Why the feature-constrained map could not be built ("" when it was, or without feature pairs).
+  std::string feature_layout_failure;
   /// The cross map (labelings, polycube maps, vertex images, distortion, its own step times).
   Cross_map_result cross_map;
   /// Both polycube maps certified bijective and the polycube correspondence one to one
@@ -133,7 +145,7 @@ struct Cross_parameterization_result
   /// Wall-clock seconds per stage in order: `input`, `alignment`, with a user polycube
   /// `source_polycube_labeling` and `target_polycube_labeling`, then the steps of the cross map
   /// (`source_labeling`, `source_map`, `target_labeling`, `target_map`, `composition`, ...), then
-  /// `features` when there are feature pairs.
+  /// `features` and `feature_layout` when there are feature pairs.
   std::vector<std::pair<std::string, double>> seconds;
   /// Total wall-clock seconds.
   double total_seconds = 0;
@@ -451,8 +463,20 @@ polycube_cross_parameterize(const TriangleMesh& source_mesh, const TriangleMesh&
       worst = (std::max)(worst, std::sqrt(CGAL::square(q[0] - g.x()) + CGAL::square(q[1] - g.y()) +
                                           CGAL::square(q[2] - g.z())));
     }
-    r.feature_max_error = r.target.diagonal > 0 ? worst / r.target.diagonal : worst;
+    r.feature_max_error_without_layout = r.target.diagonal > 0 ? worst / r.target.diagonal : worst;
+    r.feature_max_error = r.feature_max_error_without_layout;
     lap("features");
+    // The feature-constrained map (patch layouts on the source polycube), when it can be built.
+    try {
+      pcp::Feature_cross_map_result f = pcp::compute_feature_cross_map(s.mesh, t.mesh, r.cross_map, pairs, options.feature_map);
+      r.cross_map.source_to_target = std::move(f.source_to_target);
+      r.cross_map.target_to_source = std::move(f.target_to_source);
+      r.feature_max_error = f.feature_max_error;
+      r.feature_layout = true;
+    } catch(const pcp::Error& e) {
+      r.feature_layout_failure = e.what();
+    }
+    lap("feature_layout");
   }
 
   // The property maps, in the caller's descriptors and corner order.

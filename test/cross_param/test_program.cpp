@@ -523,3 +523,31 @@ TEST(PolycubeMorphProgram, UserPolycubeLabelsBothMeshes)
   EXPECT_TRUE(j["cross_map"]["bijective"].get<bool>());
 }
 #endif
+
+#ifdef PCP_HAVE_JSON
+// --features through the feature-constrained cross map (patch layouts): three pairs on the
+// generated animal pair (middle of the back and of both flanks) land exactly.
+TEST(PolycubeMorphProgram, FeaturePairsLandExactlyThroughTheLayouts)
+{
+  const std::string dir = temp_dir("feature_layout");
+  const std::string out = dir + "/out";
+  const Program_run r = run(quote(pcp_test::generated_mesh("animal_a.off")) + " " +
+                                quote(pcp_test::generated_mesh("animal_b.off")) + " --features " +
+                                quote(pcp_test::test_data("features/animal_pair_body_3.txt")) +
+                                " --frames 2 --samples 2 --out " + quote(out),
+                            dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  nlohmann::json j;
+  {
+    std::ifstream in(out + "/report.json");
+    ASSERT_NO_THROW(in >> j);
+  }
+  const nlohmann::json& c = j["cross_map"];
+  EXPECT_EQ(j["alignment"]["method"], "features");
+  ASSERT_TRUE(c["feature_layout"].get<bool>()) << c["feature_layout_failure"];
+  EXPECT_TRUE(c["feature_layout_failure"].is_null());
+  EXPECT_LE(c["feature_max_error"].get<double>(), 1e-9);
+  EXPECT_GT(c["feature_max_error_without_layout"].get<double>(), c["feature_max_error"].get<double>());
+  EXPECT_TRUE(c["bijective"].get<bool>());
+}
+#endif
