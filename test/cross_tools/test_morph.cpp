@@ -27,27 +27,6 @@ using namespace pcp_cross_test;
 
 namespace {
 
-std::vector<Point> points_of(const Mesh& m)
-{
-  std::vector<Point> p;
-  for(auto v : vertices(m))
-    p.push_back(m.point(v));
-  return p;
-}
-
-std::vector<PCP::Index_triangle> triangles_of(const Mesh& m)
-{
-  std::vector<PCP::Index_triangle> t;
-  for(auto f : faces(m)) {
-    PCP::Index_triangle tri;
-    int k = 0;
-    for(auto v : CGAL::vertices_around_face(halfedge(f, m), m))
-      tri[k++] = static_cast<std::size_t>(v);
-    t.push_back(tri);
-  }
-  return t;
-}
-
 // A compatible pair: a mesh and the same connectivity deformed (a twist and a bulge), far from the
 // origin.
 struct Pair
@@ -60,9 +39,9 @@ struct Pair
 Pair make_pair_from(const Mesh& m, double offset)
 {
   Pair p;
-  p.triangles = triangles_of(m);
+  p.triangles = PCP::index_triangles(m);
   p.diagonal = bbox_diagonal(m);
-  for(const Point& q : points_of(m)) {
+  for(const Point& q : PCP::vertex_points(m)) {
     const double a = 0.8 * q.z() / p.diagonal;
     p.source.emplace_back(q.x() + offset, q.y() + offset, q.z() - offset);
     p.target.emplace_back(std::cos(a) * q.x() - std::sin(a) * q.y() + offset + 0.3 * p.diagonal,
@@ -122,7 +101,7 @@ TEST(MorphFrames, WritesNumberedOffFramesThatReadBack)
   for(std::size_t k = 0; k < paths.size(); ++k) {
     const Mesh f = read_mesh(paths[k]);
     ASSERT_EQ(num_vertices(f), p.source.size());
-    EXPECT_EQ(triangles_of(f), p.triangles);
+    EXPECT_EQ(PCP::index_triangles(f), p.triangles);
     const std::vector<Point> expected = lin.positions(times[k]);
     std::size_t i = 0;
     for(auto v : vertices(f))

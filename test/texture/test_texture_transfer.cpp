@@ -16,9 +16,13 @@
 #include "texture/texture_test_util.h"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <random>
+
+#include <unistd.h>
 
 namespace pcp = CGAL::Polycube_cross_param;
 using pcp_test::Atlas;
@@ -38,24 +42,6 @@ struct Mapped_mesh
   std::unique_ptr<Surface> surface;
   double diagonal = 0;
 };
-
-std::vector<std::array<std::size_t, 3>> triangles_of(const Mesh& m)
-{
-  std::vector<std::array<std::size_t, 3>> t;
-  for(auto f : m.faces()) {
-    const auto h = m.halfedge(f);
-    t.push_back({{std::size_t(m.source(h)), std::size_t(m.target(h)), std::size_t(m.target(m.next(h)))}});
-  }
-  return t;
-}
-
-std::vector<Kernel::Point_3> points_of(const Mesh& m)
-{
-  std::vector<Kernel::Point_3> p;
-  for(auto v : m.vertices())
-    p.push_back(m.point(v));
-  return p;
-}
 
 double diagonal_of(const Mesh& m)
 {
@@ -101,6 +87,35 @@ const Mapped_mesh& blob()
 
 double distance(const Kernel::Point_3& a, const Kernel::Point_3& b) { return std::sqrt(CGAL::squared_distance(a, b)); }
 
+// Barycentric coordinates of a point drawn uniformly in a triangle.
+std::array<double, 3> random_barycentric(std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> u01(0, 1);
+  double x = u01(rng), y = u01(rng);
+  if(x + y > 1) {
+    x = 1 - x;
+    y = 1 - y;
+  }
+  return {{1 - x - y, x, y}};
+}
+
+// The largest colour difference between an atlas seen through the map and a colour function of
+// the surface, at `n` random points (a random face, uniform in it).
+template <class SurfaceColor>
+double worst_atlas_difference(const Texturing& tx, const Atlas& atlas, std::size_t faces, unsigned seed, int n,
+                              const SurfaceColor& colour)
+{
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<std::size_t> face(0, faces - 1);
+  double worst = 0;
+  for(int k = 0; k < n; ++k) {
+    const std::size_t fi = face(rng);
+    const std::array<double, 3> bary = random_barycentric(rng);
+    worst = std::max(worst, pcp_test::color_diff(atlas.sample(tx.point_of_location(fi, bary)), colour(fi, bary)));
+  }
+  return worst;
+}
+
 } // namespace
 
 TEST(TextureTransfer, PointsOfVerticesAndLocationsMatchTheMap)
@@ -116,9 +131,8 @@ TEST(TextureTransfer, PointsOfVerticesAndLocationsMatchTheMap)
   }
   // Locations: a corner gives its vertex; a centroid maps to a point whose inverse image (the
   // map's own AABB-tree inverse evaluation, independent of the forward one) is that centroid.
-  const auto tris = triangles_of(b.mesh);
+  const auto tris = pcp::index_triangles(b.mesh);
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u01(0, 1);
   double worst_corner = 0, worst_inverse = 0;
   for(std::size_t f = 0; f < tris.size(); f += 7) {
     for(std::size_t k = 0; k < 3; ++k) {
@@ -127,15 +141,10 @@ TEST(TextureTransfer, PointsOfVerticesAndLocationsMatchTheMap)
       worst_corner = std::max(worst_corner, distance(b.surface->point(tx.point_of_location(f, one)),
                                                      b.surface->point(tx.point_of_vertex(tris[f][k]))));
     }
-    double x = u01(rng), y = u01(rng);
-    if(x + y > 1) {
-      x = 1 - x;
-      y = 1 - y;
-    }
-    const std::array<double, 3> bary{{1 - x - y, x, y}};
+    const std::array<double, 3> bary = random_barycentric(rng);
     const pcp::Polycube_map_location loc = b.map->locate(b.surface->point(tx.point_of_location(f, bary)));
-    const auto p0 = point_at(tris, points_of(b.mesh), f, bary);
-    const auto p1 = point_at(tris, points_of(b.mesh), loc.original_face, loc.original_barycentric);
+    const auto p0 = point_at(tris, pcp::vertex_points(b.mesh), f, bary);
+    const auto p1 = point_at(tris, pcp::vertex_points(b.mesh), loc.original_face, loc.original_barycentric);
     worst_inverse = std::max(worst_inverse, distance(p0, p1));
   }
   EXPECT_LT(worst_corner, 1e-9 * b.diagonal);
@@ -149,8 +158,8 @@ void check_smooth_bake(const Mapped_mesh& b, const Surface& surface)
 {
   const Texturing tx(*b.map, surface, b.mesh);
   Atlas atlas(surface); // default: about 1024 x 1024
-  const auto tris = triangles_of(b.mesh);
-  const auto pts = points_of(b.mesh);
+  const auto tris = pcp::index_triangles(b.mesh);
+  const auto pts = pcp::vertex_points(b.mesh);
   const pcp::Position_color f = position_color_of(b.mesh);
   const pcp::Atlas_preimages pre =
     tx.bake(atlas, [&](std::size_t face, const std::array<double, 3>& bary) { return f(point_at(tris, pts, face, bary)); });
@@ -158,20 +167,9 @@ void check_smooth_bake(const Mapped_mesh& b, const Surface& surface)
   EXPECT_EQ(pre.rasterized + pre.located, texels);
   EXPECT_LT(pre.located, texels / 1000 + 1) << "a certified map covers its polycube: gaps only at rounding";
   // The function through the atlas at random points of the surface.
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u01(0, 1);
-  std::uniform_int_distribution<std::size_t> face(0, tris.size() - 1);
-  double worst = 0;
-  for(int k = 0; k < 4000; ++k) {
-    double x = u01(rng), y = u01(rng);
-    if(x + y > 1) {
-      x = 1 - x;
-      y = 1 - y;
-    }
-    const std::size_t fi = face(rng);
-    const std::array<double, 3> bary{{1 - x - y, x, y}};
-    worst = std::max(worst, pcp_test::color_diff(atlas.sample(tx.point_of_location(fi, bary)), f(point_at(tris, pts, fi, bary))));
-  }
+  const double worst = worst_atlas_difference(tx, atlas, tris.size(), 3, 4000, [&](std::size_t fi, const std::array<double, 3>& bary) {
+    return f(point_at(tris, pts, fi, bary));
+  });
   EXPECT_LE(worst, 0.02);
   // Seamless across every squarelet edge.
   const pcp_test::Seam_report r = pcp_test::measure_seams(atlas);
@@ -209,7 +207,7 @@ TEST(TextureTransfer, ImageTextureWithSyntheticUvsIsBakedThroughTheMap)
     tm.uvs.push_back({{0.1 + 0.8 * (p.x() - bb.xmin()) / (bb.xmax() - bb.xmin()),
                        0.1 + 0.8 * (p.y() - bb.ymin()) / (bb.ymax() - bb.ymin())}});
   }
-  for(const auto& t : triangles_of(b.mesh)) {
+  for(const auto& t : pcp::index_triangles(b.mesh)) {
     // Rotated corners: the reader must not rely on the halfedge order.
     tm.triangles.push_back({{t[1], t[2], t[0]}});
     tm.uv_triangles.push_back({{t[1], t[2], t[0]}});
@@ -236,20 +234,7 @@ TEST(TextureTransfer, ImageTextureWithSyntheticUvsIsBakedThroughTheMap)
   opt.target_size = 512;
   Atlas atlas(*b.surface, opt);
   (void)tx.bake(atlas, colour);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u01(0, 1);
-  std::uniform_int_distribution<std::size_t> face(0, num_faces(reread) - 1);
-  double worst = 0;
-  for(int k = 0; k < 3000; ++k) {
-    double x = u01(rng), y = u01(rng);
-    if(x + y > 1) {
-      x = 1 - x;
-      y = 1 - y;
-    }
-    const std::size_t fi = face(rng);
-    const std::array<double, 3> bary{{1 - x - y, x, y}};
-    worst = std::max(worst, pcp_test::color_diff(atlas.sample(tx.point_of_location(fi, bary)), colour(fi, bary)));
-  }
+  const double worst = worst_atlas_difference(tx, atlas, num_faces(reread), 5, 3000, colour);
   EXPECT_LE(worst, 0.02);
 
   // A textured mesh that is not the mesh, or without UVs, is refused.
@@ -270,7 +255,7 @@ TEST(TextureTransfer, SourceLayoutSplitsAlmostEveryTriangle)
   std::vector<pcp::Polycube_point> points;
   for(std::size_t v = 0; v < num_vertices(b.mesh); ++v)
     points.push_back(tx.point_of_vertex(v));
-  const auto tris = triangles_of(b.mesh);
+  const auto tris = pcp::index_triangles(b.mesh);
   const pcp::Polycube_uv_layout layout = pcp::layout_on_polycube(unfolder, tris, points);
   // Every polycube corner is the image of a refined-mesh vertex, but an input triangle split by
   // the map can still have a straight image over a corner: those few are clamped.
@@ -280,7 +265,7 @@ TEST(TextureTransfer, SourceLayoutSplitsAlmostEveryTriangle)
   ASSERT_EQ(layout.triangles.size(), tris.size());
   // The pieces cover each triangle: their areas in 3D add up to the triangle's.
   Atlas atlas(*b.surface);
-  const pcp::Textured_mesh tm = pcp::make_textured_mesh(layout.split, layout.triangles, points_of(b.mesh), atlas, "t.png");
+  const pcp::Textured_mesh tm = pcp::make_textured_mesh(layout.split, layout.triangles, pcp::vertex_points(b.mesh), atlas, "t.png");
   auto area = [](const std::array<double, 3>& a, const std::array<double, 3>& p, const std::array<double, 3>& q) {
     const double u[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]}, w[3] = {q[0] - a[0], q[1] - a[1], q[2] - a[2]};
     const double c[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
@@ -289,7 +274,7 @@ TEST(TextureTransfer, SourceLayoutSplitsAlmostEveryTriangle)
   double pieces = 0, whole = 0;
   for(const auto& t : tm.triangles)
     pieces += area(tm.positions[t[0]], tm.positions[t[1]], tm.positions[t[2]]);
-  const auto pts = points_of(b.mesh);
+  const auto pts = pcp::vertex_points(b.mesh);
   for(const auto& t : tris)
     whole += area({{pts[t[0]].x(), pts[t[0]].y(), pts[t[0]].z()}}, {{pts[t[1]].x(), pts[t[1]].y(), pts[t[1]].z()}},
                   {{pts[t[2]].x(), pts[t[2]].y(), pts[t[2]].z()}});
@@ -315,8 +300,8 @@ TEST(TextureTransfer, AnimalPairCarriesASmoothFunctionWithinTwoPercent)
   const Surface surface(*cm.source_map->polycube());
   const Texturing tx(*cm.source_map, surface, a);
   Atlas atlas(surface);
-  const auto stris = triangles_of(a);
-  const auto spts = points_of(a);
+  const auto stris = pcp::index_triangles(a);
+  const auto spts = pcp::vertex_points(a);
   const pcp::Position_color f = position_color_of(a);
   (void)tx.bake(atlas, [&](std::size_t face, const std::array<double, 3>& b) { return f(point_at(stris, spts, face, b)); });
   // Target UVs from the target vertices' points on the source polycube.
@@ -324,13 +309,13 @@ TEST(TextureTransfer, AnimalPairCarriesASmoothFunctionWithinTwoPercent)
   for(const pcp::Surface_location& l : cm.target_to_source)
     points.push_back(tx.point_of_location(l.face, l.barycentric));
   const pcp::Squarelet_unfolder<> unfolder(surface);
-  const auto ttris = triangles_of(t);
+  const auto ttris = pcp::index_triangles(t);
   const pcp::Polycube_uv_layout layout = pcp::layout_on_polycube(unfolder, ttris, points);
   EXPECT_LT(layout.clamped.size(), ttris.size() / 50 + 1); // measured: 118 of 8824
   std::vector<bool> clamped(ttris.size(), false);
   for(std::size_t k : layout.clamped)
     clamped[k] = true;
-  const pcp::Textured_mesh tm = pcp::make_textured_mesh(layout.split, layout.triangles, points_of(t), atlas, "t.png");
+  const pcp::Textured_mesh tm = pcp::make_textured_mesh(layout.split, layout.triangles, pcp::vertex_points(t), atlas, "t.png");
   // At every corner that is a target vertex: the texture there against the function at the
   // corresponding source point.
   // (Corners of clamped triangles have approximate UVs by design: they are counted above.)
@@ -367,8 +352,8 @@ TEST(TextureTransfer, TexturedMorphGlbCarriesUvsAndTheImage)
   opt.target_size = 256;
   Atlas atlas(*b.surface, opt);
   const pcp::Position_color f = position_color_of(b.mesh);
-  const auto tris = triangles_of(b.mesh);
-  const auto pts = points_of(b.mesh);
+  const auto tris = pcp::index_triangles(b.mesh);
+  const auto pts = pcp::vertex_points(b.mesh);
   (void)tx.bake(atlas, [&](std::size_t face, const std::array<double, 3>& bary) { return f(point_at(tris, pts, face, bary)); });
   std::vector<pcp::Polycube_point> points;
   for(std::size_t v = 0; v < pts.size(); ++v)
@@ -420,3 +405,109 @@ TEST(TextureTransfer, TexturedMorphGlbCarriesUvsAndTheImage)
   EXPECT_THROW(pcp::write_morph_glb(path, bad, morph, 3), pcp::Cross_parameterization_error);
 }
 #endif
+
+// The transfer object of the programs: the checkerboard a source without texture gets is what
+// the atlas shows at the source's points, and its layouts are those of layout_on_polycube().
+TEST(TextureTransfer, TransferObjectBakesTheCheckerboardAndLaysOutMeshes)
+{
+  const Mapped_mesh& b = blob();
+  ASSERT_TRUE(b.surface);
+  pcp::Texture_transfer_options options;
+  options.max_squarelets = 0; // the map's own polycube: the same surface as b.surface
+  options.checker_cells = 6;
+  pcp::Polycube_texture_transfer<> transfer(*b.map, b.mesh, options);
+  EXPECT_EQ(transfer.surface().number_of_squarelets(), b.surface->number_of_squarelets());
+  const pcp::Source_texture none; // no UVs, no image: procedural
+  EXPECT_FALSE(none.has_image());
+  const pcp::Atlas_preimages& pre = transfer.bake_source(b.mesh, none);
+  EXPECT_EQ(pre.rasterized + pre.located, transfer.preimages().faces.size());
+  const pcp::Checkerboard_3d checker = pcp::checkerboard_of(b.mesh, options.checker_cells);
+  EXPECT_NEAR(checker.cell_size, b.diagonal / 6, 1e-12 * b.diagonal);
+  const pcp::Surface_point_color<pcp::Checkerboard_3d> colour(b.mesh, checker);
+  // At face centroids away from the cube boundaries the atlas shows the checker's colour.
+  const auto tris = pcp::index_triangles(b.mesh);
+  const auto pts = pcp::vertex_points(b.mesh);
+  std::size_t tested = 0, matching = 0;
+  const std::array<double, 3> centre{{1.0 / 3, 1.0 / 3, 1.0 / 3}};
+  for(std::size_t f = 0; f < tris.size(); ++f) {
+    const Kernel::Point_3 c = point_at(tris, pts, f, centre);
+    EXPECT_EQ(colour(f, centre), checker(c));
+    bool inside = true; // the centroid farther than a texel's worth from every cube face
+    for(double x : {c.x() - checker.origin[0], c.y() - checker.origin[1], c.z() - checker.origin[2]}) {
+      const double r = x / checker.cell_size - std::floor(x / checker.cell_size);
+      inside = inside && r > 0.1 && r < 0.9;
+    }
+    if(!inside)
+      continue;
+    ++tested;
+    matching += pcp_test::color_diff(transfer.atlas().sample(transfer.texturing().point_of_location(f, centre)),
+                                     checker(c)) < 0.05;
+  }
+  std::cout << "[texture] checkerboard at " << tested << " centroids: " << matching << " match\n";
+  ASSERT_GT(tested, tris.size() / 4);
+  EXPECT_GE(matching, tested * 95 / 100);
+  // Layouts: the source's own vertices, and the same through locations (each vertex as a corner
+  // of one of its faces) give the triangles layout_on_polycube() gives.
+  const pcp::Polycube_uv_layout by_vertices = transfer.layout_of_vertices(tris);
+  std::vector<pcp::Polycube_point> points;
+  for(std::size_t v = 0; v < pts.size(); ++v)
+    points.push_back(transfer.texturing().point_of_vertex(v));
+  const pcp::Polycube_uv_layout direct =
+      pcp::layout_on_polycube(pcp::Squarelet_unfolder<>(transfer.surface()), tris, points);
+  EXPECT_EQ(by_vertices.split.triangles.size(), direct.split.triangles.size());
+  EXPECT_EQ(by_vertices.clamped, direct.clamped);
+  struct Location
+  {
+    std::size_t face;
+    std::array<double, 3> barycentric;
+  };
+  std::vector<Location> locations(pts.size(), Location{0, {{0, 0, 0}}});
+  for(std::size_t f = 0; f < tris.size(); ++f)
+    for(std::size_t k = 0; k < 3; ++k) {
+      locations[tris[f][k]].face = f;
+      locations[tris[f][k]].barycentric = {{0, 0, 0}};
+      locations[tris[f][k]].barycentric[k] = 1;
+    }
+  const pcp::Polycube_uv_layout by_locations = transfer.layout_of_locations(tris, locations);
+  EXPECT_EQ(by_locations.triangles.size(), tris.size());
+  // A vertex on a squarelet edge may be located in the squarelet on the other side, so the split
+  // (and which triangles are clamped, 0 here against 2 by vertices) may differ slightly.
+  const double pieces = double(direct.split.triangles.size());
+  EXPECT_NEAR(double(by_locations.split.triangles.size()), pieces, 0.01 * pieces);
+  EXPECT_LE(by_locations.clamped.size(), tris.size() / 100);
+}
+
+TEST(TextureTransfer, SourceTextureOfObjMtlAndOtherFiles)
+{
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("pcp_source_texture_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "sub");
+  {
+    std::ofstream obj(dir / "quad.obj");
+    obj << "mtllib sub/quad.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl m\n"
+           "f 1/1 2/2 3/3 4/4\n";
+    std::ofstream mtl(dir / "sub" / "quad.mtl");
+    mtl << "newmtl m\nmap_Kd skin.png\n";
+    std::ofstream part(dir / "part.obj");
+    part << "v 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nf 1/1 2/1 3\n";
+  }
+  // The OBJ's mtllib names an MTL in a sub-folder: the image is relative to the MTL's folder.
+  pcp::Source_texture t = pcp::read_source_texture((dir / "quad.obj").string());
+  EXPECT_TRUE(t.has_uvs);
+  EXPECT_EQ(t.textured.triangles.size(), 2u);
+  EXPECT_TRUE(t.has_image());
+  EXPECT_EQ(std::filesystem::path(t.image_file), dir / "sub" / "skin.png");
+  // An image given replaces the MTL's.
+  t = pcp::read_source_texture((dir / "quad.obj").string(), "other.png");
+  EXPECT_EQ(t.image_file, "other.png");
+  // A corner without UVs: no image texture (procedural), and an image given is refused.
+  t = pcp::read_source_texture((dir / "part.obj").string());
+  EXPECT_FALSE(t.has_uvs);
+  EXPECT_FALSE(t.has_image());
+  EXPECT_EQ(pcp_test::code_of([&] { pcp::read_source_texture((dir / "part.obj").string(), "x.png"); }),
+            Code::invalid_location);
+  // Not an OBJ: nothing read.
+  t = pcp::read_source_texture(pcp_test::generated_mesh("blob.off"));
+  EXPECT_TRUE(t.textured.triangles.empty());
+  EXPECT_FALSE(t.has_image());
+  std::filesystem::remove_all(dir);
+}
