@@ -9,6 +9,7 @@ function(pcp_add_gtest name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE Polycube_cross_param pcp_build_flags GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  pcp_use_pch(${name})
   target_compile_definitions(${name} PRIVATE
     PCP_MESH_DIR_DEFAULT="${PCP_MESH_DIR}"
     PCP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
