@@ -246,12 +246,11 @@ public:
 private:
   void candidates()
   {
-    using K = CGAL::Simple_cartesian<double>;
-    using P = K::Point_3;
-    using Pmap = CGAL::Pointer_property_map<P>::type;
-    using Traits = CGAL::Search_traits_adapter<std::size_t, Pmap, CGAL::Search_traits_3<K>>;
-    using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
-    using Tree = Search::Tree;
+    using P = Index_point_search::P;
+    using Pmap = Index_point_search::Pmap;
+    using Traits = Index_point_search::Traits;
+    using Search = Index_point_search::Search;
+    using Tree = Index_point_search::Tree;
     std::array<double, 3> smin, smax, tmin, tmax;
     bbox(gs_, smin, smax);
     bbox(gt_, tmin, tmax);

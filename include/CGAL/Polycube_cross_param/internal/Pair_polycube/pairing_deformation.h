@@ -67,8 +67,8 @@ inline std::vector<Point3> vertex_normals(const il::Face_graph& g, const std::ve
   return n;
 }
 
-// Nearest-point queries with a normal test on a fixed point set.
-class Normal_compatible_search
+// The k-nearest-neighbour search over indices into a point vector (the pairing's point queries).
+struct Index_point_search
 {
   using K = CGAL::Simple_cartesian<double>;
   using P = K::Point_3;
@@ -76,6 +76,16 @@ class Normal_compatible_search
   using Traits = CGAL::Search_traits_adapter<std::size_t, Pmap, CGAL::Search_traits_3<K>>;
   using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
   using Tree = Search::Tree;
+};
+
+// Nearest-point queries with a normal test on a fixed point set.
+class Normal_compatible_search
+{
+  using P = Index_point_search::P;
+  using Pmap = Index_point_search::Pmap;
+  using Traits = Index_point_search::Traits;
+  using Search = Index_point_search::Search;
+  using Tree = Index_point_search::Tree;
 
 public:
   Normal_compatible_search(const std::vector<Point3>& x, const std::vector<Point3>& n)

@@ -373,18 +373,10 @@ inline void strip_edits(const Face_graph& g, const Chart_structure& s, std::size
     for(const Half& h : chart.loops[k])
       target[h.f] = 1;
   const std::vector<Half>& loop = chart.loops[0];
-  auto nb = [&](const Half& h) {
-    const std::size_t n = g.neighbor[h.f][std::size_t(h.i)];
-    return n == no_index ? no_index : s.chart_of_face[n];
-  };
+  auto nb = [&](const Half& h) { return loop_neighbour(g, s, h); };
   // Runs of equal neighbour chart along loop 0: (first index, length).
   std::vector<std::pair<std::size_t, std::size_t>> runs;
-  std::size_t start = 0;
-  for(std::size_t k = 0; k < loop.size(); ++k)
-    if(nb(loop[k]) != nb(loop[(k + loop.size() - 1) % loop.size()])) {
-      start = k;
-      break;
-    }
+  const std::size_t start = loop_run_start(g, s, loop);
   for(std::size_t k = 0; k < loop.size(); ++k) {
     const std::size_t idx = (start + k) % loop.size();
     if(runs.empty() || nb(loop[idx]) != nb(loop[(idx + loop.size() - 1) % loop.size()]))

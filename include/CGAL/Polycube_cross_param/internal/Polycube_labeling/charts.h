@@ -142,6 +142,22 @@ inline void chart_loops(const Face_graph& g, Chart_structure& s, std::size_t c, 
   }
 }
 
+// The chart across the boundary half-edge h of a chart (no_index on a mesh border).
+inline std::size_t loop_neighbour(const Face_graph& g, const Chart_structure& s, const Half& h)
+{
+  const std::size_t n = g.neighbor[h.f][std::size_t(h.i)];
+  return n == no_index ? no_index : s.chart_of_face[n];
+}
+
+// The first position of a boundary loop where the neighbouring chart changes (0 if it never does).
+inline std::size_t loop_run_start(const Face_graph& g, const Chart_structure& s, const std::vector<Half>& loop)
+{
+  for(std::size_t k = 0; k < loop.size(); ++k)
+    if(loop_neighbour(g, s, loop[k]) != loop_neighbour(g, s, loop[(k + loop.size() - 1) % loop.size()]))
+      return k;
+  return 0;
+}
+
 // The arcs of the boundary of a disk chart: maximal runs with one neighbouring chart.
 inline void chart_arcs(const Face_graph& g, Chart_structure& s, std::size_t c)
 {
@@ -150,17 +166,8 @@ inline void chart_arcs(const Face_graph& g, Chart_structure& s, std::size_t c)
   if(!chart.disk())
     return;
   const std::vector<Half>& loop = chart.loops.front();
-  auto nb = [&](const Half& h) {
-    const std::size_t n = g.neighbor[h.f][h.i];
-    return n == no_index ? no_index : s.chart_of_face[n];
-  };
-  // Start at a change of neighbour if there is one.
-  std::size_t start = 0;
-  for(std::size_t k = 0; k < loop.size(); ++k)
-    if(nb(loop[k]) != nb(loop[(k + loop.size() - 1) % loop.size()])) {
-      start = k;
-      break;
-    }
+  auto nb = [&](const Half& h) { return loop_neighbour(g, s, h); };
+  const std::size_t start = loop_run_start(g, s, loop);
   for(std::size_t k = 0; k < loop.size(); ++k) {
     const Half& h = loop[(start + k) % loop.size()];
     const std::size_t n = nb(h);

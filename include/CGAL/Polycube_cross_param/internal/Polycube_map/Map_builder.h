@@ -433,19 +433,9 @@ public:
     // mesh's displacement along its axis, with a minimum length.
     struct Constraint { std::size_t lo, hi; double weight = 0; bool arc = false; bool reversed = false; };
     std::vector<Constraint> cons;
-    auto corner_group = [&](std::size_t v, int axis) {
-      for(std::size_t c : vertex_charts_[v])
-        if(out.charts[c].axis == axis)
-          return out.chart_group[c];
-      return npos;
-    };
     for(const Chain& ch : chains_) {
       const std::size_t p = ch.vertices.front(), q = ch.vertices.back();
-      const std::size_t gp = corner_group(p, ch.axis), gq = corner_group(q, ch.axis);
-      if(gp == npos || gq == npos)
-        throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
-                                 "corner " + std::to_string(gp == npos ? p : q) + " has no chart of axis " +
-                                     std::to_string(ch.axis));
+      const auto [gp, gq] = chain_end_groups(ch);
       const double d = m.points[q][std::size_t(ch.axis)] - m.points[p][std::size_t(ch.axis)];
       int dir = 0;
       bool open = false;
@@ -538,25 +528,10 @@ public:
       for(std::size_t c = 0; c < nc; ++c)
         out.charts[c].coordinate = X[out.chart_group[c]];
       // Corners in space and chart polygons.
-      for(std::size_t v = 0; v < nv; ++v)
-        if(is_corner_[v]) {
-          for(int ax = 0; ax < 3; ++ax) {
-            const std::size_t g = corner_group(v, ax);
-            if(g == npos)
-              throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
-                                       "corner vertex " + std::to_string(v) + " has no chart of axis " +
-                                           std::to_string(ax));
-            image[v][std::size_t(ax)] = X[g];
-          }
-          placed[v] = true;
-        }
+      place_corners(X);
       std::optional<std::array<std::size_t, 3>> meet; // chart, side i, side j
       for(std::size_t c = 0; c < nc; ++c) {
-        auto& poly = out.charts[c].polygon;
-        poly.clear();
-        for(const Chart_arc& arc : chart_arcs_[c])
-          poly.push_back(frame(c, image[arc.first]));
-        const auto sides = check_polygon(c);
+        const auto sides = place_chart_polygon(c);
         if(sides && !meet)
           meet = std::array<std::size_t, 3>{{c, sides->first, sides->second}};
       }
@@ -1011,19 +986,9 @@ private:
       X[g] = best;
       set[g] = true;
     }
-    auto corner_group = [&](std::size_t v, int axis) {
-      for(std::size_t c : vertex_charts_[v])
-        if(out.charts[c].axis == axis)
-          return out.chart_group[c];
-      return npos;
-    };
     for(const Chain& ch : chains_) {
       const std::size_t p = ch.vertices.front(), q = ch.vertices.back();
-      const std::size_t gp = corner_group(p, ch.axis), gq = corner_group(q, ch.axis);
-      if(gp == npos || gq == npos)
-        throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
-                                 "corner " + std::to_string(gp == npos ? p : q) + " has no chart of axis " +
-                                     std::to_string(ch.axis));
+      const auto [gp, gq] = chain_end_groups(ch);
       if(gp == gq || X[gp] == X[gq])
         throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
                                  "the polycube edge from vertex " + std::to_string(p) + " to vertex " +
@@ -1033,23 +998,9 @@ private:
       out.charts[c].coordinate = X[out.chart_group[c]];
     image.assign(nv, P3{{0, 0, 0}});
     placed.assign(nv, false);
-    for(std::size_t v = 0; v < nv; ++v)
-      if(is_corner_[v]) {
-        for(int ax = 0; ax < 3; ++ax) {
-          const std::size_t g = corner_group(v, ax);
-          if(g == npos)
-            throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
-                                     "corner vertex " + std::to_string(v) + " has no chart of axis " + std::to_string(ax));
-          image[v][std::size_t(ax)] = X[g];
-        }
-        placed[v] = true;
-      }
+    place_corners(X);
     for(std::size_t c = 0; c < nc; ++c) {
-      auto& poly = out.charts[c].polygon;
-      poly.clear();
-      for(const Chart_arc& arc : chart_arcs_[c])
-        poly.push_back(frame(c, image[arc.first]));
-      const auto sides = check_polygon(c);
+      const auto sides = place_chart_polygon(c);
       if(sides)
         throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
                                  "the polygon of chart " + std::to_string(c) + " is not simple with the imposed coordinates (sides " +
@@ -1091,6 +1042,53 @@ private:
 
   // Checks a chart polygon (axis-aligned sides of positive length, counterclockwise); returns two
   // non-adjacent sides that meet, if any.
+  // The plane group of the chart of `axis` at corner vertex v (npos when v has none).
+  std::size_t corner_group(std::size_t v, int axis) const
+  {
+    for(std::size_t c : vertex_charts_[v])
+      if(out.charts[c].axis == axis)
+        return out.chart_group[c];
+    return npos;
+  }
+
+  // The plane groups, along the chain's axis, of its two end corners (throws when one has none).
+  std::array<std::size_t, 2> chain_end_groups(const Chain& ch) const
+  {
+    const std::size_t p = ch.vertices.front(), q = ch.vertices.back();
+    const std::size_t gp = corner_group(p, ch.axis), gq = corner_group(q, ch.axis);
+    if(gp == npos || gq == npos)
+      throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                               "corner " + std::to_string(gp == npos ? p : q) + " has no chart of axis " +
+                                   std::to_string(ch.axis));
+    return {{gp, gq}};
+  }
+
+  // Every corner vertex placed in space at the coordinates X of its three plane groups.
+  void place_corners(const std::vector<double>& X)
+  {
+    for(std::size_t v = 0; v < m.points.size(); ++v)
+      if(is_corner_[v]) {
+        for(int ax = 0; ax < 3; ++ax) {
+          const std::size_t g = corner_group(v, ax);
+          if(g == npos)
+            throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                     "corner vertex " + std::to_string(v) + " has no chart of axis " + std::to_string(ax));
+          image[v][std::size_t(ax)] = X[g];
+        }
+        placed[v] = true;
+      }
+  }
+
+  // The polygon of chart c from its placed corners; the two sides that meet when it is not simple.
+  std::optional<std::pair<std::size_t, std::size_t>> place_chart_polygon(std::size_t c)
+  {
+    auto& poly = out.charts[c].polygon;
+    poly.clear();
+    for(const Chart_arc& arc : chart_arcs_[c])
+      poly.push_back(frame(c, image[arc.first]));
+    return check_polygon(c);
+  }
+
   std::optional<std::pair<std::size_t, std::size_t>> check_polygon(std::size_t c)
   {
     const auto& poly = out.charts[c].polygon;
