@@ -16,6 +16,7 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/boost/graph/generators.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -85,6 +86,17 @@ TEST(LinearInterpolation, InterpolatesAndKeepsTheEndsExact)
   EXPECT_THROW(PCP::frame_times(1), PCP::Cross_parameterization_error);
 }
 
+// The triangles with each one's smallest vertex first (same orientation): a mesh read back may
+// start its faces at another corner.
+namespace {
+std::vector<PCP::Index_triangle> canonical_corners(std::vector<PCP::Index_triangle> triangles)
+{
+  for(auto& t : triangles)
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  return triangles;
+}
+} // namespace
+
 TEST(MorphFrames, WritesNumberedOffFramesThatReadBack)
 {
   EXPECT_EQ(PCP::frame_file_name(7, 11), "frame_007.off");
@@ -101,7 +113,7 @@ TEST(MorphFrames, WritesNumberedOffFramesThatReadBack)
   for(std::size_t k = 0; k < paths.size(); ++k) {
     const Mesh f = read_mesh(paths[k]);
     ASSERT_EQ(num_vertices(f), p.source.size());
-    EXPECT_EQ(PCP::index_triangles(f), p.triangles);
+    EXPECT_EQ(canonical_corners(PCP::index_triangles(f)), canonical_corners(p.triangles));
     const std::vector<Point> expected = lin.positions(times[k]);
     std::size_t i = 0;
     for(auto v : vertices(f))
