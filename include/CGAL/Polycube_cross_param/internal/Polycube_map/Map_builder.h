@@ -1040,8 +1040,6 @@ private:
     return int(CGAL::orientation(K::Point_2(a[0], a[1]), K::Point_2(b[0], b[1]), K::Point_2(c[0], c[1])));
   }
 
-  // Checks a chart polygon (axis-aligned sides of positive length, counterclockwise); returns two
-  // non-adjacent sides that meet, if any.
   // The plane group of the chart of `axis` at corner vertex v (npos when v has none).
   std::size_t corner_group(std::size_t v, int axis) const
   {
@@ -1089,6 +1087,8 @@ private:
     return check_polygon(c);
   }
 
+  // Checks a chart polygon (axis-aligned sides of positive length, counterclockwise); returns two
+  // non-adjacent sides that meet, if any.
   std::optional<std::pair<std::size_t, std::size_t>> check_polygon(std::size_t c)
   {
     const auto& poly = out.charts[c].polygon;
