@@ -96,7 +96,9 @@ set(PCP_PCH_HEADERS
   <vector> <string> <map> <unordered_map> <algorithm> <functional> <memory> <sstream> <iostream>)
 if(PCP_PRECOMPILED_HEADERS)
   # The target that owns the precompiled header: compiled with the flags of every user.
-  file(WRITE "${PROJECT_BINARY_DIR}/pcp_pch.cpp" "// Owner of the shared precompiled header.\n")
+  if(NOT EXISTS "${PROJECT_BINARY_DIR}/pcp_pch.cpp") # written once: no rebuild at every configure
+    file(WRITE "${PROJECT_BINARY_DIR}/pcp_pch.cpp" "// Owner of the shared precompiled header.\n")
+  endif()
   add_library(pcp_pch OBJECT "${PROJECT_BINARY_DIR}/pcp_pch.cpp")
   target_link_libraries(pcp_pch PRIVATE Polycube_cross_param pcp_build_flags)
   target_compile_options(pcp_pch PRIVATE -Winvalid-pch)
