@@ -27,6 +27,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -437,6 +438,19 @@ auto reference_normals(const TriangleMesh& from, const TriangleMesh& to, const s
   auto n = std::make_shared<std::vector<Epick_vector>>(reference_normal_vector(from, to, image));
   auto fim = get(CGAL::face_index, from);
   return boost::make_function_property_map<F, Epick_vector>([n, fim](F f) { return (*n)[std::size_t(get(fim, f))]; });
+}
+
+// The distortion of `from` embedded on `to` at the locations `image` (one per vertex of `from`, in
+// vertex-index order), flips judged against the reference normals.
+template <class TriangleMesh>
+auto distortion_of_embedding(const TriangleMesh& from, const TriangleMesh& to, const std::vector<Surface_location>& image)
+{
+  using V = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  using Point = std::decay_t<decltype(image.front().point)>;
+  const auto vim = get(CGAL::vertex_index, from);
+  auto points =
+      boost::make_function_property_map<V, Point>([&](V v) { return image[std::size_t(get(vim, v))].point; });
+  return distortion_of_map_with_normals(from, points, reference_normals(from, to, image));
 }
 
 // Flip check and repair of `from`'s connectivity embedded on `to` (embedding_repair.h); the
@@ -970,17 +984,8 @@ Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMes
   r.max_projection = std::max(proj_forward, proj_backward);
   r.bijective = r.source_certified && r.target_certified && r.charts_not_one_to_one == 0;
 
-  using Point_3 = Exact_predicates_inexact_constructions_kernel::Point_3;
-  const auto svim = get(CGAL::vertex_index, source);
-  const auto tvim = get(CGAL::vertex_index, target);
-  using SV = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-  auto forward = boost::make_function_property_map<SV, Point_3>(
-      [&](SV v) { return r.source_to_target[std::size_t(get(svim, v))].point; });
-  auto backward = boost::make_function_property_map<SV, Point_3>(
-      [&](SV v) { return r.target_to_source[std::size_t(get(tvim, v))].point; });
-  r.distortion = distortion_of_map_with_normals(source, forward, ipp::reference_normals(source, target, r.source_to_target));
-  r.inverse_distortion =
-      distortion_of_map_with_normals(target, backward, ipp::reference_normals(target, source, r.target_to_source));
+  r.distortion = ipp::distortion_of_embedding(source, target, r.source_to_target);
+  r.inverse_distortion = ipp::distortion_of_embedding(target, source, r.target_to_source);
   lap("metrics");
   return r;
 }

@@ -19,7 +19,6 @@
 #include <CGAL/Polycube_cross_param/Polycube_surface.h>
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
-#include <boost/property_map/function_property_map.hpp>
 
 #include <algorithm>
 #include <array>
@@ -656,17 +655,8 @@ compute_feature_cross_map(const TriangleMesh& source, const TriangleMesh& target
         r.inverse_feature_max_error, std::sqrt(CGAL::squared_distance(back.point, sp)) / s_diag);
   }
   // Distortions (as in compute_cross_map()).
-  const auto svim = get(CGAL::vertex_index, source);
-  const auto tvim = get(CGAL::vertex_index, target);
-  using SV = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-  auto fwd = boost::make_function_property_map<SV, Point_3>(
-      [&](SV v) { return r.source_to_target[std::size_t(get(svim, v))].point; });
-  auto bwd = boost::make_function_property_map<SV, Point_3>(
-      [&](SV v) { return r.target_to_source[std::size_t(get(tvim, v))].point; });
-  r.distortion = distortion_of_map_with_normals(
-      source, fwd, ipp::reference_normals(source, target, r.source_to_target));
-  r.inverse_distortion = distortion_of_map_with_normals(
-      target, bwd, ipp::reference_normals(target, source, r.target_to_source));
+  r.distortion = ipp::distortion_of_embedding(source, target, r.source_to_target);
+  r.inverse_distortion = ipp::distortion_of_embedding(target, source, r.target_to_source);
   lap("metrics");
   return r;
 }

@@ -895,16 +895,9 @@ private:
     }
     const double poly_area = polygon_area(out.charts[c].polygon);
     const double scale = (mesh_area > 0 && poly_area > 0) ? std::sqrt(poly_area / mesh_area) : 1.0;
-    std::vector<std::array<std::size_t, 3>> var(m.points.size(), {{none_, none_, none_}});
+    std::vector<std::array<std::size_t, 3>> var;
     std::vector<std::pair<std::size_t, int>> coords;
-    const auto fa = chart_frame_axes(out.charts[c].axis, out.charts[c].sign);
-    for(std::size_t f : faces)
-      for(std::size_t v : m.faces[f])
-        if(vertex_charts_[v].size() == 1 && var[v][std::size_t(fa[0])] == none_)
-          for(int a : fa) {
-            var[v][std::size_t(a)] = coords.size();
-            coords.emplace_back(v, a);
-          }
+    chart_interior_variables(c, faces, var, coords);
     std::size_t best = non_positive(faces);
     if(coords.empty())
       return best;
@@ -1085,6 +1078,24 @@ private:
     for(const Chart_arc& arc : chart_arcs_[c])
       poly.push_back(frame(c, image[arc.first]));
     return check_polygon(c);
+  }
+
+  // The unknowns of a chart solve: the two in-plane coordinates of every vertex inside chart c
+  // (on no other chart), var[v][axis] the index into coords of (v, axis), none_ elsewhere.
+  void chart_interior_variables(std::size_t c, const std::vector<std::size_t>& faces,
+                                std::vector<std::array<std::size_t, 3>>& var,
+                                std::vector<std::pair<std::size_t, int>>& coords) const
+  {
+    var.assign(m.points.size(), {{none_, none_, none_}});
+    coords.clear();
+    const auto fa = chart_frame_axes(out.charts[c].axis, out.charts[c].sign);
+    for(std::size_t f : faces)
+      for(std::size_t v : m.faces[f])
+        if(vertex_charts_[v].size() == 1 && var[v][std::size_t(fa[0])] == none_)
+          for(int a : fa) {
+            var[v][std::size_t(a)] = coords.size();
+            coords.emplace_back(v, a);
+          }
   }
 
   // Checks a chart polygon (axis-aligned sides of positive length, counterclockwise); returns two
@@ -1529,16 +1540,9 @@ private:
   // triangle of the chart is exactly positive afterwards.
   void relax_chart(std::size_t c, const std::vector<std::size_t>& faces, double scale, int iterations)
   {
-    std::vector<std::array<std::size_t, 3>> var(m.points.size(), {{none_, none_, none_}});
+    std::vector<std::array<std::size_t, 3>> var;
     std::vector<std::pair<std::size_t, int>> coords;
-    const auto fa = chart_frame_axes(out.charts[c].axis, out.charts[c].sign);
-    for(std::size_t f : faces)
-      for(std::size_t v : m.faces[f])
-        if(vertex_charts_[v].size() == 1 && var[v][std::size_t(fa[0])] == none_)
-          for(int a : fa) {
-            var[v][std::size_t(a)] = coords.size();
-            coords.emplace_back(v, a);
-          }
+    chart_interior_variables(c, faces, var, coords);
     if(coords.empty())
       return;
     const Map_problem P = make_problem(faces, [scale](std::size_t) { return scale; }, var);
