@@ -418,6 +418,12 @@ User_polycube_labeling label_mesh_from_polycube(const TriangleMesh& tm, const Po
   pp.smoothness = options.pairing.smoothness;
   pp.max_repair_rounds = options.pairing.max_repair_rounds;
   pp.nearest = options.pairing.nearest_first;
+  // The subdivided polycube is shrink-wrapped onto the mesh (non-rigid ICP) before the chart ids
+  // are carried: a box is far from a thin slanted leg, and raw nearest points then give a leg's
+  // faces to the long walls of the body.
+  pp.deformation.iterations = options.pairing.deformation_iterations;
+  pp.deformation.stiffness_start = options.pairing.deformation_stiffness_start;
+  pp.deformation.stiffness_end = options.pairing.deformation_stiffness_end;
   ipp::Pairing_result pr = ipp::pair_labeling(gs, ss, gt, pp);
   Pair_labelings& pl = r.pairing;
   pl.source_labels = tp.labels;
