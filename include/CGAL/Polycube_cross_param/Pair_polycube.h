@@ -96,6 +96,14 @@ struct Pair_polycube_options
   /// Maximum number of rounds of the contact repair (relabel a face on a contact between charts
   /// that are not adjacent on the source).
   std::size_t max_repair_rounds = 60;
+  /// Maximum number of rounds of the local structure repair that follows the chart-aware repair:
+  /// around a chart whose cyclic sequence of neighbours differs from the source's, the faces along
+  /// a boundary arc that the source does not have (a neighbour touched twice, an extra contact)
+  /// are relabelled, 1 to 8 rings deep on either side, to the chart, to the arc's neighbour or to
+  /// the neighbours before and after it; the candidate that brings the structure closest to the
+  /// source's (charts, neighbour sequences, corners, violations) is kept while it gets closer.
+  /// 0 disables it.
+  std::size_t structure_repair_rounds = 12;
   /// Iterations of the non-rigid deformation of the source onto the target before the chart ids
   /// are carried (non-rigid ICP: nearest points of compatible normals both ways, a displacement
   /// field regularised by the source's graph Laplacian, its weight decreasing geometrically from
@@ -178,6 +186,7 @@ Pair_labelings pair_target_labeling(const TriangleMesh& source, const std::vecto
   pp.smoothness = options.smoothness;
   pp.max_repair_rounds = options.max_repair_rounds;
   pp.nearest = options.nearest_first;
+  pp.structure_rounds = options.structure_repair_rounds;
   pp.deformation.iterations = options.deformation_iterations;
   pp.deformation.stiffness_start = options.deformation_stiffness_start;
   pp.deformation.stiffness_end = options.deformation_stiffness_end;

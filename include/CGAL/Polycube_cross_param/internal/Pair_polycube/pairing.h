@@ -137,6 +137,50 @@ inline Comparison compare(const il::Chart_structure& ss, const il::Chart_structu
   return r;
 }
 
+// How far a target structure is from the source's: charts missing, split, joined or of another
+// direction, charts whose cyclic sequence of neighbours differs, the difference of the corner
+// counts, plus the violations of the target labeling (0 exactly when the labeling is valid and
+// `compare()` finds the same structure).
+inline std::size_t structure_distance(const il::Chart_structure& ss, const il::Chart_structure& st,
+                                      const std::vector<std::size_t>& chart_id, std::size_t violations)
+{
+  const std::size_t n = ss.charts.size();
+  std::size_t d = violations;
+  std::vector<std::size_t> hit(n, none), map(st.charts.size(), none);
+  for(std::size_t k = 0; k < st.charts.size(); ++k) {
+    const il::Chart& c = st.charts[k];
+    const std::size_t id = chart_id[c.faces.front()];
+    map[k] = id;
+    for(std::size_t f : c.faces)
+      if(chart_id[f] != id) {
+        ++d;
+        break;
+      }
+    if(id >= n)
+      continue;
+    if(hit[id] != none)
+      ++d;
+    else
+      hit[id] = k;
+    if(ss.charts[id].label != c.label)
+      ++d;
+  }
+  for(std::size_t id = 0; id < n; ++id)
+    if(hit[id] == none)
+      ++d;
+  for(std::size_t id = 0; id < n; ++id) {
+    if(hit[id] == none)
+      continue;
+    const il::Chart& c = st.charts[hit[id]];
+    const il::Chart& s = ss.charts[id];
+    if(!c.disk() || !s.disk() || !cyclic_equal(neighbour_cycle(s, nullptr), neighbour_cycle(c, &map)))
+      ++d;
+  }
+  d += ss.corners.size() > st.corners.size() ? ss.corners.size() - st.corners.size()
+                                             : st.corners.size() - ss.corners.size();
+  return d;
+}
+
 struct Pairing_parameters
 {
   double distance_scale = 0.02;
@@ -145,6 +189,7 @@ struct Pairing_parameters
   std::vector<double> smoothness;
   std::size_t max_repair_rounds = 60;
   bool nearest = true;
+  std::size_t structure_rounds = 12;
   Deformation_parameters deformation;
 };
 
@@ -233,6 +278,52 @@ public:
         break;
     }
     connect(id);
+  }
+
+  // Local repair of the structure: while the target differs from the source, the runs of faces
+  // along the boundary arcs of a chart whose cyclic sequence of neighbours differs (an extra
+  // contact, a neighbour touched twice) are relabelled, on either side of the arc and a few rings
+  // deep, to the chart, to the arc's neighbour or to the neighbours before and after the arc; each
+  // candidate is followed by the chart-aware repair and scored by `structure_distance()`; the first
+  // candidate that lowers the distance is kept, and the search starts again. The arcs of a chart
+  // with a violation of the direction labeling (e.g. a wrong turning number) are candidates too.
+  // Returns the final distance.
+  std::size_t refine(std::vector<std::size_t>& id) const
+  {
+    std::size_t d = distance(id);
+    for(std::size_t round = 0; round < p_.structure_rounds && d > 0; ++round) {
+      const std::vector<std::vector<std::size_t>> regions = candidate_regions(id);
+      std::size_t best_d = d;
+      std::vector<std::size_t> best;
+      for(std::size_t k = 0; k + 1 < regions.size(); k += 2) {
+        // regions[k] is a list of faces, regions[k + 1] holds the chart id they take.
+        std::vector<std::size_t> trial = id;
+        for(std::size_t f : regions[k])
+          trial[f] = regions[k + 1].front();
+        repair_after_edit(trial);
+        const std::size_t t = distance(trial);
+        if(t < best_d) {
+          // The first candidate that gets closer is kept (the candidates come shallow first).
+          best_d = t;
+          best = std::move(trial);
+          break;
+        }
+      }
+      if(best.empty())
+        break;
+      id = std::move(best);
+      d = best_d;
+    }
+    return d;
+  }
+
+  // structure_distance() of the direction labeling of the chart ids `id`.
+  std::size_t distance(const std::vector<std::size_t>& id) const
+  {
+    const std::vector<int> labels = directions(id);
+    const Labeling_check chk = il::check(gt_, labels);
+    const il::Chart_structure st = il::analyse_charts(gt_, labels);
+    return structure_distance(ss_, st, id, chk.violations.size());
   }
 
   std::vector<int> directions(const std::vector<std::size_t>& id) const
@@ -329,6 +420,139 @@ private:
   }
 
   bool bad(std::size_t a, std::size_t b) const { return a != b && !adjacent_[a][b]; }
+
+  void repair_after_edit(std::vector<std::size_t>& id) const
+  {
+    for(int pass = 0; pass < 2; ++pass) {
+      connect(id);
+      const bool a = fix_contacts(id);
+      connect(id);
+      const bool b = create_missing_contacts(id);
+      if(!a && !b)
+        break;
+    }
+    connect(id);
+  }
+
+  // Faces of target chart `chart` (of `st`) within `depth` rings of the seeds (the seeds in it
+  // are ring 1).
+  std::vector<std::size_t> rings(const il::Chart_structure& st, std::size_t chart, const std::vector<std::size_t>& seeds,
+                                 std::size_t depth) const
+  {
+    std::vector<std::size_t> out;
+    std::vector<std::size_t> level(st.chart_of_face.size(), none);
+    for(std::size_t f : seeds)
+      if(f != none && st.chart_of_face[f] == chart && level[f] == none) {
+        level[f] = 1;
+        out.push_back(f);
+      }
+    for(std::size_t i = 0; i < out.size(); ++i) {
+      const std::size_t f = out[i];
+      if(level[f] >= depth)
+        continue;
+      for(std::size_t n : gt_.neighbor[f])
+        if(n != none && st.chart_of_face[n] == chart && level[n] == none) {
+          level[n] = level[f] + 1;
+          out.push_back(n);
+        }
+    }
+    return out;
+  }
+
+  // Candidate edits (pairs of entries: faces, then {chart id}) for the charts whose cyclic
+  // sequence of neighbours differs from the source's: for every arc whose removal from the
+  // target sequence brings it to the source's (or whose neighbour is touched twice; every arc
+  // of a chart with a violation of the direction labeling), the faces
+  // along it on either side, 1, 2, 4 and 8 rings deep, given to the chart, the arc's neighbour
+  // or the neighbours before and after the arc.
+  std::vector<std::vector<std::size_t>> candidate_regions(const std::vector<std::size_t>& id) const
+  {
+    std::vector<std::vector<std::size_t>> out;
+    const std::vector<int> labels = directions(id);
+    il::Chart_structure st = il::analyse_charts(gt_, labels);
+    std::vector<bool> violating(st.charts.size(), false);
+    for(const Labeling_violation& v : il::check(gt_, labels).violations)
+      if(v.chart < violating.size())
+        violating[v.chart] = true;
+    std::vector<std::size_t> map(st.charts.size(), none), hit(nc_, none);
+    for(std::size_t k = 0; k < st.charts.size(); ++k) {
+      map[k] = id[st.charts[k].faces.front()];
+      if(map[k] < nc_ && hit[map[k]] == none)
+        hit[map[k]] = k;
+    }
+    auto add = [&](std::vector<std::size_t> faces, std::size_t to) {
+      if(faces.empty() || to >= nc_)
+        return;
+      out.push_back(std::move(faces));
+      out.push_back({to});
+    };
+    for(std::size_t k = 0; k < st.charts.size(); ++k) {
+      const il::Chart& c = st.charts[k];
+      const std::size_t cid = map[k];
+      if(cid >= nc_ || hit[cid] != k || !c.disk() || !ss_.charts[cid].disk())
+        continue;
+      const std::vector<std::size_t> source_cycle = neighbour_cycle(ss_.charts[cid], nullptr);
+      const std::vector<std::size_t> target_cycle = neighbour_cycle(c, &map);
+      const bool all_arcs = violating[k];
+      if(!all_arcs && cyclic_equal(source_cycle, target_cycle))
+        continue;
+      // The halfedges of the loop, grouped into arcs as chart_arcs() does.
+      const std::vector<il::Half>& loop = c.loops.front();
+      const std::size_t start = il::loop_run_start(gt_, st, loop);
+      std::vector<std::vector<il::Half>> arcs;
+      std::vector<std::size_t> arc_chart;
+      for(std::size_t i = 0; i < loop.size(); ++i) {
+        const il::Half& h = loop[(start + i) % loop.size()];
+        const std::size_t n = il::loop_neighbour(gt_, st, h);
+        if(arcs.empty() || arc_chart.back() != n) {
+          arcs.emplace_back();
+          arc_chart.push_back(n);
+        }
+        arcs.back().push_back(h);
+      }
+      const std::size_t m = arcs.size();
+      if(m < 2)
+        continue;
+      for(std::size_t j = 0; j < m; ++j) {
+        const std::size_t n = arc_chart[j];
+        if(n == none || n >= map.size())
+          continue;
+        std::size_t times = 0;
+        for(std::size_t x : arc_chart)
+          times += x == n ? 1 : 0;
+        // The target sequence without this arc.
+        std::vector<std::size_t> without;
+        for(std::size_t i = 0; i < m; ++i)
+          if(i != j) {
+            const std::size_t x = arc_chart[i] < map.size() ? map[arc_chart[i]] : none;
+            if(without.empty() || without.back() != x)
+              without.push_back(x);
+          }
+        while(without.size() > 1 && without.front() == without.back())
+          without.pop_back();
+        if(!all_arcs && times < 2 && !cyclic_equal(without, source_cycle))
+          continue;
+        const std::size_t before = arc_chart[(j + m - 1) % m], after = arc_chart[(j + 1) % m];
+        std::vector<std::size_t> inside, outside;
+        for(const il::Half& h : arcs[j]) {
+          inside.push_back(h.f);
+          outside.push_back(gt_.neighbor[h.f][std::size_t(h.i)]);
+        }
+        for(std::size_t depth : {1, 2, 4, 8}) {
+          const std::vector<std::size_t> in = rings(st, k, inside, depth);
+          const std::vector<std::size_t> outer = rings(st, n, outside, depth);
+          for(std::size_t to : {before, after})
+            if(to < map.size()) {
+              add(in, map[to]);
+              add(outer, map[to]);
+            }
+          add(outer, cid);
+          add(in, map[n]);
+        }
+      }
+    }
+    return out;
+  }
 
   // Every chart id gets at least one face: the face of least cost for it.
   void seed_missing(std::vector<std::size_t>& id) const
@@ -576,6 +800,7 @@ inline Pairing_result pair_labeling(const il::Face_graph& gs, const il::Chart_st
   auto attempt = [&](std::vector<std::size_t> id, const std::string& route) {
     ++best.attempts;
     pairing.repair(id);
+    pairing.refine(id);
     std::vector<int> labels = pairing.directions(id);
     const Labeling_check chk = il::check(gt, labels);
     const il::Chart_structure st = il::analyse_charts(gt, labels);
