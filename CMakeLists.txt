@@ -105,6 +105,13 @@ if(PCP_PRECOMPILED_HEADERS)
   target_precompile_headers(pcp_pch PRIVATE ${PCP_PCH_HEADERS})
 endif()
 
+# Unity builds: the .cpp files of one test binary are compiled as one translation unit, so the
+# pipeline templates and inline functions they share (all for CGAL::Surface_mesh<Epick::Point_3>)
+# are instantiated and optimized once per binary instead of once per file. Every file must then
+# keep its file-local helpers (anonymous namespace) distinct from those of the other files of its
+# binary. Turn it off with -DPCP_UNITY_BUILD=OFF (e.g. to rebuild one edited test file alone).
+option(PCP_UNITY_BUILD "Compile the sources of each test binary as one translation unit" ON)
+
 # pcp_use_pch(target): the target reuses the shared precompiled header (when enabled).
 function(pcp_use_pch name)
   if(PCP_PRECOMPILED_HEADERS)

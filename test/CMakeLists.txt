@@ -10,6 +10,10 @@ function(pcp_add_gtest name)
   target_link_libraries(${name} PRIVATE Polycube_cross_param pcp_build_flags GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   pcp_use_pch(${name})
+  if(PCP_UNITY_BUILD)
+    # One translation unit per binary (UNITY_BUILD_BATCH_SIZE 0: no batching).
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
   target_compile_definitions(${name} PRIVATE
     PCP_MESH_DIR_DEFAULT="${PCP_MESH_DIR}"
     PCP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
