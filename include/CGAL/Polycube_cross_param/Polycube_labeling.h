@@ -580,7 +580,8 @@ opposite contacts relabelled with an orthogonal direction, strips cutting charts
 boundary loops, relabelled corner neighbourhoods; for a degenerate edge, a strip cutting the chart
 both its ends touch into two, so that a step cutting a ring gets its partner on the other side,
 or the end chart grown over a short edge; for a cycle of the plane order, a chart of the cycle
-flipped to the opposite direction), keeping an edit only when it lowers a weighted count of
+flipped to the opposite direction; a disk chart whose boundary turns once the wrong way round,
+every corner concave, flipped to the opposite direction), keeping an edit only when it lowers a weighted count of
 violations. When no single edit helps, the few best rejected edits are each followed by a second
 edit around their violations (a two-edit look-ahead, bounded by `Labeling_options::lookahead_width`
 and `Labeling_options::lookahead_trials`). Each candidate edit is evaluated on an updated chart

@@ -643,6 +643,14 @@ inline std::vector<std::pair<double, std::vector<Edit>>> candidate_edits(const F
           e.emplace_back(f, chart.label);
         edits.push_back(std::move(e));
       }
+      // A boundary that turns once the wrong way round (every corner concave: a chart facing
+      // away from the arrangement of its neighbours): the chart takes the opposite direction.
+      if(t == -4 && r == int(chart.arcs.size())) {
+        Edit e;
+        for(std::size_t f : chart.faces)
+          e.emplace_back(f, opposite_of(chart.label));
+        edits.push_back(std::move(e));
+      }
     }
     if(!edits.empty())
       groups.emplace_back(chart.area, std::move(edits));
