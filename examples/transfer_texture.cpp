@@ -1,6 +1,8 @@
 // transfer_texture SOURCE TARGET [--polycube FILE] [--features FILE] [--texture IMAGE] [--out DIR]
 // Transfers a texture from SOURCE to TARGET through the polycube (issue 8): the cross map
-// (compute_cross_map, target aligned by the feature pairs or automatically), the texture of the
+// (compute_cross_map, target aligned by the feature pairs or automatically; with --polycube FILE
+// both meshes labelled with that polycube's structure by label_mesh_from_polycube, the target
+// after the alignment, and those labelings given to compute_cross_map), the texture of the
 // source baked into a seamless polycube atlas through the inverse of the source's polycube map
 // (the source's own image texture with its per-corner UVs: an OBJ with vt and an MTL naming the
 // image, or --texture; else a procedural 3D checkerboard of the source's position), and texture
@@ -19,6 +21,7 @@
 #include <CGAL/Polycube_cross_param/Polycube_io.h>
 #include <CGAL/Polycube_cross_param/Shape_interpolation.h>
 #include <CGAL/Polycube_cross_param/Texture_transfer.h>
+#include <CGAL/Polycube_cross_param/User_polycube_map.h>
 #include <CGAL/Polycube_cross_param/check_mesh.h>
 
 #include <CGAL/Surface_mesh.h>
@@ -27,6 +30,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -53,7 +57,7 @@ int main(int argc, char** argv)
   std::size_t frames = 9;
   app.add_option("source", source_file, "closed triangle mesh (OFF, OBJ, PLY, STL); an OBJ with vt and an MTL is textured")->required();
   app.add_option("target", target_file, "closed triangle mesh of the same genus")->required();
-  app.add_option("--polycube", polycube_file, "a polycube file for both meshes (not available yet: exit 3)");
+  app.add_option("--polycube", polycube_file, "a polycube file for both meshes, with the source's orientation (default: the automatic structure)");
   app.add_option("--features", features_file, "feature pairs (README: feature files) for the alignment");
   app.add_option("--texture", texture_file, "image of the source's per-corner UVs (default: the MTL's map_Kd)");
   app.add_option("--out", out_dir, "output folder");
@@ -88,14 +92,6 @@ int main(int argc, char** argv)
     const bool image_texture = texture.has_image();
     const std::string image_file = texture.image_file;
     report["texture"] = image_texture ? image_file : std::string("procedural 3D checkerboard");
-    if(!polycube_file.empty()) {
-      const pcp::Polycube user = pcp::read_polycube(polycube_file); // bad files: exit 2
-      std::cerr << "error: the cross map through a user polycube (" << polycube_file << ", "
-                << user.number_of_squarelets()
-                << " squarelets) is not available yet: compute_cross_map builds the polycube from the source's labeling\n";
-      return 3;
-    }
-
     // Cross map.
     auto t0 = Clock::now();
     std::vector<pcp::Located_feature_pair<Mesh>> pairs;
@@ -104,7 +100,40 @@ int main(int argc, char** argv)
     const pcp::Alignment alignment = pcp::align_meshes(source, target, pairs);
     report["seconds"]["alignment"] = since(t0);
     t0 = Clock::now();
-    const pcp::Cross_map_result cm = pcp::compute_cross_map(source, target, alignment.matrix);
+    pcp::Cross_map_options cross_options;
+    if(!polycube_file.empty()) {
+      // Both meshes labelled with the user polycube's structure (it has the source's
+      // orientation): the source as it is, the target moved by the alignment.
+      const pcp::Polycube user = pcp::read_polycube(polycube_file); // bad files: exit 2
+      const pcp::User_polycube_labeling ls = pcp::label_mesh_from_polycube(source, user);
+      Mesh aligned = target;
+      for(auto v : vertices(aligned)) {
+        const Kernel::Point_3& p = aligned.point(v);
+        const std::array<double, 3> q = pcp::transform_point(alignment.matrix, {{p.x(), p.y(), p.z()}});
+        aligned.point(v) = Kernel::Point_3(q[0], q[1], q[2]);
+      }
+      const pcp::User_polycube_labeling lt = pcp::label_mesh_from_polycube(aligned, user);
+      report["seconds"]["polycube_labeling"] = since(t0);
+      report["polycube"] = {{"file", polycube_file},
+                            {"planes", ls.planes.size()},
+                            {"corners", ls.polycube_corners},
+                            {"source_structure", ls.pairing.shared},
+                            {"target_structure", lt.pairing.shared}};
+      for(const pcp::User_polycube_labeling* l : {&ls, &lt})
+        if(!l->pairing.shared) {
+          std::cerr << "error: the " << (l == &ls ? "source" : "aligned target")
+                    << " labeling from the polycube does not have its structure: " << pcp::structure_problem(*l) << '\n';
+          fs::create_directories(out_dir);
+          std::ofstream(fs::path(out_dir) / "report.json") << report.dump(2) << '\n';
+          return 3;
+        }
+      std::cerr << "polycube " << polycube_file << ": " << ls.planes.size() << " planes, both meshes labelled with its structure ("
+                << since(t0) << " s)\n";
+      cross_options.source_labels = ls.labels;
+      cross_options.target_labels = lt.labels;
+      t0 = Clock::now();
+    }
+    const pcp::Cross_map_result cm = pcp::compute_cross_map(source, target, alignment.matrix, cross_options);
     report["seconds"]["cross_map"] = since(t0);
     report["cross_map"] = {{"charts", cm.charts},
                            {"corners", cm.corners},
