@@ -31,8 +31,9 @@ PCP::Polycube box(int a, int b, int c, double sx, double sy, double sz)
   return PCP::Polycube(L, v);
 }
 
-// Checks that do not use the layout's own checker: every plane is covered exactly by its
-// patches on both polycubes (sum of positive areas equals the plane's area), features sit at
+// Checks that do not use the layout's own checker: every plane (or group of planes developed
+// together) is covered exactly by its patches on both polycubes (sum of positive areas equals
+// the planes' area), features sit at
 // their input positions, and mapping a point there and back returns it.
 void independent_checks(const Layout& L, const Features& f, std::mt19937& rng)
 {
@@ -49,6 +50,7 @@ void independent_checks(const Layout& L, const Features& f, std::mt19937& rng)
       }
     const PCP::internal::Patch_layout_impl::Plane_geometry<Surface> geometry(s);
     std::vector<std::size_t> partner(s.planes().size(), static_cast<std::size_t>(-1));
+    std::vector<std::pair<std::size_t, double>> own_area;
     for(const PCP::Layout_patch& t : L.patches()) {
       // Developed coordinates (the plane's own raw (u, v) for a single-plane patch).
       const PCP::internal::Patch_layout_impl::Unfolding<Surface> U(geometry, t.plane,
@@ -60,10 +62,14 @@ void independent_checks(const Layout& L, const Features& f, std::mt19937& rng)
       if(s.planes()[t.plane].sign < 0)
         det = -det;
       EXPECT_GT(det, 0.0);
-      patch_area[t.plane] += 0.5 * det;
+      own_area.push_back({t.plane, 0.5 * det});
       for(std::size_t q : t.developed_planes)
         partner[q] = t.plane;
     }
+    // A patch of the rest of a locally developed plane counts for the region of its centre.
+    for(const auto& pa : own_area)
+      patch_area[partner[pa.first] != static_cast<std::size_t>(-1) ? partner[pa.first]
+                                                                   : pa.first] += pa.second;
     for(std::size_t p = 0; p < s.planes().size(); ++p) {
       if(partner[p] != static_cast<std::size_t>(-1)) { // a developed region: all its planes' area
         plane_area[partner[p]] += plane_area[p];
@@ -461,7 +467,7 @@ TEST(PatchLayout, OptimizationLowersEnergy)
 // with the default options (all strategies, first success kept) and with each strategy alone.
 struct Stress_result
 {
-  std::size_t valid = 0, specific = 0, invalid = 0, soft = 0;
+  std::size_t valid = 0, specific = 0, invalid = 0, soft = 0, local = 0;
   std::map<int, std::size_t> codes;
   std::map<std::size_t, std::size_t> strategies;
 };
@@ -485,6 +491,7 @@ Stress_result stress(const PCP::Patch_layout_options& base, bool independent,
       if(v.valid) {
         ++r.valid;
         r.soft += L.number_of_soft_constraints();
+        r.local += L.number_of_local_developments();
         for(const auto& kv : L.strategy_use())
           r.strategies[kv.first] += kv.second;
         if(independent) {
@@ -510,7 +517,7 @@ void print(const std::string& name, const Stress_result& r)
 {
   std::cout << "[ layout  ] " << name << ": 200 configurations: " << r.valid << " valid, "
             << r.specific << " specific errors, " << r.invalid << " invalid; " << r.soft
-            << " soft constraints in the valid ones\n";
+            << " soft constraints and " << r.local << " local developments in the valid ones\n";
   for(const auto& kv : r.codes)
     std::cout << "[ layout  ]   code " << kv.first << " ("
               << PCP::message(static_cast<PCP::Patch_layout_error_code>(kv.first))
@@ -529,8 +536,8 @@ TEST(PatchLayout, StressRandomConfigurations)
 }
 
 // The same configurations plus 1 or 2 feature pairs lying in two adjacent planes each: accepted
-// (the planes developed together) unless a plane would be developed with two others or the
-// development overlaps itself, which have their own code; never an invalid layout.
+// (the planes developed together, whole or locally near their common line) unless no such
+// development is embedded, which has its own code; never an invalid layout.
 TEST(PatchLayout, StressCrossPlaneConfigurations)
 {
   const Stress_result r = stress(PCP::Patch_layout_options(), true, 2);
@@ -541,7 +548,9 @@ TEST(PatchLayout, StressCrossPlaneConfigurations)
       refused = kv.second;
   EXPECT_EQ(r.invalid, 0u);
   std::cout << "[ layout  ]   refused (feature_plane_mismatch): " << refused << '\n';
-  EXPECT_GE(r.valid, 115u); // measured 121 (before this construction: 0, every pair refused)
+  // Measured 174 with local developments (121 with whole planes only, 0 before developments).
+  EXPECT_GE(r.valid, 170u);
+  EXPECT_GT(r.local, 0u); // some of them only through a local development
 }
 
 // Each strategy alone: how many configurations it solves (none may return an invalid layout).

@@ -43,7 +43,8 @@ enum class Patch_layout_error_code : int {
   feature_on_edge, ///< a feature lies on a polycube edge (between two planes) or where planes meet
   feature_plane_mismatch,   ///< a feature pair lies in two planes that cannot be developed
                             ///< together (not adjacent, already in two different developed
-                            ///< regions, or a development that is not embedded)
+                            ///< regions, or neither the development of the whole planes nor a
+                            ///< local one is embedded)
   unmatchable_cyclic_order, ///< the cyclic orders cannot be matched without soft constraints, which
                             ///< are disabled
   construction_failed,      ///< the construction found no compatible triangulation within its
@@ -276,6 +277,14 @@ triangles until both are triangulations. A region is kept only when its developm
 (checked exactly on both polycubes); a feature pair whose planes cannot join one region fails with
 `feature_plane_mismatch`.
 
+When the development of whole planes overlaps itself, a local development is tried: the centre
+with only the cells of the other plane between their common line and the features lying in both
+(the union of those features' columns of cells, their bounding rectangle, or the widest rectangle
+of full columns, in that order), the rest of that plane a region of its own; the cut between the
+two parts is made of boundary paths whose ends and turns are layout vertices at grid vertices
+(the same on both polycubes). A local development needs the rest of the plane connected, both
+developments embedded on both polycubes and no feature on the cut or split between the two parts.
+
 \tparam GeomTraits the kernel of the polycube surfaces
 */
 template <class GeomTraits = Exact_predicates_inexact_constructions_kernel> class Patch_layout
@@ -338,6 +347,10 @@ public:
   /// \return the number of regions made of several planes developed together (for feature pairs
   /// lying in two different planes).
   std::size_t number_of_developed_regions() const { return developed_regions_; }
+
+  /// \return the number of those regions that develop only the cells of a plane near its common
+  /// line with the region's centre (the rest of that plane being a region of its own).
+  std::size_t number_of_local_developments() const { return local_regions_; }
 
   /// \return the number of soft-constraint pairs added.
   std::size_t number_of_soft_constraints() const
@@ -408,6 +421,8 @@ public:
     double best_min = -std::numeric_limits<double>::infinity();
     for(std::size_t t : patches_of_plane_[plane]) {
       const auto& U = unfolding(k, t);
+      if(U.restricted() && !U.contains(p3))
+        continue; // the other part of a locally developed plane
       const std::array<double, 2> X = U.raw(p3);
       const double x = X[0], y = X[1];
       const std::array<std::size_t, 3>& tv = patches_[t].vertices;
@@ -828,7 +843,8 @@ private:
       x[u] -= step * grad[0] / gn;
       x[w] -= step * grad[1] / gn;
       const Point_class c = geometry_[k]->classify(x);
-      if(c.kind != Point_class::plane_interior || c.plane != plane)
+      if(c.kind != Point_class::plane_interior || c.plane != plane ||
+         !unfolding(k, star.front()).contains(x))
         continue;
       set_position(v, k, x);
       bool ok = true;
@@ -933,6 +949,172 @@ private:
     return mv;
   }
 
+  // Sets of cells of plane q (raw (u, v) cell indices of q) reaching from the common line of
+  // planes c and q to the cells holding the points xs (points of q, each on its polycube),
+  // smallest first (leaving room for other local developments): the union of the points'
+  // columns, their bounding rectangle, the widest rectangle of full columns; never the whole
+  // plane.
+  std::vector<internal::Patch_layout_impl::Cell_set>
+  strip_candidates(std::size_t c, std::size_t q,
+                   const std::vector<std::pair<internal::Patch_layout_impl::P3, int>>& xs) const
+  {
+    using namespace internal::Patch_layout_impl;
+    const Geometry& g0 = *geometry_[0];
+    const int A = g0.axis(c), B = g0.axis(q), l = 3 - A - B, uq = (B + 1) % 3, vq = (B + 2) % 3;
+    if(A == B || xs.empty())
+      return {};
+    const int iA = static_cast<int>(surface(0).planes()[c].level);
+    const Cell_set& cells = g0.cells(q);
+    auto cell = [&](int jl, int ja) {
+      return uq == l ? std::make_pair(jl, ja) : std::make_pair(ja, jl);
+    };
+    // The (along L, across L) cell of every point.
+    std::vector<std::pair<int, int>> at;
+    for(const auto& xk : xs) {
+      const Geometry& g = *geometry_[xk.second];
+      std::pair<int, int> fc{-1, -1};
+      for(int i : g.cells_holding(uq, EFT(xk.first[uq])))
+        for(int j : g.cells_holding(vq, EFT(xk.first[vq])))
+          if(cells.count({i, j}))
+            fc = {i, j};
+      if(fc.first < 0)
+        return {};
+      at.push_back(uq == l ? fc : std::make_pair(fc.second, fc.first));
+    }
+    const bool above = at.front().second >= iA;
+    int lo = at.front().first, hi = lo, depth = at.front().second;
+    for(const auto& x : at) {
+      if((x.second >= iA) != above)
+        return {};
+      lo = (std::min)(lo, x.first);
+      hi = (std::max)(hi, x.first);
+      depth = above ? (std::max)(depth, x.second) : (std::min)(depth, x.second);
+    }
+    auto rows = [&](int d) { return above ? std::make_pair(iA, d) : std::make_pair(d, iA - 1); };
+    auto column_in = [&](int j, int d) {
+      const std::pair<int, int> r = rows(d);
+      for(int x = r.first; x <= r.second; ++x)
+        if(!cells.count(cell(j, x)))
+          return false;
+      return true;
+    };
+    auto add_column = [&](Cell_set& S, int j, int d) {
+      const std::pair<int, int> r = rows(d);
+      for(int x = r.first; x <= r.second; ++x)
+        S.insert(cell(j, x));
+    };
+    std::vector<Cell_set> out;
+    auto keep = [&](const Cell_set& S) {
+      if(S.empty() || S.size() >= cells.size())
+        return;
+      for(const auto& c2 : S)
+        if(!cells.count(c2))
+          return;
+      if(std::find(out.begin(), out.end(), S) == out.end())
+        out.push_back(S);
+    };
+    Cell_set cols;
+    for(const auto& x : at)
+      if(column_in(x.first, x.second))
+        add_column(cols, x.first, x.second);
+    keep(cols);
+    bool full = true;
+    for(int j = lo; j <= hi; ++j)
+      full = full && column_in(j, depth);
+    if(full) {
+      int j0 = lo, j1 = hi;
+      while(column_in(j0 - 1, depth))
+        --j0;
+      while(column_in(j1 + 1, depth))
+        ++j1;
+      Cell_set wide, box;
+      for(int j = j0; j <= j1; ++j)
+        add_column(wide, j, depth);
+      for(int j = lo; j <= hi; ++j)
+        add_column(box, j, depth);
+      keep(box);
+      keep(wide);
+    }
+    return out;
+  }
+
+  // The points in plane q of the feature pairs lying in planes c and q, each with its polycube.
+  static std::vector<std::pair<internal::Patch_layout_impl::P3, int>>
+  points_in(std::size_t c, std::size_t q,
+            const std::vector<std::array<internal::Patch_layout_impl::P3, 2>>& fpos,
+            const std::vector<std::array<std::size_t, 2>>& fplane)
+  {
+    std::vector<std::pair<internal::Patch_layout_impl::P3, int>> out;
+    for(std::size_t j = 0; j < fpos.size(); ++j)
+      for(int k = 0; k < 2; ++k)
+        if(fplane[j][k] == q && fplane[j][1 - k] == c)
+          out.push_back({fpos[j][k], k});
+    return out;
+  }
+
+  // Why the centre c with its leaves `ls` (restricted by `rs`) and the cells S of plane q cannot
+  // be a region (the rest of q another one): a development not embedded on a polycube, the rest
+  // of q empty or not connected, or a feature pair with a point on the cut between S and the
+  // rest or with its two points in that region and in the rest of q.
+  std::string local_development_problem(
+      std::size_t c, const std::vector<std::size_t>& ls,
+      const std::map<std::size_t, internal::Patch_layout_impl::Cell_set>& rs, std::size_t q,
+      const internal::Patch_layout_impl::Cell_set& S,
+      const std::vector<std::array<internal::Patch_layout_impl::P3, 2>>& fpos) const
+  {
+    using namespace internal::Patch_layout_impl;
+    const Cell_set& all = geometry_[0]->cells(q);
+    Cell_set rest;
+    std::set_difference(all.begin(), all.end(), S.begin(), S.end(),
+                        std::inserter(rest, rest.end()));
+    if(rest.empty())
+      return "no cell left outside the local development";
+    {
+      Cell_set seen{*rest.begin()};
+      std::vector<std::pair<int, int>> stack{*rest.begin()};
+      while(!stack.empty()) {
+        const std::pair<int, int> x = stack.back();
+        stack.pop_back();
+        for(const std::pair<int, int>& y :
+            {std::make_pair(x.first + 1, x.second), std::make_pair(x.first - 1, x.second),
+             std::make_pair(x.first, x.second + 1), std::make_pair(x.first, x.second - 1)})
+          if(rest.count(y) && seen.insert(y).second)
+            stack.push_back(y);
+      }
+      if(seen.size() != rest.size())
+        return "the rest of plane " + std::to_string(q) + " is not connected";
+    }
+    std::array<Unfolding<Surface>, 2> U, R;
+    std::map<std::size_t, Cell_set> in_s = rs, in_rest;
+    in_s[q] = S;
+    in_rest[q] = rest;
+    std::vector<std::size_t> all_leaves = ls;
+    all_leaves.push_back(q);
+    for(int k = 0; k < 2; ++k) {
+      U[k] = Unfolding<Surface>(*geometry_[k], c, all_leaves, in_s);
+      R[k] = Unfolding<Surface>(*geometry_[k], q, std::vector<std::size_t>(), in_rest);
+      std::string w = U[k].problem();
+      if(w.empty())
+        w = R[k].problem();
+      if(!w.empty())
+        return "local " + w;
+    }
+    for(std::size_t j = 0; j < fpos.size(); ++j) {
+      std::array<int, 2> r{{0, 0}};
+      for(int k = 0; k < 2; ++k) {
+        const P3& x = fpos[j][k];
+        const bool in_u = U[k].contains(x), in_r = R[k].contains(x);
+        if(in_u && in_r)
+          return "feature pair " + std::to_string(j) + " lies on the cut of plane " +
+                 std::to_string(q);
+        r[k] = in_u ? 1 : (in_r ? 2 : 0);
+      }
+      if(r[0] != r[1] && (r[0] == 2 || r[1] == 2))
+        return "feature pair " + std::to_string(j) + " would lie in two regions";
+    }
+    return std::string();
+  }
+
   void build(const std::vector<Polycube_point>& points0, const std::vector<Polycube_point>& points1,
              const std::vector<std::pair<std::size_t, std::size_t>>& features,
              const Patch_layout_options& options)
@@ -956,6 +1138,13 @@ private:
     // leaves of every centre.
     std::vector<std::size_t> centre(s0.planes().size(), npos);
     std::vector<std::vector<std::size_t>> leaves(s0.planes().size());
+    // Local developments: the cells of a leaf developed with its centre (the rest of the leaf is
+    // a region of its own), by leaf plane; and the centres of such regions.
+    std::map<std::size_t, Cell_set> partial;
+    std::set<std::size_t> partial_centres;
+    auto in_partial = [&](std::size_t x) {
+      return partial.count(x) != 0 || partial_centres.count(x) != 0;
+    };
     std::vector<P3> canonical_image(features.size());
     for(std::size_t i = 0; i < features.size(); ++i) {
       const std::array<std::size_t, 2> idx{{features[i].first, features[i].second}};
@@ -1005,6 +1194,9 @@ private:
         }
       }
       fplane[i] = plane;
+    }
+    for(std::size_t i = 0; i < features.size(); ++i) {
+      const std::array<std::size_t, 2> plane = fplane[i];
       if(plane[0] != plane[1]) {
         // Develop the two planes together (paths straight in their unfolding around their
         // common line): a region is a centre plane and leaves adjacent to it (pairwise not
@@ -1027,7 +1219,9 @@ private:
             std::vector<std::size_t> l = leaves[in];
             l.push_back(out);
             tries.push_back({in, l});
-          } else if(leaves[centre[in]].size() == 1) // {c, in}: centred on `in` with c and `out`
+          } else if(in_partial(centre[in]))
+            why = "plane " + std::to_string(in) + " is in a local development";
+          else if(leaves[centre[in]].size() == 1) // {c, in}: centred on `in` with c and `out`
             tries.push_back({in, {centre[in], out}});
           else
             why = "plane " + std::to_string(in) + " is a leaf of a region with several leaves";
@@ -1035,8 +1229,12 @@ private:
         bool done = false;
         for(const auto& t : tries) {
           std::string w;
+          std::map<std::size_t, Cell_set> rs;
+          for(std::size_t x : t.second)
+            if(partial.count(x))
+              rs[x] = partial[x];
           for(int k = 0; k < 2 && w.empty(); ++k)
-            w = Unfolding<Surface>(*geometry_[k], t.first, t.second).problem();
+            w = Unfolding<Surface>(*geometry_[k], t.first, t.second, rs).problem();
           if(w.empty()) {
             // Install the region (dropping the old one it replaces).
             for(std::size_t x : t.second)
@@ -1063,6 +1261,46 @@ private:
           }
           why = w;
         }
+        if(!done && centre[a] == npos && centre[b] == npos) {
+          // A local development: the centre plane with only the cells of the other plane near
+          // their common line (a rectangle reaching the feature), the rest of that plane alone.
+          for(int side = 0; side < 2 && !done; ++side) {
+            const std::size_t c = side == 0 ? a : b, q = side == 0 ? b : a;
+            for(const Cell_set& S : strip_candidates(c, q, points_in(c, q, fpos, fplane))) {
+              std::string w = local_development_problem(c, {}, {}, q, S, fpos);
+              if(w.empty()) {
+                centre[c] = c;
+                leaves[c] = {q};
+                centre[q] = c;
+                partial[q] = S;
+                partial_centres.insert(c);
+                done = true;
+                break;
+              }
+              why = w;
+            }
+          }
+        }
+        if(!done && ((centre[a] == a && centre[b] == npos) || (centre[b] == b && centre[a] == npos))) {
+          // A local development of the free plane added to the region of the other.
+          const std::size_t c = centre[a] == a ? a : b, q = c == a ? b : a;
+          std::map<std::size_t, Cell_set> rs;
+          for(std::size_t x : leaves[c])
+            if(partial.count(x))
+              rs[x] = partial[x];
+          for(const Cell_set& S : strip_candidates(c, q, points_in(c, q, fpos, fplane))) {
+            std::string w = local_development_problem(c, leaves[c], rs, q, S, fpos);
+            if(w.empty()) {
+              leaves[c].push_back(q);
+              centre[q] = c;
+              partial[q] = S;
+              partial_centres.insert(c);
+              done = true;
+              break;
+            }
+            why = w;
+          }
+        }
         if(!done)
           throw Patch_layout_error(C::feature_plane_mismatch,
                                    "pair " + std::to_string(i) + ": planes " + std::to_string(a) +
@@ -1081,12 +1319,78 @@ private:
                                    i);
       }
     }
-    // Structure vertices (corners and flat vertices where three or more planes meet).
+    // Zones: the planes, a plane with a local development split into the cells developed with
+    // its centre (zone np + plane) and the others (zone plane); each zone is in one region,
+    // named by its centre plane.
     const auto& mesh = s0.mesh();
+    const auto plane_of = s0.plane_map();
+    const std::size_t np = s0.planes().size();
+    auto zone_of = [&](typename Surface::face_descriptor f) {
+      const std::size_t pl = plane_of[f];
+      const auto it = partial.find(pl);
+      if(it == partial.end())
+        return pl;
+      const Cell c = s0.lower_grid_vertex(f);
+      const int ax = s0.planes()[pl].axis;
+      return it->second.count({c[(ax + 1) % 3], c[(ax + 2) % 3]}) ? np + pl : pl;
+    };
+    auto region_of_zone = [&](std::size_t z) {
+      if(z >= np)
+        return centre[z - np];
+      if(partial.count(z))
+        return z;
+      return centre[z] != npos ? centre[z] : z;
+    };
+    auto plane_of_zone = [np](std::size_t z) { return z >= np ? z - np : z; };
+    // Both points of every feature pair in one region (not on the cut of a local development).
+    for(std::size_t i = 0; i < features.size(); ++i) {
+      std::array<std::size_t, 2> reg{{npos, npos}};
+      for(int k = 0; k < 2; ++k) {
+        const std::size_t z = fplane[i][k];
+        const auto it = partial.find(z);
+        std::size_t zone = z;
+        if(it != partial.end()) {
+          const int ax = s0.planes()[z].axis, u = (ax + 1) % 3, v = (ax + 2) % 3;
+          bool in = false, out = false;
+          for(int cu : geometry_[k]->cells_holding(u, EFT(fpos[i][k][u])))
+            for(int cv : geometry_[k]->cells_holding(v, EFT(fpos[i][k][v])))
+              if(geometry_[k]->has_cell(z, cu, cv))
+                (it->second.count({cu, cv}) ? in : out) = true;
+          if(in && out)
+            throw Patch_layout_error(C::feature_plane_mismatch,
+                                     "pair " + std::to_string(i) + " lies on the cut of plane " +
+                                         std::to_string(z) + " (polycube " + std::to_string(k) +
+                                         ")",
+                                     i);
+          zone = in ? np + z : z;
+        }
+        reg[k] = region_of_zone(zone);
+      }
+      if(reg[0] != reg[1])
+        throw Patch_layout_error(C::feature_plane_mismatch,
+                                 "pair " + std::to_string(i) + " lies in two regions", i);
+    }
+    // Structure vertices: corners, and flat vertices where three or more zones meet or where
+    // the boundary between two zones turns.
     std::vector<std::size_t> layout_of(mesh.number_of_vertices(), npos);
     for(auto v : mesh.vertices()) {
       const std::size_t vi = static_cast<std::size_t>(v);
-      if(geometry_[0]->vertex_planes(vi).size() < 3)
+      bool structure = geometry_[0]->vertex_planes(vi).size() >= 3;
+      if(!structure && !partial.empty()) {
+        std::set<std::size_t> zones;
+        std::vector<Cell> ends;
+        const Cell gv = s0.grid_vertex_map()[v];
+        for(auto h : halfedges_around_target(v, mesh)) {
+          zones.insert(zone_of(mesh.face(h)));
+          if(zone_of(mesh.face(h)) != zone_of(mesh.face(mesh.opposite(h))))
+            ends.push_back(s0.grid_vertex_map()[mesh.source(h)]);
+        }
+        structure = zones.size() >= 3;
+        if(!structure && ends.size() == 2)
+          for(int ax = 0; ax < 3; ++ax)
+            structure = structure || ends[0][ax] - gv[ax] != gv[ax] - ends[1][ax];
+      }
+      if(!structure)
         continue;
       Layout_vertex lv;
       lv.kind = mesh.degree(v) != 4 ? Layout_vertex_kind::corner : Layout_vertex_kind::plane_vertex;
@@ -1103,18 +1407,19 @@ private:
       feature_vertex_.push_back(vertices_.size());
       vertices_.push_back(lv);
     }
-    // Boundary paths: maximal straight chains of squarelet edges between two planes.
-    const auto plane_of = s0.plane_map();
+    // Boundary paths: maximal straight chains of squarelet edges between two zones of different
+    // regions.
     std::vector<char> seen(mesh.number_of_edges(), 0);
+    std::vector<std::pair<std::size_t, std::size_t>> boundary_zones;
     auto between = [&](typename Surface::halfedge_descriptor h) {
-      return std::make_pair(plane_of[mesh.face(h)], plane_of[mesh.face(mesh.opposite(h))]);
+      return std::make_pair(zone_of(mesh.face(h)), zone_of(mesh.face(mesh.opposite(h))));
     };
     for(auto e : mesh.edges()) {
       const auto h = mesh.halfedge(e);
       const auto pq = between(h);
       if(pq.first == pq.second || seen[static_cast<std::size_t>(e)] ||
-         (centre[pq.first] != npos &&
-          centre[pq.first] == centre[pq.second])) // developed together: no path on their edge
+         region_of_zone(pq.first) ==
+             region_of_zone(pq.second)) // developed together: no path on their edge
         continue;
       seen[static_cast<std::size_t>(e)] = 1;
       // Walk forward from target(h) and backward from source(h) through flat two-plane vertices.
@@ -1151,24 +1456,36 @@ private:
       path.target = layout_of[static_cast<std::size_t>(wt)];
       for(int k = 0; k < 2; ++k) {
         Path_piece pc;
-        pc.plane = pq.first;
+        pc.plane = plane_of_zone(pq.first);
         pc.source = vertices_[path.source].position[k];
         pc.target = vertices_[path.target].position[k];
         path.pieces[k].push_back(pc);
       }
-      boundary_planes_.push_back(pq);
+      boundary_planes_.push_back({plane_of_zone(pq.first), plane_of_zone(pq.second)});
+      boundary_zones.push_back(pq);
       paths_.push_back(path);
     }
     // Region by region: one plane, or two adjacent planes developed together.
     const std::array<const Geometry*, 2> g{{geometry_[0].get(), geometry_[1].get()}};
     patches_of_plane_.assign(s0.planes().size(), {});
     for(std::size_t pl = 0; pl < s0.planes().size(); ++pl) {
-      if(centre[pl] != npos && centre[pl] != pl)
+      const bool rest = partial.count(pl) != 0; // the rest of a locally developed plane
+      if(centre[pl] != npos && centre[pl] != pl && !rest)
         continue; // a leaf: done with its centre
-      const std::vector<std::size_t> developed = leaves[pl];
+      const std::vector<std::size_t> developed = rest ? std::vector<std::size_t>() : leaves[pl];
+      std::map<std::size_t, Cell_set> restriction;
+      if(rest) {
+        const Cell_set& all = g[0]->cells(pl);
+        Cell_set& r = restriction[pl];
+        std::set_difference(all.begin(), all.end(), partial[pl].begin(), partial[pl].end(),
+                            std::inserter(r, r.end()));
+      }
+      for(std::size_t x : developed)
+        if(partial.count(x))
+          restriction[x] = partial[x];
       std::array<Unfolding<Surface>, 2> region;
       for(int k = 0; k < 2; ++k) {
-        region[k] = Unfolding<Surface>(*g[k], pl, developed);
+        region[k] = Unfolding<Surface>(*g[k], pl, developed, restriction);
         unfoldings_[k][pl] = region[k];
       }
       std::string name = "plane " + std::to_string(pl);
@@ -1190,12 +1507,7 @@ private:
         std::vector<std::pair<std::size_t, P3>> targets;
         for(std::size_t v = 0; v < vertices_.size(); ++v) {
           const bool feature = vertices_[v].kind == Layout_vertex_kind::hard_feature;
-          bool in = feature && region[0].has_plane(fplane[vertices_[v].feature][0]);
-          if(!feature) {
-            in = g[0]->plane_contains(pl, vertices_[v].position[0]);
-            for(std::size_t x : developed)
-              in = in || g[0]->plane_contains(x, vertices_[v].position[0]);
-          }
+          const bool in = region[0].contains(vertices_[v].position[0]);
           if(!in)
             continue;
           std::array<P3, 2> pos = vertices_[v].position;
@@ -1207,15 +1519,17 @@ private:
           if(canonical && feature)
             targets.back().first = local[v];
         }
-        for(std::size_t e = 0; e < boundary_planes_.size(); ++e) {
-          const std::pair<std::size_t, std::size_t>& bp = boundary_planes_[e];
-          const std::size_t inner = region[0].has_plane(bp.first)
-                                        ? bp.first
-                                        : (region[0].has_plane(bp.second) ? bp.second : npos);
-          if(inner == npos)
+        for(std::size_t e = 0; e < boundary_zones.size(); ++e) {
+          const std::pair<std::size_t, std::size_t>& bz = boundary_zones[e];
+          const std::size_t zin = region_of_zone(bz.first) == pl
+                                      ? bz.first
+                                      : (region_of_zone(bz.second) == pl ? bz.second : npos);
+          if(zin == npos)
             continue;
+          const std::size_t inner = plane_of_zone(zin);
           const Layout_path& p = paths_[e];
-          const int left = g[0]->side_of_boundary(inner, vertices_[p.source].position[0],
+          const int left = g[0]->side_of_boundary(inner, region[0].cells_of(inner),
+                                                  vertices_[p.source].position[0],
                                                   vertices_[p.target].position[0]) *
                            region[0].orientation_of(inner);
           b.add_boundary_edge(local.at(p.source), local.at(p.target), e, left);
@@ -1294,6 +1608,8 @@ private:
           patches_of_plane_[x].push_back(patches_.size());
         patches_.push_back(patch);
       }
+      if(!developed.empty() && !restriction.empty())
+        ++local_regions_;
     }
     if(options.check_result) {
       const Layout_validity r = validity();
@@ -1312,6 +1628,7 @@ private:
   std::vector<std::vector<std::size_t>> patches_of_plane_;
   std::map<std::size_t, std::size_t> strategy_use_;
   std::size_t developed_regions_ = 0;
+  std::size_t local_regions_ = 0;
   std::array<Layout_metric, 2> metrics_;
   double metric_scale_ = 1;
   // The development of every region, by its centre plane.

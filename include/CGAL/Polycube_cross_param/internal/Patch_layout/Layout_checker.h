@@ -9,7 +9,8 @@
 // polycubes (quadrants around grid vertices, so the cone angle at corners counts); a connected
 // graph whose faces, traced from that common rotation system, are triangles with
 // V - E + F = 2 - 2 genus; every polycube corner a layout vertex; every patch a positively
-// oriented triangle of one plane.
+// oriented triangle of one plane, or of two adjacent planes developed around their common line
+// (the whole planes when that development is embedded, else only their cells near the patch).
 #ifndef CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_PATCH_LAYOUT_LAYOUT_CHECKER_H
 #define CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_PATCH_LAYOUT_LAYOUT_CHECKER_H
 
@@ -421,9 +422,52 @@ private:
           const bool embedded = u.problem().empty();
           it = unfoldings_[k].emplace(key, std::make_pair(u, embedded)).first;
         }
-        if(!it->second.second)
-          continue;
-        const Unfolding<Surface>& U = it->second.first;
+        Unfolding<Surface> local;
+        if(!it->second.second) {
+          // The whole development overlaps itself: develop only the cells of the two planes
+          // near the face (meeting the bounding box of its sides' pieces in each plane, on the
+          // side of the other plane's level where those pieces lie).
+          std::map<std::size_t, Cell_set> near;
+          for(std::size_t pl : {p, q}) {
+            const std::size_t other = pl == p ? q : p;
+            const int a = g_[k]->axis(pl), u = (a + 1) % 3, v = (a + 2) % 3;
+            const int ao = g_[k]->axis(other);
+            const double lvo = g_[k]->level(other);
+            double lo[2] = {0, 0}, hi[2] = {0, 0};
+            bool any = false, above = false, below = false;
+            for(std::size_t e : te)
+              for(const auto& pc : E_[e].pieces[k]) {
+                if(pc.plane != pl)
+                  continue;
+                for(const P3& x : {pc.source, pc.target}) {
+                  const double c2[2] = {x[u], x[v]};
+                  for(int d = 0; d < 2; ++d) {
+                    lo[d] = any ? (std::min)(lo[d], c2[d]) : c2[d];
+                    hi[d] = any ? (std::max)(hi[d], c2[d]) : c2[d];
+                  }
+                  any = true;
+                  above = above || x[ao] > lvo;
+                  below = below || x[ao] < lvo;
+                }
+              }
+            Cell_set& cs = near[pl];
+            const auto& L = g_[k]->lines();
+            for(const auto& c : g_[k]->cells(pl)) {
+              const int io = ao == u ? c.first : c.second;
+              if(above && !below && L[ao][io] < lvo)
+                continue;
+              if(below && !above && L[ao][io + 1] > lvo)
+                continue;
+              if(any && L[u][c.first] <= hi[0] && L[u][c.first + 1] >= lo[0] &&
+                 L[v][c.second] <= hi[1] && L[v][c.second + 1] >= lo[1])
+                cs.insert(c);
+            }
+          }
+          local = Unfolding<Surface>(*g_[k], p, std::vector<std::size_t>{q}, near);
+          if(!local.problem().empty())
+            continue;
+        }
+        const Unfolding<Surface>& U = it->second.second ? it->second.first : local;
         bool on = true;
         for(std::size_t v : tv)
           on = on && (g_[k]->plane_contains(p, V_[v].position[k]) ||

@@ -275,7 +275,7 @@ private:
       // Move half way to the blocking edge, then flip it.
       const P3 mid = region_[k].lift(
           {{c2[0] + 0.5 * tmin * (t2[0] - c2[0]), c2[1] + 0.5 * tmin * (t2[1] - c2[1])}});
-      if(g_[k]->classify(mid).kind != Point_class::plane_interior)
+      if(g_[k]->classify(mid).kind != Point_class::plane_interior || !region_[k].contains(mid))
         return false;
       if(mid != cur) {
         set_position(k, f, mid);
@@ -554,7 +554,8 @@ private:
   {
     for(int k = 0; k < 2; ++k) {
       const Point_class pc = g_[k]->classify(c[k]);
-      if(pc.kind != Point_class::plane_interior || !region_[k].has_plane(pc.plane))
+      if(pc.kind != Point_class::plane_interior || !region_[k].has_plane(pc.plane) ||
+         !region_[k].contains(c[k]))
         return false;
       for(const Local_vertex& w : V_)
         if(w.position[k] == c[k])

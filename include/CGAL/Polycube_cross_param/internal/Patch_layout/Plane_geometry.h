@@ -228,6 +228,13 @@ public:
   // plane is on the left in raw (u, v) coordinates, -1 on the right, 0 on neither or both sides.
   int side_of_boundary(std::size_t plane, const P3& a, const P3& b) const
   {
+    return side_of_boundary(plane, cells_[plane], a, b);
+  }
+  // The same for the part of the plane made of some of its cells.
+  int side_of_boundary(std::size_t plane, const std::set<std::pair<int, int>>& cells, const P3& a,
+                       const P3& b) const
+  {
+    auto has_cell = [&cells](std::size_t, int cu, int cv) { return cells.count({cu, cv}) != 0; };
     const int ax = axis(plane), u = (ax + 1) % 3, v = (ax + 2) % 3;
     const int s_ax = a[u] != b[u] ? u : v, n_ax = s_ax == u ? v : u;
     const int ds = b[s_ax] > a[s_ax] ? 1 : -1;

@@ -11,6 +11,12 @@
 // cross from the centre to a leaf only on its line L where the two are glued (a squarelet edge
 // between them, not at a grid vertex). Leaves are pairwise not adjacent and lie on distinct
 // planes of space, and the development must be embedded (`problem()`).
+//
+// A region may also hold only some cells of a plane (a local development): the cells of the
+// leaf near its common line with the centre, so that planes whose whole development overlaps
+// itself can still be developed together; the rest of that plane is then a region of its own
+// restricted to its other cells. Restrictions are given per plane as sets of cells (indices of
+// the plane's raw (u, v) grid lines, as in Plane_geometry::cells()).
 #ifndef CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_PATCH_LAYOUT_UNFOLDING_H
 #define CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_PATCH_LAYOUT_UNFOLDING_H
 
@@ -20,6 +26,8 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,6 +44,9 @@ struct Region_piece
   P3 source{{0, 0, 0}};
   P3 target{{0, 0, 0}};
 };
+
+// The cells of a plane kept in a region (raw (u, v) grid cell indices).
+using Cell_set = std::set<std::pair<int, int>>;
 
 template <class Surface> class Unfolding
 {
@@ -57,9 +68,11 @@ public:
   {
   }
 
-  // The region of the centre p and the leaves qs, each adjacent to p.
-  Unfolding(const Plane_geometry<Surface>& g, std::size_t p, const std::vector<std::size_t>& qs)
-      : g_(&g), p_(p)
+  // The region of the centre p and the leaves qs, each adjacent to p; the planes named in
+  // `restriction` keep only those of their cells.
+  Unfolding(const Plane_geometry<Surface>& g, std::size_t p, const std::vector<std::size_t>& qs,
+            const std::map<std::size_t, Cell_set>& restriction = std::map<std::size_t, Cell_set>())
+      : g_(&g), p_(p), restriction_(restriction)
   {
     A_ = g.axis(p);
     u_ = (A_ + 1) % 3;
@@ -77,7 +90,8 @@ public:
       for(auto e : m.edges()) {
         const auto h = m.halfedge(e);
         const std::size_t a = pm[m.face(h)], b = pm[m.face(m.opposite(h))];
-        if(!((a == p && b == q) || (a == q && b == p)))
+        if(!((a == p && b == q) || (a == q && b == p)) || !cell_kept(m.face(h)) ||
+           !cell_kept(m.face(m.opposite(h))))
           continue;
         const P3 x = g.pos(m.source(h)), y = g.pos(m.target(h));
         f.glued.push_back({{(std::min)(x[f.l], y[f.l]), (std::max)(x[f.l], y[f.l])}});
@@ -93,6 +107,57 @@ public:
   }
 
   bool single() const { return leaves_.empty(); }
+  // Whether some plane of the region keeps only some of its cells.
+  bool restricted() const { return !restriction_.empty(); }
+  // The cells of a plane of the region.
+  const Cell_set& cells_of(std::size_t plane) const
+  {
+    const auto it = restriction_.find(plane);
+    return it != restriction_.end() ? it->second : g_->cells(plane);
+  }
+  // Whether a squarelet lies in the region.
+  template <class Face> bool face_in(Face f) const
+  {
+    return has_plane(g_->surface().plane_map()[f]) && cell_kept(f);
+  }
+  // Whether a squarelet is not excluded by the restriction of its plane.
+  template <class Face> bool cell_kept(Face f) const
+  {
+    const auto& s = g_->surface();
+    const std::size_t pl = s.plane_map()[f];
+    const auto it = restriction_.find(pl);
+    if(it == restriction_.end())
+      return true;
+    const Cell c = s.lower_grid_vertex(f);
+    const int a = g_->axis(pl);
+    return it->second.count({c[(a + 1) % 3], c[(a + 2) % 3]}) != 0;
+  }
+  // Whether a point (raw (u, v) coordinates of a region plane, exact) lies in the closed part of
+  // that plane kept in the region.
+  bool in_2(std::size_t plane, const EFT& x, const EFT& y) const
+  {
+    const auto it = restriction_.find(plane);
+    if(it == restriction_.end())
+      return g_->contains_2(plane, x, y);
+    const int a = g_->axis(plane), u = (a + 1) % 3, v = (a + 2) % 3;
+    for(int i : g_->cells_holding(u, x))
+      for(int j : g_->cells_holding(v, y))
+        if(it->second.count({i, j}))
+          return true;
+    return false;
+  }
+  // Whether a 3D point lies in the closed region.
+  bool contains(const P3& x) const
+  {
+    if(x[A_] == cA_ && in_2(p_, EFT(x[u_]), EFT(x[v_])))
+      return true;
+    for(const Leaf& f : leaves_) {
+      const int uq = (f.B + 1) % 3, vq = (f.B + 2) % 3;
+      if(x[f.B] == f.cB && in_2(f.q, EFT(x[uq]), EFT(x[vq])))
+        return true;
+    }
+    return false;
+  }
   std::size_t first() const { return p_; }
   std::vector<std::size_t> leaves() const
   {
@@ -170,14 +235,14 @@ public:
     y[A_] = cA_;
     y[u_] = r[0];
     y[v_] = r[1];
-    if(single() || g_->contains_2(p_, EFT(r[0]), EFT(r[1])))
+    if(single() || in_2(p_, EFT(r[0]), EFT(r[1])))
       return y;
     for(const Leaf& f : leaves_) {
       P3 x = y;
       x[f.B] = f.cB;
       x[A_] = cA_ + f.s1 * f.s0 * (f.cB - y[f.B]);
       const int uq = (f.B + 1) % 3, vq = (f.B + 2) % 3;
-      if(g_->contains_2(f.q, EFT(x[uq]), EFT(x[vq])))
+      if(in_2(f.q, EFT(x[uq]), EFT(x[vq])))
         return x;
     }
     return y;
@@ -187,7 +252,7 @@ public:
   // a leaf at most once and only where they are glued; its pieces (one or two) in `out`.
   bool segment(const P3& a3, const P3& b3, std::vector<Region_piece>* out = nullptr) const
   {
-    if(single()) {
+    if(single() && !restricted()) {
       if(!g_->plane_contains_segment(p_, a3, b3))
         return false;
       if(out != nullptr)
@@ -285,7 +350,7 @@ public:
   std::string problem() const
   {
     if(single())
-      return std::string();
+      return cells_of(p_).empty() ? "an empty region" : std::string();
     const std::string name = "the development of plane " + std::to_string(p_) + " with " +
                              std::to_string(leaves_.size()) + " plane(s)";
     if(!glued())
@@ -294,7 +359,8 @@ public:
     for(std::size_t i = 0; i < leaves_.size(); ++i)
       for(std::size_t j = i + 1; j < leaves_.size(); ++j) {
         const std::vector<std::size_t> adj = s.adjacent_planes(leaves_[i].q);
-        if(std::binary_search(adj.begin(), adj.end(), leaves_[j].q))
+        if(std::binary_search(adj.begin(), adj.end(), leaves_[j].q) &&
+           cells_adjacent(leaves_[i].q, leaves_[j].q))
           return name + ": planes " + std::to_string(leaves_[i].q) + " and " +
                  std::to_string(leaves_[j].q) + " are adjacent";
         if(leaves_[i].B == leaves_[j].B && leaves_[i].cB == leaves_[j].cB)
@@ -303,13 +369,13 @@ public:
     const auto& L = g_->lines();
     // Developed rectangles of every plane's cells in the centre's raw frame.
     std::vector<std::vector<std::array<EFT, 4>>> rects(leaves_.size() + 1); // [u lo, u hi, v lo, v hi]
-    for(const auto& c : g_->cells(p_))
+    for(const auto& c : cells_of(p_))
       rects[0].push_back({{EFT(L[u_][c.first]), EFT(L[u_][c.first + 1]), EFT(L[v_][c.second]),
                            EFT(L[v_][c.second + 1])}});
     for(std::size_t i = 0; i < leaves_.size(); ++i) {
       const Leaf& f = leaves_[i];
       const int uq = (f.B + 1) % 3, vq = (f.B + 2) % 3;
-      for(const auto& c : g_->cells(f.q)) {
+      for(const auto& c : cells_of(f.q)) {
         std::array<EFT, 2> lo{{0, 0}}, hi{{0, 0}};
         bool first = true;
         for(int a = 0; a < 2; ++a)
@@ -342,10 +408,10 @@ public:
     std::vector<EK::Segment_2> segs;
     for(auto e : m.edges()) {
       const auto h = m.halfedge(e);
-      const std::size_t a = pm[m.face(h)], b = pm[m.face(m.opposite(h))];
-      if(has_plane(a) == has_plane(b))
+      const bool ia = face_in(m.face(h)), ib = face_in(m.face(m.opposite(h)));
+      if(ia == ib)
         continue;
-      const std::size_t in = has_plane(a) ? a : b;
+      const std::size_t in = ia ? pm[m.face(h)] : pm[m.face(m.opposite(h))];
       segs.emplace_back(point_in(in, g_->pos(m.source(h))), point_in(in, g_->pos(m.target(h))));
     }
     for(std::size_t i = 0; i < segs.size(); ++i)
@@ -384,6 +450,21 @@ public:
   }
 
 private:
+  // Whether the kept cells of two planes share a squarelet edge.
+  bool cells_adjacent(std::size_t x, std::size_t y) const
+  {
+    const auto& m = g_->surface().mesh();
+    const auto pm = g_->surface().plane_map();
+    for(auto e : m.edges()) {
+      const auto h = m.halfedge(e);
+      const std::size_t a = pm[m.face(h)], b = pm[m.face(m.opposite(h))];
+      if(((a == x && b == y) || (a == y && b == x)) && cell_kept(m.face(h)) &&
+         cell_kept(m.face(m.opposite(h))))
+        return true;
+    }
+    return false;
+  }
+
   // The leaf whose plane holds x when the centre's does not (null when x is on the centre's
   // plane of space or on no leaf's).
   const Leaf* leaf_of(const P3& x) const
@@ -392,7 +473,7 @@ private:
       return nullptr;
     for(const Leaf& f : leaves_) {
       const int uq = (f.B + 1) % 3, vq = (f.B + 2) % 3;
-      if(x[f.B] == f.cB && g_->contains_2(f.q, EFT(x[uq]), EFT(x[vq])))
+      if(x[f.B] == f.cB && in_2(f.q, EFT(x[uq]), EFT(x[vq])))
         return &f;
     }
     return nullptr;
@@ -422,7 +503,7 @@ private:
   // The region plane holding a developed point: 0 the centre, i + 1 leaf i, -1 none.
   int holder(const std::array<EFT, 2>& r) const
   {
-    if(g_->contains_2(p_, r[0], r[1]))
+    if(in_2(p_, r[0], r[1]))
       return 0;
     for(std::size_t i = 0; i < leaves_.size(); ++i) {
       const Leaf& f = leaves_[i];
@@ -433,7 +514,7 @@ private:
       x[A_] = EFT(cA_) + EFT(f.s1 * f.s0) * (EFT(f.cB) - y[f.B]);
       x[f.B] = EFT(f.cB);
       const int uq = (f.B + 1) % 3, vq = (f.B + 2) % 3;
-      if(g_->contains_2(f.q, x[uq], x[vq]))
+      if(in_2(f.q, x[uq], x[vq]))
         return static_cast<int>(i) + 1;
     }
     return -1;
@@ -452,6 +533,7 @@ private:
   std::size_t p_ = 0;
   int A_ = 0, u_ = 1, v_ = 2;
   double cA_ = 0;
+  std::map<std::size_t, Cell_set> restriction_;
   std::vector<Leaf> leaves_;
 };
 
