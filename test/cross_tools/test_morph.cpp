@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -270,6 +271,30 @@ TEST(HausdorffDistance, IsTwoSidedAndSeesALostPart)
   const PCP::Hausdorff_distance self = PCP::two_sided_Hausdorff_distance(a, a);
   EXPECT_EQ(self.distance, 0.0);
   EXPECT_THROW(PCP::two_sided_Hausdorff_distance(Mesh(), a), PCP::Cross_parameterization_error);
+}
+
+TEST(HausdorffDistance, IsReproducibleAndGivesTheCallersGeneratorBack)
+{
+  // a remeshed cube against a copy with a dent: the largest distance of the cube's samples is
+  // reached inside faces, at points CGAL draws from its default generator
+  Mesh a;
+  CGAL::make_hexahedron(Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0),
+                        Point(0, 1, 1), Point(0, 0, 1), Point(1, 0, 1), Point(1, 1, 1), a);
+  CGAL::Polygon_mesh_processing::triangulate_faces(a);
+  Mesh b = a;
+  CGAL::Polygon_mesh_processing::isotropic_remeshing(faces(b), 0.15, b);
+  for(auto v : vertices(b)) {
+    const Point& q = b.point(v);
+    b.point(v) = Point(q.x(), q.y(), q.z() * (1 - 0.1 * std::sin(3 * q.x()) * std::sin(2 * q.y())));
+  }
+  CGAL::Random before = CGAL::get_default_random();
+  const PCP::Hausdorff_distance h1 = PCP::two_sided_Hausdorff_distance(b, a);
+  EXPECT_EQ(CGAL::get_default_random().get_int(0, 1 << 30), before.get_int(0, 1 << 30));
+  CGAL::get_default_random() = CGAL::Random(987u); // another caller state: the same result
+  const PCP::Hausdorff_distance h2 = PCP::two_sided_Hausdorff_distance(b, a);
+  EXPECT_GT(h1.distance, 0.0);
+  EXPECT_EQ(h1.mesh_to_reference, h2.mesh_to_reference);
+  EXPECT_EQ(h1.reference_to_mesh, h2.reference_to_mesh);
 }
 
 TEST(HausdorffDistance, OfARemeshedCopyIsSmall)

@@ -17,6 +17,7 @@ unseen. Both directions are measured here and the larger one is the distance.
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Random.h>
 
 #include <algorithm>
 #include <cmath>
@@ -50,6 +51,8 @@ sample to the other mesh (exact point-triangle distances through an AABB tree).
 \return the distances; `percent` is relative to the reference's bounding-box diagonal
 \throws Cross_parameterization_error with code `empty_mesh` when a mesh has no face or the
         reference has a zero diagonal
+\note CGAL 5.5 draws the points inside the faces from `CGAL::get_default_random()`: it is
+      reseeded before each side, and restored to its state at the call before returning.
 */
 template <class TriangleMesh>
 Hausdorff_distance two_sided_Hausdorff_distance(const TriangleMesh& mesh,
@@ -79,10 +82,17 @@ Hausdorff_distance two_sided_Hausdorff_distance(const TriangleMesh& mesh,
         // generator), which made the distance differ from run to run: edges are not sampled.
         .do_sample_edges(false);
   };
+  // CGAL 5.5's face sampler uses random_seed only to pick the faces: the point inside each
+  // face comes from CGAL::get_default_random(), which is seeded with the time. Each side runs
+  // with that generator reseeded, and the caller's generator is given back afterwards.
+  const CGAL::Random callers_generator = CGAL::get_default_random();
+  CGAL::get_default_random() = CGAL::Random(12345u);
   h.mesh_to_reference =
       PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(mesh, reference, np(mesh));
+  CGAL::get_default_random() = CGAL::Random(12345u);
   h.reference_to_mesh =
       PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(reference, mesh, np(reference));
+  CGAL::get_default_random() = callers_generator;
   h.distance = std::max(h.mesh_to_reference, h.reference_to_mesh);
   h.percent = 100 * h.distance / h.diagonal;
   return h;
