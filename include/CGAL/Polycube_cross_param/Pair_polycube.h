@@ -102,8 +102,11 @@ struct Pair_polycube_options
   /// are relabelled, 1 to 8 rings deep on either side, to the chart, to the arc's neighbour or to
   /// the neighbours before and after it; the candidate that brings the structure closest to the
   /// source's (charts, neighbour sequences, corners, violations) is kept while it gets closer.
-  /// 0 disables it.
+  /// 0 disables it. It is not tried when a source chart is missing on the target.
   std::size_t structure_repair_rounds = 12;
+  /// Time budget of the local structure repair of one attempt, in seconds (a safeguard: the rounds
+  /// and candidates are bounded anyway).
+  double structure_repair_seconds = 300;
   /// Iterations of the non-rigid deformation of the source onto the target before the chart ids
   /// are carried (non-rigid ICP: nearest points of compatible normals both ways, a displacement
   /// field regularised by the source's graph Laplacian, its weight decreasing geometrically from
@@ -187,6 +190,7 @@ Pair_labelings pair_target_labeling(const TriangleMesh& source, const std::vecto
   pp.max_repair_rounds = options.max_repair_rounds;
   pp.nearest = options.nearest_first;
   pp.structure_rounds = options.structure_repair_rounds;
+  pp.structure_seconds = options.structure_repair_seconds;
   pp.deformation.iterations = options.deformation_iterations;
   pp.deformation.stiffness_start = options.deformation_stiffness_start;
   pp.deformation.stiffness_end = options.deformation_stiffness_end;

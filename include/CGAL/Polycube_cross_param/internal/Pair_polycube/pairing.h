@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <functional>
@@ -190,6 +191,7 @@ struct Pairing_parameters
   std::size_t max_repair_rounds = 60;
   bool nearest = true;
   std::size_t structure_rounds = 12;
+  double structure_seconds = 300;
   Deformation_parameters deformation;
 };
 
@@ -287,15 +289,26 @@ public:
   // candidate is followed by the chart-aware repair and scored by `structure_distance()`; the first
   // candidate that lowers the distance is kept, and the search starts again. The arcs of a chart
   // with a violation of the direction labeling (e.g. a wrong turning number) are candidates too.
-  // Returns the final distance.
+  // Nothing is tried when a source chart is missing on the target (the edits cannot create one);
+  // the search stops after `structure_seconds`. Returns the final distance.
   std::size_t refine(std::vector<std::size_t>& id) const
   {
     std::size_t d = distance(id);
-    for(std::size_t round = 0; round < p_.structure_rounds && d > 0; ++round) {
+    // The candidates move boundaries; they cannot create a chart the target lacks.
+    std::vector<bool> present(nc_, false);
+    for(std::size_t c : id)
+      present[c] = true;
+    if(std::find(present.begin(), present.end(), false) != present.end())
+      return d;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto out_of_time = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > p_.structure_seconds;
+    };
+    for(std::size_t round = 0; round < p_.structure_rounds && d > 0 && !out_of_time(); ++round) {
       const std::vector<std::vector<std::size_t>> regions = candidate_regions(id);
       std::size_t best_d = d;
       std::vector<std::size_t> best;
-      for(std::size_t k = 0; k + 1 < regions.size(); k += 2) {
+      for(std::size_t k = 0; k + 1 < regions.size() && !out_of_time(); k += 2) {
         // regions[k] is a list of faces, regions[k + 1] holds the chart id they take.
         std::vector<std::size_t> trial = id;
         for(std::size_t f : regions[k])
