@@ -17,6 +17,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -129,6 +130,7 @@ int main(int argc, char** argv)
              "bob_small_gc.ply", "kitten_euclid.off", "rocker_arm.obj", "joint_genus2_cgal.off", "fandisk_libigl.off",
              "cube_meshed_cgal.off", "camelhead_libigl.off"};
   if(!names.empty()) {
+    std::vector<double> e_angles, e_areas;
     std::cout << "| mesh | faces | voxels | s labeling | s polycube | s cuts | s embedding+repair | s relaxation | s certificate | "
                  "s total | MiB peak | E_angle | E_area | L2 | bijective |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for(const std::string& spec : names) {
@@ -170,7 +172,20 @@ int main(int argc, char** argv)
           std::cout << " | " << total << " | " << int(mib);
       }
       std::cout << " |" << std::endl;
+      // cells: 1 voxels, 2 labeling, 3 polycube, 4 cuts, 5 embedding, 6 relaxation, 7 certificate,
+      // 8 E_angle, 9 E_area, 10 L2, 11 bijective.
+      if(cells.size() >= 12 && cells[11].find("yes") != std::string::npos) {
+        e_angles.push_back(std::atof(cells[8].c_str()));
+        e_areas.push_back(std::atof(cells[9].c_str()));
+      }
     }
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      const std::size_t n = v.size();
+      return n == 0 ? 0.0 : (n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+    };
+    std::cout << "\n" << e_angles.size() << " of " << names.size() << " rows certified bijective; over them median E_angle "
+              << median(e_angles) << ", median E_area " << median(e_areas) << "\n";
   }
   if(!scaling.empty()) {
     Mesh base;

@@ -59,6 +59,8 @@ int main(int argc, char** argv)
   app.add_option("--relax", options.relaxation_iterations, "Newton iterations of the relaxation per chart (0: none)");
   app.add_option("--global-relax", options.global_relaxation_iterations,
                  "Newton iterations of the relaxation of the whole map (0: none)");
+  app.add_option("--optimize-planes", options.optimize_plane_coordinates,
+                 "plane coordinates as unknowns of the relaxation of the whole map (0/1, default 1)");
   try {
     app.parse(argc, argv);
   } catch(const CLI::ParseError& e) {

@@ -441,6 +441,60 @@ TEST(PolycubeMap, RotatedCubeGivesCertifiedMapOrClearError)
   }
 }
 
+TEST(PolycubeMap, PlaneCoordinatesOptimisedWithTheMap)
+{
+  // animal_a (generated, long legs): the plane coordinates as unknowns of the whole-map
+  // relaxation give a certified map on a polycube whose planes moved, with a lower symmetric
+  // Dirichlet energy than the map on the fixed planes.
+  const std::string file = pcp_test::generated_mesh("animal_a.off");
+  if(!std::filesystem::exists(file))
+    GTEST_SKIP() << "no " << file;
+  Mesh m;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(file, m));
+  const pcp::Labeling_result lr = pcp::compute_polycube_labeling(m);
+  ASSERT_TRUE(lr.check.valid()) << lr.check.summary();
+  pcp::Polycube_map_options fixed;
+  fixed.optimize_plane_coordinates = false;
+  const pcp::Polycube_map a(m, lr.labels, fixed);
+  const pcp::Polycube_map b(m, lr.labels);
+  expect_certified(a, "animal_a fixed planes", 1e9, 1e9);
+  expect_certified(b, "animal_a optimised planes", 1e9, 1e9);
+  ASSERT_TRUE(a.polycube().has_value());
+  ASSERT_TRUE(b.polycube().has_value());
+  // The same charts (the same labeling), on moved planes.
+  ASSERT_EQ(a.image().charts.size(), b.image().charts.size());
+  double moved = 0;
+  for(std::size_t c = 0; c < a.image().charts.size(); ++c) {
+    EXPECT_EQ(a.image().charts[c].axis, b.image().charts[c].axis);
+    EXPECT_EQ(a.image().charts[c].polygon.size(), b.image().charts[c].polygon.size());
+    moved = (std::max)(moved, std::abs(a.image().charts[c].coordinate - b.image().charts[c].coordinate));
+  }
+  EXPECT_GT(moved, 0.0);
+  // Both maps are measured on their own polycube (equal-area normalisation).
+  EXPECT_LT(b.distortion().symmetric_dirichlet, a.distortion().symmetric_dirichlet);
+}
+
+TEST(PolycubeMap, MaxplanckCertifiedOrPreciseFailure)
+{
+  // maxplanck: the automatic labeling is valid (disks, turning numbers), but its arcs order the
+  // planes of axis Y in cycles of two (two arcs between the same two planes, in opposite
+  // directions), and reversing any of them makes a chart turn by another angle than 360 degrees:
+  // the labeling has no polycube. Either the map is certified or the failure names the conflict.
+  PCP_REQUIRE_MESH_DIR();
+  Mesh m;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(pcp_test::shared_mesh("maxplanck_closed_nf25k.off"), m));
+  const pcp::Labeling_result lr = pcp::compute_polycube_labeling(m);
+  ASSERT_TRUE(lr.check.valid()) << lr.check.summary();
+  try {
+    const pcp::Polycube_map map(m, lr.labels);
+    expect_certified(map, "maxplanck", 1e9, 1e9);
+  } catch(const pcp::Polycube_map_error& e) {
+    EXPECT_EQ(e.code(), pcp::Polycube_map_error_code::unrealizable_polycube) << e.what();
+    EXPECT_NE(std::string(e.what()).find("first conflict: the arcs"), std::string::npos) << e.what();
+    std::cout << "maxplanck: " << e.what() << "\n";
+  }
+}
+
 TEST(PolycubeMap, GeneratedShapesWithAutomaticLabeling)
 {
   const std::filesystem::path dir = pcp_test::generated_dir();
@@ -459,10 +513,11 @@ TEST(PolycubeMap, GeneratedShapesWithAutomaticLabeling)
       const pcp::Polycube_map map(m, lr.labels);
       // Never a map reported valid from an invalid labeling; a valid one is certified.
       EXPECT_TRUE(lr.check.valid()) << name;
-      // E_angle measured with the projected-Newton relaxation (torus 1.21, animal_a 1.35,
-      // animal_b 1.72, blob 1.28), with a margin; shapes not listed are only certified.
+      // E_angle measured with the projected-Newton relaxation and the plane coordinates optimised
+      // with the map (torus 1.14, animal_a 1.19, animal_b 1.40, blob 1.28; on fixed planes 1.21,
+      // 1.35, 1.72, 1.28), with a margin; shapes not listed are only certified.
       const std::map<std::string, double> bound{
-          {"torus.off", 1.35}, {"animal_a.off", 1.5}, {"animal_b.off", 1.9}, {"blob.off", 1.4}};
+          {"torus.off", 1.25}, {"animal_a.off", 1.3}, {"animal_b.off", 1.55}, {"blob.off", 1.4}};
       const auto it = bound.find(name);
       expect_certified(map, name, it == bound.end() ? 1e9 : it->second, it == bound.end() ? 1e9 : 1.5);
       certified += map.certificate().bijective;

@@ -63,6 +63,13 @@ struct Polycube_map_options
   /// Let the vertices on polycube edges slide along them in the relaxation (each between its
   /// neighbours on the edge); false keeps their arc-length positions.
   bool slide_boundary = true;
+  /// Make the plane coordinates unknowns of the relaxation of the whole map too (one per plane
+  /// group, shared by the corners and the vertices on the polycube edges of its charts; one
+  /// plane per axis fixed), so the polycube's geometry adapts to the mesh while its structure
+  /// stays; the result is kept only if every triangle is exactly positive, every chart polygon
+  /// simple and counterclockwise and the voxel form valid, else the relaxation runs again with
+  /// the planes fixed. Needs `slide_boundary`; ignored with `imposed_plane_coordinates`.
+  bool optimize_plane_coordinates = true;
   /// Passes of boundary smoothing of the labeling: a face with two or three neighbours of one
   /// other label takes that label, pass after pass; the result is used only if it is still a
   /// valid labeling (else fewer passes are tried, down to the input labeling). Jagged chart
@@ -110,8 +117,11 @@ Construction (ALGORITHM.md section 3; the choices are explained in `doc/polycube
    where three or more charts meet) and the arcs between them; one plane coordinate per chart (the
    area-weighted mean of its faces' coordinate along its axis; charts of one axis meeting at a
    corner share it), moved apart until every polycube edge runs in the direction of the mesh with
-   at least `Polycube_map_options::minimum_edge_length`; the chart polygons are checked (axis-aligned,
-   simple, counterclockwise) and the voxel form is built;
+   at least `Polycube_map_options::minimum_edge_length` (an edge is reversed where the order
+   of the planes has a cycle, preferring edges whose reversal keeps the total turn of both its
+   charts at 360 degrees, and where a chart's sides turn in total by another angle; a failure
+   names the first cycle that could only be broken by breaking a chart); the chart polygons are
+   checked (axis-aligned, simple, counterclockwise) and the voxel form is built;
 2. interior chart edges joining two boundary vertices are split, then every chart polygon is cut
    into rectangles by a straight segment from every concave corner to the first side or cut it
    meets, realised on the mesh by a shortest path through interior vertices;
@@ -130,8 +140,10 @@ Construction (ALGORITHM.md section 3; the choices are explained in `doc/polycube
    its eigenvalues, a sparse LDLT factorisation per iteration, a backtracking line search that
    starts below the largest step before a triangle's area reaches zero, Smith and Schaefer 2015)
    (`Polycube_map_options::relaxation_iterations`, `Polycube_map_options::global_relaxation_iterations`,
-   `Polycube_map_options::slide_boundary`); triangles found not exactly positive afterwards get
-   their vertices back;
+   `Polycube_map_options::slide_boundary`); in the whole-map pass the plane coordinates are
+   unknowns too (`Polycube_map_options::optimize_plane_coordinates`), the result kept only if the
+   polycube is still valid; triangles found not exactly positive afterwards get their vertices
+   back;
 6. the result is certified by `certify_polycube_map()`.
 
 The map is defined on `refined_mesh()`, a copy of the input with extra vertices at the midpoints
@@ -232,7 +244,7 @@ public:
 
     ip::Builder b(std::move(points), std::move(faces), check.chart_of_face, check.chart_labels);
     for(const Labeling_edge& e : check.edges)
-      b.labeling_edges.emplace_back(e.first_vertex, e.last_vertex, e.axis, e.direction, e.free);
+      b.labeling_edges.emplace_back(e.first_vertex, e.last_vertex, e.axis, e.direction, e.free, e.chart_a, e.chart_b);
     b.imposed_face_coordinates = options.imposed_plane_coordinates;
     b.build_polycube(options.minimum_edge_length, options.snap_tolerance, options.require_embedded_polycube);
     lap("polycube");
@@ -242,7 +254,8 @@ public:
     lap("embedding");
     b.repair_flips();
     lap("repair");
-    b.relax(options.relaxation_iterations, options.global_relaxation_iterations, options.slide_boundary);
+    b.relax(options.relaxation_iterations, options.global_relaxation_iterations, options.slide_boundary,
+            options.optimize_plane_coordinates);
     b.finish();
     lap("relaxation");
 

@@ -218,9 +218,10 @@ public:
   std::vector<P3> image;          // image of every vertex in space
   std::vector<bool> placed;
   std::vector<std::size_t> vertex_chart; // one chart containing the vertex
-  // The labeling's polycube edges (first corner, last corner, axis, direction, free): the
-  // direction the labeling check chose for each edge, used where the mesh leaves it open.
-  std::vector<std::tuple<std::size_t, std::size_t, int, int, bool>> labeling_edges;
+  // The labeling's polycube edges (first corner, last corner, axis, direction, free, the two
+  // charts): the direction the labeling check chose for each edge (so that every chart turns by
+  // four quarter turns), used where the mesh leaves it open.
+  std::vector<std::tuple<std::size_t, std::size_t, int, int, bool, std::size_t, std::size_t>> labeling_edges;
   // Imposed plane coordinates, one per input face (empty: the mesh's own coordinates). Read by
   // build_polycube(): every chart takes the value carried by the largest area of its faces.
   std::vector<double> imposed_face_coordinates;
@@ -359,6 +360,7 @@ public:
           ch.axis = ax;
           arc.chain = chains_.size();
           chains_.push_back(ch);
+          chain_charts_.push_back({{c, nb}});
           chain_of_first_edge[{run[0], run[1]}] = arc.chain;
         }
         chart_arcs_[c].push_back(arc);
@@ -431,17 +433,24 @@ public:
     }
     // Order constraints: every arc runs, from its first to its last corner, in the direction of the
     // mesh's displacement along its axis, with a minimum length.
-    struct Constraint { std::size_t lo, hi; double weight = 0; bool arc = false; bool reversed = false; };
     std::vector<Constraint> cons;
-    for(const Chain& ch : chains_) {
+    std::size_t unmatched = 0;
+    for(std::size_t k = 0; k < chains_.size(); ++k) {
+      const Chain& ch = chains_[k];
       const std::size_t p = ch.vertices.front(), q = ch.vertices.back();
+      const std::size_t ca = chain_charts_[k][0], cb = chain_charts_[k][1];
       const auto [gp, gq] = chain_end_groups(ch);
       const double d = m.points[q][std::size_t(ch.axis)] - m.points[p][std::size_t(ch.axis)];
       int dir = 0;
       bool open = false;
+      // The labeling's edge between the same two charts and the same two corners (two charts can
+      // meet along several arcs with the same ends).
+      bool matched = false;
       for(const auto& e : labeling_edges)
         if(std::get<2>(e) == ch.axis && ((std::get<0>(e) == p && std::get<1>(e) == q) ||
-                                         (std::get<0>(e) == q && std::get<1>(e) == p))) {
+                                         (std::get<0>(e) == q && std::get<1>(e) == p)) &&
+           ((std::get<5>(e) == ca && std::get<6>(e) == cb) || (std::get<5>(e) == cb && std::get<6>(e) == ca))) {
+          matched = true;
           dir = std::get<0>(e) == p ? std::get<3>(e) : -std::get<3>(e);
           open = std::get<4>(e);
         }
@@ -453,13 +462,18 @@ public:
       // (the cycle breaking then only reverses edges the mesh decides).
       const double w = open ? 0.0 : std::abs(d);
       const int sg = dir != 0 ? dir : (d > 0 ? 1 : -1);
+      unmatched += !matched;
       cons.push_back(sg > 0 ? Constraint{gp, gq, w, true} : Constraint{gq, gp, w, true});
     }
+    if(std::getenv("PCP_MAP_DEBUG"))
+      std::cerr << chains_.size() << " arcs, " << unmatched << " without an edge of the labeling\n";
     const double gap = minimum_gap_ratio * diagonal_;
     const std::vector<double> X0 = X;
     image.assign(nv, P3{{0, 0, 0}});
     placed.assign(nv, false);
     std::set<std::pair<std::size_t, std::size_t>> added;
+    std::set<std::size_t> turn_reversed; // arcs reversed for the turning of a chart
+    std::string conflict;                // the first cycle whose breaking broke a chart
     std::size_t reversals = 0;
     for(int round = 0;; ++round) {
       // A cycle of constraints cannot be satisfied: reverse the arc of the cycle with the
@@ -496,14 +510,58 @@ public:
             found = dfs(g);
         if(!found)
           break;
+        // The arc to reverse: first the one whose reversal keeps its two charts' total turns
+        // closest to +360 degrees (reversing a side whose two turns are opposite changes nothing;
+        // the others break the chart), then the one of the smallest displacement on the mesh.
+        std::vector<int> turns(nc, 0);
+        for(std::size_t c = 0; c < nc; ++c)
+          for(std::size_t i = 0; i < chart_arcs_[c].size(); ++i)
+            turns[c] += order_turn(c, i, cons);
         std::size_t weakest = npos;
-        for(std::size_t k : cycle)
-          if(cons[k].arc && !cons[k].reversed && (weakest == npos || cons[k].weight < cons[weakest].weight))
+        std::array<double, 2> weakest_key{{0, 0}};
+        for(std::size_t k : cycle) {
+          if(!cons[k].arc || cons[k].reversed)
+            continue;
+          int damage = 0;
+          for(std::size_t c : chain_charts_[k])
+            for(std::size_t i = 0, n = chart_arcs_[c].size(); i < n; ++i)
+              if(chart_arcs_[c][i].chain == k) {
+                const int dc = -2 * (order_turn(c, i, cons) + order_turn(c, (i + 1) % n, cons));
+                damage += std::abs(4 - turns[c] - dc) - std::abs(4 - turns[c]);
+              }
+          const std::array<double, 2> key{{double(damage), cons[k].weight}};
+          if(weakest == npos || key < weakest_key) {
             weakest = k;
+            weakest_key = key;
+          }
+        }
+        if((weakest == npos || weakest_key[0] > 0) && conflict.empty()) {
+          // Remembered for the failure message: every way out of this cycle breaks a chart.
+          conflict = "; first conflict: the arcs";
+          int axis = -1;
+          std::size_t separations = 0;
+          for(std::size_t k : cycle) {
+            if(!cons[k].arc) {
+              ++separations;
+              continue;
+            }
+            axis = chains_[k].axis;
+            conflict += " " + std::to_string(k) + " (charts " + std::to_string(chain_charts_[k][0]) + "/" +
+                        std::to_string(chain_charts_[k][1]) + ")";
+          }
+          if(separations > 0)
+            conflict += " and " + std::to_string(separations) + " separation(s) of chart sides";
+          conflict += " of axis " + std::to_string(axis) +
+                      " order the planes in a cycle, and reversing any of them makes one of its charts turn by"
+                      " another angle than 360 degrees (the labeling has no polycube)";
+        }
         if(weakest == npos)
           throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
                                    "the order constraints of the plane coordinates have a cycle of " +
-                                       std::to_string(cycle.size()) + " that no edge reversal breaks");
+                                       std::to_string(cycle.size()) + " that no edge reversal breaks" + conflict);
+        if(std::getenv("PCP_MAP_DEBUG"))
+          std::cerr << "cycle of " << cycle.size() << " order constraints: reversing arc " << weakest
+                    << " (turning damage " << weakest_key[0] << ", mesh displacement " << cons[weakest].weight << ")\n";
         std::swap(cons[weakest].lo, cons[weakest].hi);
         cons[weakest].reversed = true;
         ++reversals;
@@ -529,6 +587,67 @@ public:
         out.charts[c].coordinate = X[out.chart_group[c]];
       // Corners in space and chart polygons.
       place_corners(X);
+      // The turns of a rectilinear polygon depend only on the directions of its sides, so a chart
+      // whose sides turn in total by another angle than +360 degrees is never a counterclockwise
+      // simple polygon, whatever the coordinates: the arc directions are wrong, not the distances.
+      // Reverse one of its arcs (the one whose reversal turns this chart by 360 degrees towards
+      // +360 and its neighbour least away from +360, then of the smallest displacement on the
+      // mesh) and start again.
+      std::vector<int> turning(nc, 0);
+      for(std::size_t c = 0; c < nc; ++c) {
+        for(std::size_t i = 0, n = chart_arcs_[c].size(); i < n; ++i)
+          turning[c] += polygon_turn(c, i);
+      }
+      std::size_t wrong = npos;
+      for(std::size_t c = 0; c < nc && wrong == npos; ++c)
+        if(turning[c] != 4)
+          wrong = c;
+      if(wrong != npos) {
+        const std::size_t c = wrong, n = chart_arcs_[c].size();
+        const int need = 4 - turning[c];
+        std::size_t best = npos;
+        std::array<double, 2> best_key{{0, 0}};
+        for(std::size_t i = 0; i < n; ++i) {
+          const std::size_t k = chart_arcs_[c][i].chain;
+          if(turn_reversed.count(k))
+            continue;
+          const int dc = -2 * (polygon_turn(c, i) + polygon_turn(c, (i + 1) % n));
+          if(dc == 0 || (dc > 0) != (need > 0))
+            continue;
+          const std::size_t nb = chart_arcs_[c][i].neighbor;
+          std::size_t j = 0;
+          const std::size_t m_nb = chart_arcs_[nb].size();
+          while(j < m_nb && chart_arcs_[nb][j].chain != k)
+            ++j;
+          int dn = 0;
+          if(j < m_nb)
+            dn = -2 * (polygon_turn(nb, j) + polygon_turn(nb, (j + 1) % m_nb));
+          // Distance of the neighbour from +360 degrees after the reversal, then the weight.
+          const std::array<double, 2> key{{double(std::abs(4 - turning[nb] - dn)), cons[k].weight}};
+          if(std::getenv("PCP_MAP_DEBUG"))
+            std::cerr << "  side " << i << ": arc " << k << " neighbour " << nb << " (turns " << 90 * turning[nb]
+                      << ") axis " << chains_[k].axis << " weight " << cons[k].weight << (cons[k].reversed ? " reversed" : "")
+                      << " dc " << dc << " dn " << dn << "\n";
+          if(best == npos || key < best_key) {
+            best = k;
+            best_key = key;
+          }
+        }
+        if(best == npos || round > 200)
+          throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                   "the sides of the polygon of chart " + std::to_string(c) + " turn by " +
+                                       std::to_string(90 * turning[c]) +
+                                       " degrees in total (not 360) and no arc reversal corrects it" + conflict);
+        if(std::getenv("PCP_MAP_DEBUG"))
+          std::cerr << "chart " << c << " turns " << 90 * turning[c] << " degrees: reversing arc " << best
+                    << " (neighbour then " << best_key[0] << " quarter turns from 360, mesh displacement "
+                    << best_key[1] << ")\n";
+        turn_reversed.insert(best);
+        std::swap(cons[best].lo, cons[best].hi);
+        cons[best].reversed = true;
+        ++reversals;
+        continue;
+      }
       std::optional<std::array<std::size_t, 3>> meet; // chart, side i, side j
       for(std::size_t c = 0; c < nc; ++c) {
         const auto sides = place_chart_polygon(c);
@@ -564,7 +683,7 @@ public:
         throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
                                  "the polygon of chart " + std::to_string(c) + " is not simple (sides " +
                                      std::to_string(meet->at(1)) + " and " + std::to_string(meet->at(2)) +
-                                     " meet) and no order constraint separates them");
+                                     " meet) and no order constraint separates them" + conflict);
       added.insert({best.lo, best.hi});
       best.weight = best_margin;
       cons.push_back(best);
@@ -703,7 +822,7 @@ public:
   // positive everywhere are left out. Triangles that the exact orientation test finds not
   // positive after the optimisation get their vertices back (repeatedly), so the result is never
   // worse than the input.
-  void relax(int sweeps, int iterations, bool slide)
+  void relax(int sweeps, int iterations, bool slide, bool planes = false)
   {
     if(sweeps <= 0 && iterations <= 0)
       return;
@@ -722,6 +841,26 @@ public:
       for(std::size_t c = 0; c < out.charts.size(); ++c)
         if(non_positive(chart_faces[c]) == 0)
           relax_chart(c, chart_faces[c], scale, sweeps);
+    if(iterations <= 0)
+      return;
+    if(planes && slide && imposed_face_coordinates.empty() && relax_whole(chart_faces, scale, iterations, true, true))
+      return;
+    relax_whole(chart_faces, scale, iterations, slide, false);
+  }
+
+  // The whole-map solve of relax(). With `planes`, the plane coordinates are unknowns too: the
+  // coordinate of a vertex along the axis of a chart containing it is its plane group's
+  // coordinate, one unknown per group shared by all those vertices (corners included), so the
+  // polycube's geometry moves with the map while its structure stays (a polycube edge cannot
+  // shrink to zero length without flattening the triangles along it); one group per axis stays
+  // fixed (the energy does not change under translations), and so do the groups of the vertices
+  // of charts left out. The result is kept only if every triangle is exactly positive, every
+  // chart polygon is still simple and counterclockwise and the voxel form is still valid;
+  // otherwise everything is put back and false is returned. Without `planes`, triangles found
+  // not positive get their vertices back (repeatedly), and true is returned.
+  bool relax_whole(const std::vector<std::vector<std::size_t>>& chart_faces, double scale, int iterations, bool slide,
+                   bool planes)
+  {
     std::vector<bool> frozen(m.points.size(), false);
     std::vector<std::size_t> faces;
     for(std::size_t c = 0; c < out.charts.size(); ++c) {
@@ -750,19 +889,68 @@ public:
         coords.emplace_back(v, a);
       }
     }
-    if(coords.empty() || iterations <= 0)
-      return;
-    const Map_problem P = make_problem(faces, [scale](std::size_t) { return scale; }, var);
-    std::vector<double> x(coords.size());
+    const std::size_t ng = out.group_coordinate.size();
+    std::vector<std::size_t> group_var(ng, none_);
+    std::size_t nvar = coords.size();
+    if(planes) {
+      std::vector<bool> fixed_group(ng, false);
+      std::vector<double> group_area(ng, 0);
+      std::vector<int> group_axis(ng, -1);
+      for(std::size_t c = 0; c < out.charts.size(); ++c) {
+        group_axis[out.chart_group[c]] = out.charts[c].axis;
+        group_area[out.chart_group[c]] += std::abs(polygon_area(out.charts[c].polygon));
+      }
+      for(int a = 0; a < 3; ++a) {
+        std::size_t anchor = npos;
+        for(std::size_t g = 0; g < ng; ++g)
+          if(group_axis[g] == a && (anchor == npos || group_area[g] > group_area[anchor]))
+            anchor = g;
+        if(anchor != npos)
+          fixed_group[anchor] = true;
+      }
+      for(std::size_t v = 0; v < m.points.size(); ++v)
+        if(frozen[v])
+          for(std::size_t c : vertex_charts_[v])
+            fixed_group[out.chart_group[c]] = true;
+      for(std::size_t g = 0; g < ng; ++g)
+        if(!fixed_group[g])
+          group_var[g] = nvar++;
+      if(nvar == coords.size())
+        return false;
+      for(std::size_t v = 0; v < m.points.size(); ++v)
+        if(!frozen[v])
+          for(std::size_t c : vertex_charts_[v])
+            var[v][std::size_t(out.charts[c].axis)] = group_var[out.chart_group[c]];
+    }
+    if(nvar == 0)
+      return true;
+    Map_problem P = make_problem(faces, [scale](std::size_t) { return scale; }, var);
+    P.variables = nvar;
+    std::vector<double> x(nvar);
     for(std::size_t i = 0; i < coords.size(); ++i)
       x[i] = image[coords[i].first][std::size_t(coords[i].second)];
+    for(std::size_t g = 0; g < ng; ++g)
+      if(group_var[g] != none_)
+        x[group_var[g]] = out.group_coordinate[g];
     const std::vector<P3> saved = image;
     const double E0 = P.symmetric_dirichlet(x, nullptr);
     if(const char* dump = std::getenv("PCP_MAP_DUMP"))
       P.save(dump, x);
     const int done = minimize_projected_newton(P, x, iterations, 1e-4);
-    for(std::size_t i = 0; i < coords.size(); ++i)
-      image[coords[i].first][std::size_t(coords[i].second)] = x[i];
+    for(std::size_t v = 0; v < m.points.size(); ++v)
+      for(std::size_t a = 0; a < 3; ++a)
+        if(var[v][a] != none_)
+          image[v][a] = x[var[v][a]];
+    if(planes) {
+      const bool kept = accept_planes(faces, group_var, x);
+      if(!kept)
+        image = saved;
+      if(std::getenv("PCP_MAP_DEBUG"))
+        std::cerr << "relax with planes: " << nvar << " variables (" << nvar - coords.size() << " planes), energy " << E0
+                  << " -> " << P.symmetric_dirichlet(x, nullptr) << " in " << done << " Newton iterations, "
+                  << (kept ? "kept" : "put back") << "\n";
+      return kept;
+    }
     // Exact check; vertices of triangles that are not positive go back to their input positions.
     std::size_t restored = 0;
     for(int round = 0; round < 100; ++round) {
@@ -786,6 +974,51 @@ public:
     if(std::getenv("PCP_MAP_DEBUG"))
       std::cerr << "relax: " << coords.size() << " variables, energy " << E0 << " -> " << P.symmetric_dirichlet(x, nullptr)
                 << " in " << done << " Newton iterations, " << restored << " vertices restored\n";
+    return true;
+  }
+
+  // Takes the plane coordinates of relax_whole(planes) (group g at x[group_var[g]] unless
+  // none_) if every triangle of `faces` is exactly positive, every chart polygon simple and
+  // counterclockwise and the voxel form valid; otherwise leaves the polycube as it was and
+  // returns false (the caller puts the images back).
+  bool accept_planes(const std::vector<std::size_t>& faces, const std::vector<std::size_t>& group_var,
+                     const std::vector<double>& x)
+  {
+    for(std::size_t f : faces) {
+      const auto& t = m.faces[f];
+      const std::size_t c = m.face_chart[f];
+      if(orient(frame(c, image[t[0]]), frame(c, image[t[1]]), frame(c, image[t[2]])) <= 0)
+        return false;
+    }
+    Builder_output saved = out;
+    const std::vector<Chain> saved_chains = chains_;
+    for(std::size_t g = 0; g < group_var.size(); ++g)
+      if(group_var[g] != none_)
+        out.group_coordinate[g] = x[group_var[g]];
+    bool ok = true;
+    try {
+      for(std::size_t c = 0; c < out.charts.size() && ok; ++c) {
+        out.charts[c].coordinate = out.group_coordinate[out.chart_group[c]];
+        if(place_chart_polygon(c))
+          ok = false;
+      }
+      if(ok) {
+        for(Chain& ch : chains_) {
+          ch.pins[0] = image[ch.vertices.front()];
+          ch.pins[ch.vertices.size() - 1] = image[ch.vertices.back()];
+        }
+        out.polycube.reset();
+        to_voxels(false);
+        ok = bool(out.polycube);
+      }
+    } catch(const Polycube_map_error&) {
+      ok = false;
+    }
+    if(!ok) {
+      out = std::move(saved);
+      chains_ = saved_chains;
+    }
+    return ok;
   }
 
   void finish()
@@ -817,6 +1050,7 @@ private:
   std::vector<bool> is_corner_;
   std::vector<std::vector<Chart_arc>> chart_arcs_;
   std::vector<Chain> chains_; // arcs first (out.arcs of them), then cuts
+  std::vector<std::array<std::size_t, 2>> chain_charts_; // the two charts of every arc
   std::vector<std::vector<std::size_t>> neighbors_;
   std::vector<bool> on_cut_;
   std::set<std::uint64_t> cut_edge_set_;
@@ -1078,6 +1312,43 @@ private:
     for(const Chart_arc& arc : chart_arcs_[c])
       poly.push_back(frame(c, image[arc.first]));
     return check_polygon(c);
+  }
+
+  // An order constraint of build_polycube(): X[lo] + gap <= X[hi].
+  struct Constraint { std::size_t lo, hi; double weight = 0; bool arc = false; bool reversed = false; };
+
+  // The turn (+1 left, -1 right, 0 straight) of the polygon of chart c at its corner i (between
+  // sides i - 1 and i) that the order constraints cons (one per arc, in arc order, first) give,
+  // before any coordinate is computed: side i runs along its arc's axis in the direction from the
+  // lower plane to the higher one.
+  int order_turn(std::size_t c, std::size_t i, const std::vector<Constraint>& cons) const
+  {
+    const std::size_t n = chart_arcs_[c].size();
+    const auto fa = chart_frame_axes(out.charts[c].axis, out.charts[c].sign);
+    auto side = [&](std::size_t j, int& frame_index) {
+      const Chart_arc& a = chart_arcs_[c][j];
+      const int ax = chains_[a.chain].axis;
+      frame_index = fa[0] == ax ? 0 : 1;
+      const std::size_t g0 = corner_group(a.first, ax), g1 = corner_group(chart_arcs_[c][(j + 1) % n].first, ax);
+      const Constraint& k = cons[a.chain];
+      return (k.lo == g0 && k.hi == g1) ? 1 : ((k.lo == g1 && k.hi == g0) ? -1 : 0);
+    };
+    int jp = 0, j = 0;
+    const int sp = side((i + n - 1) % n, jp), s = side(i, j);
+    if(jp == j)
+      return 0;
+    return sp * s * (jp == 0 ? 1 : -1);
+  }
+
+  // The turn (+1 left, -1 right, 0 straight) of the polygon of chart c at its corner i (between
+  // sides i - 1 and i), from the placed corners.
+  int polygon_turn(std::size_t c, std::size_t i) const
+  {
+    const std::size_t n = chart_arcs_[c].size();
+    const P2 a = frame(c, image[chart_arcs_[c][(i + n - 1) % n].first]), b = frame(c, image[chart_arcs_[c][i].first]),
+             d = frame(c, image[chart_arcs_[c][(i + 1) % n].first]);
+    const double z = (b[0] - a[0]) * (d[1] - b[1]) - (b[1] - a[1]) * (d[0] - b[0]);
+    return z > 0 ? 1 : (z < 0 ? -1 : 0);
   }
 
   // The unknowns of a chart solve: the two in-plane coordinates of every vertex inside chart c
