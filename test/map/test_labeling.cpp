@@ -378,7 +378,7 @@ TEST(LabelingAutomatic, GeneratedShapesAndRealMeshesBecomeValid)
     files.push_back(pcp_test::generated_mesh(g));
   if(pcp_test::has_mesh_dir())
     for(const char* s : {"torus_cinolib.obj", "donut_jsb.obj", "kitten_euclid.off", "spot.obj", "horse_closed_vhacd.off",
-                         "camel_closed_cgal.off", "cow_libigl.off"})
+                         "camel_closed_cgal.off", "cow_libigl.off", "bunny_libigl.off"})
       files.push_back(pcp_test::shared_mesh(s));
   for(const std::string& file : files) {
     if(!std::filesystem::exists(file)) {
@@ -401,13 +401,15 @@ TEST(LabelingAutomatic, GeneratedShapesAndRealMeshesBecomeValid)
 
 TEST(LabelingAutomatic, HardMeshesAreReportedHonestly)
 {
-  // bunny_libigl.off keeps one turning-number violation with the greedy repair (see the manual),
-  // the generated genus2.off degenerate edges the repair does not remove (the check before
-  // degenerate_edge passed it, but its polycube had an edge of length zero): whatever the outcome,
-  // the reported check must be the independent checker's.
+  // The generated genus2.off keeps degenerate edges the repair does not remove (the check before
+  // degenerate_edge passed it, but its polycube had an edge of length zero), eight_cgal.off
+  // degenerate edges, joint_genus2_cgal.off a chart pinched at a vertex: whatever the outcome,
+  // the reported check must be the independent checker's. (bunny_libigl.off, here until its
+  // three-face chart turning the wrong way round could be flipped, is now in the valid list.)
   std::vector<std::string> files{pcp_test::generated_mesh("genus2.off")};
   if(pcp_test::has_mesh_dir())
-    files.push_back(pcp_test::shared_mesh("bunny_libigl.off"));
+    for(const char* s : {"eight_cgal.off", "joint_genus2_cgal.off"})
+      files.push_back(pcp_test::shared_mesh(s));
   for(const std::string& file : files) {
     if(!std::filesystem::exists(file))
       continue;
@@ -417,7 +419,8 @@ TEST(LabelingAutomatic, HardMeshesAreReportedHonestly)
     const pcp::Labeling_check again = pcp::check_polycube_labeling(m, r.labels);
     EXPECT_EQ(again.violations.size(), r.check.violations.size());
     // Measured: bunny 1 wrong_turning_number, genus2 6 degenerate_edge (13:55 UTC, 2026-12-13);
-    // genus2 4 degenerate_edge and 1 wrong_turning_number with the updated analysis (16:00 UTC).
+    // genus2 4 degenerate_edge and 1 wrong_turning_number with the updated analysis (16:00 UTC);
+    // eight_cgal 2 degenerate_edge, joint_genus2 1 chart_not_a_disk (19:20 UTC).
     EXPECT_LT(r.check.violations.size(), 8u) << file;
   }
 }
