@@ -1,11 +1,19 @@
 // Measures the shared polycube structure and the cross map on pairs of meshes (issue 6 item 3):
 // one table row per pair (charts, corners, certificates, cross-map distortion, seconds per step).
-// usage: pair_cross_map_table [--out DIR] [SOURCE TARGET ...]
+// usage: pair_cross_map_table [--out DIR] [--repair-rounds N] [--smoothing-sweeps N] [--remesh N]
+//                             [--identity] [SOURCE TARGET ...]
 //   With no pair, runs the generated pairs and the real pairs of PCP_MESH_DIR. With --out, writes
 //   per pair DIR/<name>_source_charts.txt, DIR/<name>_target_aligned.off and
-//   DIR/<name>_target_charts.txt (one colour value per face, equal for corresponding charts).
+//   DIR/<name>_target_charts.txt (one colour value per face, equal for corresponding charts), and
+//   DIR/<name>_source_on_target.off (the source connectivity at its images on the target) with
+//   DIR/<name>_source_on_target_flipped.txt (1 per flipped face, else 0).
+//   --repair-rounds and --smoothing-sweeps set Cross_map_options::embedding_repair_rounds and
+//   embedding_smoothing_sweeps (0 0 shows the embedding before its repair). --remesh N adds the
+//   compatible remeshing at samples N (flipped triangles on each side before and after its repair,
+//   Hausdorff distances). --identity maps with the identity matrix instead of align_meshes().
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <CGAL/Polycube_cross_param/Alignment.h>
+#include <CGAL/Polycube_cross_param/Compatible_remeshing.h>
 #include <CGAL/Polycube_cross_param/Cross_map.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -13,6 +21,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -27,6 +36,25 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 
 namespace {
+
+// FNV-1a over the bytes of the vertex images (faces and barycentric coordinates): equal in two
+// processes when the cross map is reproducible.
+std::uint64_t fingerprint(const std::vector<pcp::Surface_location>& image)
+{
+  std::uint64_t h = 1469598103934665603ull;
+  auto add = [&](const void* p, std::size_t n) {
+    const unsigned char* c = static_cast<const unsigned char*>(p);
+    for(std::size_t i = 0; i < n; ++i) {
+      h ^= c[i];
+      h *= 1099511628211ull;
+    }
+  };
+  for(const pcp::Surface_location& l : image) {
+    add(&l.face, sizeof(l.face));
+    add(l.barycentric.data(), sizeof(double) * 3);
+  }
+  return h;
+}
 
 // A colour value per chart id that separates neighbouring ids (a fixed permutation).
 double colour(std::size_t id, std::size_t n) { return double((id * 7919u) % (n > 0 ? n : 1)); }
@@ -45,10 +73,21 @@ int main(int argc, char** argv)
   std::string out_dir;
   std::vector<std::pair<std::string, std::string>> pairs;
   std::vector<std::string> files;
+  pcp::Cross_map_options options;
+  std::size_t remesh_samples = 0;
+  bool identity = false;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--out" && i + 1 < argc)
       out_dir = argv[++i];
+    else if(a == "--repair-rounds" && i + 1 < argc)
+      options.embedding_repair_rounds = std::size_t(std::stoul(argv[++i]));
+    else if(a == "--remesh" && i + 1 < argc)
+      remesh_samples = std::size_t(std::stoul(argv[++i]));
+    else if(a == "--identity")
+      identity = true;
+    else if(a == "--smoothing-sweeps" && i + 1 < argc)
+      options.embedding_smoothing_sweeps = std::size_t(std::stoul(argv[++i]));
     else
       files.push_back(a);
   }
@@ -78,7 +117,10 @@ int main(int argc, char** argv)
     const auto t0 = std::chrono::steady_clock::now();
     pcp::Alignment al;
     try {
-      al = pcp::align_meshes(s, t, {}, pcp::Alignment_options());
+      if(identity)
+        al.matrix = pcp::Affine_matrix{{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}};
+      else
+        al = pcp::align_meshes(s, t, {}, pcp::Alignment_options());
     } catch(const std::exception& e) {
       std::printf("%-44s alignment failed: %s\n", name.c_str(), e.what());
       continue;
@@ -86,7 +128,7 @@ int main(int argc, char** argv)
     const double t_align = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     pcp::Cross_map_result r;
     try {
-      r = pcp::compute_cross_map(s, t, al.matrix);
+      r = pcp::compute_cross_map(s, t, al.matrix, options);
     } catch(const std::exception& e) {
       std::printf("%-44s failed: %s\n", name.c_str(), e.what());
       continue;
@@ -129,6 +171,26 @@ int main(int argc, char** argv)
                   q.flipped_before, q.flipped, q.degenerate_before, q.degenerate, q.repair_moves, q.smoothing_moves,
                   q.face_changes, b.flipped_before, b.flipped, b.degenerate_before, b.degenerate, r.leader.c_str(),
                   r.chart_removals);
+      std::printf("    embedding energy: source on target %.4f -> %.4f, target on source %.4f -> %.4f; flipped by the "
+                  "distortion %zu and %zu; fingerprints %016llx %016llx\n", q.energy_before, q.energy,
+                  b.energy_before, b.energy, r.distortion.flipped, r.inverse_distortion.flipped,
+                  static_cast<unsigned long long>(fingerprint(r.source_to_target)),
+                  static_cast<unsigned long long>(fingerprint(r.target_to_source)));
+      if(remesh_samples > 0) {
+        pcp::Compatible_remeshing_options ro;
+        ro.samples = remesh_samples;
+        try {
+          const pcp::Compatible_meshes m = pcp::compatible_remeshing(s, t, r, ro);
+          const pcp::Remeshing_hausdorff h = pcp::remeshing_hausdorff(s, t, m);
+          std::printf("    remesh samples %zu: %zu triangles; flipped source %zu -> %zu, target %zu -> %zu, polycube %zu; "
+                      "%zu vertices moved, %zu edges flipped; Hausdorff source %.9f %%, target %.9f %%; %.2f s\n",
+                      remesh_samples, m.triangles.size(), m.source_flipped_before_repair, m.source_flipped,
+                      m.target_flipped_before_repair, m.target_flipped, m.polycube_flipped, m.repaired_vertices,
+                      m.flipped_edges, h.source.percent, h.target.percent, m.seconds);
+        } catch(const std::exception& e) {
+          std::printf("    remesh failed: %s\n", e.what());
+        }
+      }
     }
     std::fflush(stdout);
     if(!out_dir.empty() && !r.pairing.source_chart_of_face.empty()) {
@@ -140,6 +202,27 @@ int main(int argc, char** argv)
       const std::size_t n = r.pairing.structure.source_charts;
       write_colours(out_dir + "/" + name + "_source_charts.txt", r.pairing.source_chart_of_face, n);
       write_colours(out_dir + "/" + name + "_target_charts.txt", r.pairing.target_chart_of_face, n);
+      if(composed) {
+        Mesh on_target = s;
+        for(auto v : vertices(on_target)) {
+          const auto& p = r.source_to_target[std::size_t(v)].point;
+          on_target.point(v) = Kernel::Point_3(p.x(), p.y(), p.z());
+        }
+        CGAL::IO::write_polygon_mesh(out_dir + "/" + name + "_source_on_target.off", on_target,
+                                     CGAL::parameters::stream_precision(17));
+        // Flipped as the report counts it (against the sum of the target normals at the corners),
+        // in double precision here (for the picture).
+        const auto normals =
+            pcp::internal::pair_polycube::reference_normal_vector(s, t, r.source_to_target);
+        std::ofstream flips(out_dir + "/" + name + "_source_on_target_flipped.txt");
+        for(auto f : faces(on_target)) {
+          std::vector<Kernel::Point_3> q;
+          for(auto v : vertices_around_face(halfedge(f, on_target), on_target))
+            q.push_back(on_target.point(v));
+          const double d = CGAL::cross_product(q[1] - q[0], q[2] - q[0]) * normals[std::size_t(f)];
+          flips << (d < 0 ? 1 : 0) << '\n';
+        }
+      }
     }
   }
   return 0;

@@ -658,8 +658,10 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
             c[std::size_t(i)] += position(w).cartesian(i) / double(neighbours[v].size());
         const Sample old = samples[v];
         const Point_3 o = position(v);
-        // The centroid, else points between the vertex and it, else points towards one neighbour
-        // (half and a quarter of the way), projected onto the mesh.
+        // The centroid, points between the vertex and it, points towards one neighbour (half and
+        // a quarter of the way) and towards the centroids of the incident triangles, projected
+        // onto the mesh; the best of them is kept (fewest flipped on the polycube, then on both
+        // sides together, then on this side).
         std::vector<std::array<double, 3>> candidates;
         for(double step : {1.0, 0.5, 0.25}) {
           std::array<double, 3> x;
@@ -674,6 +676,29 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
               x[std::size_t(i)] = (1 - step) * o.cartesian(i) + step * position(w).cartesian(i);
             candidates.push_back(x);
           }
+        for(std::size_t f : incident[v])
+          for(double step : {0.5, 1.0}) {
+            std::array<double, 3> x;
+            for(int i = 0; i < 3; ++i) {
+              double m = 0;
+              for(std::size_t w : r.triangles[f])
+                m += position(w).cartesian(i) / 3;
+              x[std::size_t(i)] = (1 - step) * o.cartesian(i) + step * m;
+            }
+            candidates.push_back(x);
+          }
+        // Kept when it flips nothing more on the polycube and fewer triangles on the two sides
+        // together (so the total decreases from move to move); among those the best.
+        auto better = [&](const std::array<std::size_t, 3>& a, const std::array<std::size_t, 3>& b) {
+          if(a[0] != b[0])
+            return a[0] < b[0];
+          if(a[1] + a[2] != b[1] + b[2])
+            return a[1] + a[2] < b[1] + b[2];
+          return a[key] < b[key];
+        };
+        std::array<std::size_t, 3> best = before;
+        Sample best_sample = old;
+        bool found = false;
         for(const std::array<double, 3>& x : candidates) {
           const auto hit = tree->closest_point_and_primitive(Point_3(x[0], x[1], x[2]));
           const std::size_t f = std::size_t(hit.second);
@@ -681,17 +706,17 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
           auto P = [&](std::size_t k) { return rm.point(Refined::Vertex_index(static_cast<Refined::size_type>(tv[k]))); };
           samples[v] = evaluate(to_source_polycube(f, icr::barycentric(P(0), P(1), P(2), hit.first)));
           count_around(v, after);
-          // Kept when it flips nothing more on the polycube and on the side already repaired,
-          // and fewer on this side (the source side: or as many, and fewer on the target).
-          const bool better = after[0] <= before[0] &&
-                              (on_target ? after[1] <= before[1] && after[2] < before[2]
-                                         : after[1] < before[1] || (after[1] == before[1] && after[2] < before[2]));
-          if(better) {
-            moved[v] = 1;
-            any = true;
-            break;
+          if(after[0] <= before[0] && better(after, best)) {
+            best = after;
+            best_sample = samples[v];
+            found = true;
           }
           samples[v] = old;
+        }
+        if(found && best[1] + best[2] < before[1] + before[2]) {
+          samples[v] = best_sample;
+          moved[v] = 1;
+          any = true;
         }
       }
       return any;

@@ -58,19 +58,24 @@ struct Cross_map_options
   /// When the source leading (its labeling carried to the target) gives no cross map or an
   /// uncertified one, try the target leading and keep the better result.
   bool try_both_leaders = true;
-  /// Rounds of the repair of the embedded connectivity (each vertex of a flipped or degenerate
-  /// triangle, then its rings, moved to the polycube point nearest to the mean of its neighbours
-  /// when that lowers the number of bad triangles around it); 0 disables it.
+  /// Rounds of the repair of the embedded connectivity (each vertex of a flipped or (nearly)
+  /// degenerate triangle, then its rings, tries points of the other polycube: steps towards the
+  /// mean of its neighbours there, towards the point of the other mesh nearest to their mean on
+  /// it, towards its neighbours and the centroids of its triangles; it takes the best when that
+  /// lowers the number of bad triangles around it, or how deeply they are flipped, without raising
+  /// the symmetric Dirichlet energy of a triangle above 100 or the worst one around it); run again
+  /// after the smoothing when bad triangles are left; 0 disables it.
   std::size_t embedding_repair_rounds = 30;
   /// Maximum number of charts of the leading labeling merged into a neighbour when the other mesh
   /// cannot be given its structure (the chart the pairing covers worst, merged into the
   /// neighbour of another axis with the longest common boundary that keeps the labeling valid; a
   /// part only one mesh has thus becomes part of a larger chart); 0 disables it.
   std::size_t max_chart_removals = 4;
-  /// Sweeps of the smoothing of the embedded connectivity (every vertex a half step towards the
-  /// mean of its neighbours on the other polycube, so vertices migrate across polycube and mesh
-  /// faces; kept when no incident triangle becomes bad and their symmetric Dirichlet energy
-  /// decreases); 0 disables it.
+  /// Sweeps of the smoothing of the embedded connectivity (every vertex a half or a quarter step
+  /// towards the mean of its neighbours on the other polycube, or towards the point of the other
+  /// mesh nearest to their mean there, so vertices migrate across polycube and mesh faces; kept
+  /// when no incident triangle becomes bad and their symmetric Dirichlet energy decreases); 0
+  /// disables it.
   std::size_t embedding_smoothing_sweeps = 5;
   /// A labeling of the source to use instead of the automatic one (0..5 per face, face index
   /// order; it must be valid, see `check_polycube_labeling()`). Unset by default.
@@ -95,9 +100,10 @@ after the repair (`compute_cross_map()`).
 struct Embedding_quality
 {
   std::size_t flipped_before = 0;    ///< triangles facing against the other surface, before the repair
-  std::size_t degenerate_before = 0; ///< triangles of zero area, before the repair
+  /// triangles of zero or nearly zero area (height below \f$10^{-4}\f$ times the longest edge), before the repair
+  std::size_t degenerate_before = 0;
   std::size_t flipped = 0;           ///< triangles facing against the other surface, after the repair and smoothing
-  std::size_t degenerate = 0;        ///< triangles of zero area, after
+  std::size_t degenerate = 0;        ///< triangles of zero or nearly zero area, after
   /// Area-weighted mean symmetric Dirichlet energy of the other triangles (other mesh scaled to
   /// this one's area), before the repair.
   double energy_before = 0;
@@ -486,7 +492,20 @@ Embedding_quality repair_embedding(const TriangleMesh& from, const TriangleMesh&
     ev[i].barycentric = image[i].barycentric;
     ev[i].point = image[i].point;
   }
-  Embedding_repair repair(tris, pts, ev, to_map, fp, fn);
+  // The faces of `to` as vertex indices (input face order), for candidates found on `to` itself.
+  std::vector<std::array<std::size_t, 3>> to_faces;
+  {
+    const auto tvim = get(CGAL::vertex_index, to);
+    for(auto f : faces(to)) {
+      std::array<std::size_t, 3> t{{0, 0, 0}};
+      int k = 0;
+      for(auto v : vertices_around_face(halfedge(f, to), to))
+        if(k < 3)
+          t[std::size_t(k++)] = std::size_t(get(tvim, v));
+      to_faces.push_back(t);
+    }
+  }
+  Embedding_repair repair(tris, pts, ev, to_map, fp, fn, to_faces);
   const Embedding_repair_stats st = repair.run(rounds, sweeps);
   for(std::size_t i = 0; i < image.size(); ++i) {
     image[i].face = ev[i].face;

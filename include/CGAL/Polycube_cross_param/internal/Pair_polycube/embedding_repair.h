@@ -3,16 +3,23 @@
 //
 // Machinery of Cross_map.h: the quality of one mesh's connectivity embedded on the other mesh
 // (issue 6 item 4). Flip check against the other surface's normal, repair of flipped triangles by
-// 1-ring averaging on the other mesh's polycube, then smoothing that lets vertices migrate across
-// faces (of the polycube and of the mesh); a move is kept only when no incident triangle becomes
-// flipped or degenerate and, in the smoothing, when the symmetric Dirichlet energy of the incident
-// triangles decreases.
+// 1-ring averaging (candidate positions: steps towards the neighbours' mean on the other mesh's
+// polycube, towards the point of the other mesh nearest to the neighbours' mean there, towards
+// the incident triangles' centroids; the best kept when it lowers the number of bad triangles
+// around the vertex, then how deeply they are flipped, then the energy), then smoothing that lets
+// vertices migrate across faces (of the polycube and of the mesh); a smoothing move is kept only
+// when no incident triangle becomes bad and the symmetric Dirichlet energy of the incident
+// triangles decreases. Every position is a point of the other polycube mapped down by the
+// inverse of its polycube map (`Polycube_map::locate()`), so vertices stay on the other mesh.
 #ifndef CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_PAIR_POLYCUBE_EMBEDDING_REPAIR_H
 #define CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_PAIR_POLYCUBE_EMBEDDING_REPAIR_H
 
 #include <CGAL/Polycube_cross_param/Polycube_map.h>
 #include <CGAL/Polycube_cross_param/internal/Distortion_metrics/exact_signs.h>
 
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
@@ -20,6 +27,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -43,7 +51,7 @@ struct Embedded_vertex
 struct Embedding_counts
 {
   std::size_t flipped = 0;    // triangles facing against the other surface
-  std::size_t degenerate = 0; // triangles of zero area (collinear corners)
+  std::size_t degenerate = 0; // triangles of zero or nearly zero area (height below 1e-4 of the longest edge)
   double energy = 0;          // area-weighted mean symmetric Dirichlet energy of the good triangles
 };
 
@@ -60,13 +68,22 @@ class Embedding_repair
 public:
   // `triangles`: the connectivity (vertex indices); `points`: its own positions; `vertices`: the
   // embedding; `to`: the polycube map of the other mesh (built on its aligned copy);
-  // `face_points` and `face_normals`: the other mesh's faces (own frame), input face order.
+  // `face_points` and `face_normals`: the other mesh's faces (own frame), input face order;
+  // `face_vertices`: their vertex indices (the same order; empty: no candidates found on the
+  // other mesh itself).
   Embedding_repair(const std::vector<std::array<std::size_t, 3>>& triangles, const std::vector<Epick_point>& points,
                    std::vector<Embedded_vertex>& vertices, const Polycube_map& to,
                    const std::vector<std::array<Epick_point, 3>>& face_points,
-                   const std::vector<Epick_vector>& face_normals)
-      : tris_(triangles), pts_(points), v_(vertices), to_(to), fp_(face_points), fn_(face_normals)
+                   const std::vector<Epick_vector>& face_normals,
+                   const std::vector<std::array<std::size_t, 3>>& face_vertices = {})
+      : tris_(triangles), pts_(points), v_(vertices), to_(to), fp_(face_points), fn_(face_normals), fv_(face_vertices)
   {
+    if(!fv_.empty() && fv_.size() == fp_.size()) {
+      for(const auto& f : fp_)
+        mesh_triangles_.emplace_back(f[0], f[1], f[2]);
+      tree_ = std::make_unique<Tree>(mesh_triangles_.begin(), mesh_triangles_.end());
+      tree_->accelerate_distance_queries();
+    }
     incident_.assign(v_.size(), {});
     ring_.assign(v_.size(), {});
     double area_s = 0, area_t = 0;
@@ -111,9 +128,23 @@ public:
   {
     Embedding_repair_stats st;
     st.before = counts();
-    // Repair: vertices of bad triangles (then one more ring per two fruitless rounds) move to the
-    // point of the polycube closest to the mean of their neighbours, when that lowers the number
-    // of bad triangles around them.
+    // The repair, the smoothing, then both again where bad triangles are left (the smoothing
+    // moves vertices so that other candidates open up).
+    repair(repair_rounds, st);
+    smooth(smoothing_sweeps, st);
+    if(smoothing_sweeps > 0 && (counts().flipped > 0 || counts().degenerate > 0)) {
+      repair(repair_rounds, st);
+      smooth(smoothing_sweeps, st);
+    }
+    st.after = counts();
+    return st;
+  }
+
+  // Repair: every vertex of a bad triangle (then one more ring per fruitless round) tries the
+  // candidate positions of `candidates()` and takes the best one (fewest bad triangles around
+  // it, then the least flip depth, then the least energy) when it is better than where it is.
+  void repair(std::size_t repair_rounds, Embedding_repair_stats& st)
+  {
     std::size_t rings = 0;
     for(std::size_t round = 0; round < repair_rounds; ++round) {
       std::vector<char> active(v_.size(), 0);
@@ -136,54 +167,198 @@ public:
       }
       std::size_t moves = 0;
       for(std::size_t a = 0; a < v_.size(); ++a) {
-        if(!active[a])
+        if(!active[a] || incident_[a].empty())
           continue;
-        const std::size_t bad_before = bad_around(a);
         const Embedded_vertex old = v_[a];
-        const double e_before = local_energy(a);
-        if(!propose(a, 1.0))
-          continue;
-        const std::size_t bad_after = bad_around(a);
-        if(bad_after < bad_before || (bad_after == bad_before && bad_after == 0 && local_energy(a) < e_before)) {
+        if(improve(a, true, false)) {
           ++moves;
           if(v_[a].face != old.face)
             ++st.face_changes;
-        } else
-          v_[a] = old;
+        }
       }
       st.repair_moves += moves;
-      if(moves == 0 || round % 2 == 1)
-        rings = std::min<std::size_t>(rings + (moves == 0 ? 1 : 0), 4);
+      rings = moves == 0 ? std::min<std::size_t>(rings + 1, 4) : (rings > 0 ? rings - 1 : 0);
     }
-    // Smoothing: every vertex, a half step towards the mean of its neighbours on the polycube
-    // (closest point: across polycube edges, into any face), kept when no incident triangle
-    // becomes bad and the energy of the incident triangles decreases.
+  }
+
+  // Smoothing: every vertex tries steps towards the mean of its neighbours (on the polycube,
+  // across polycube edges, and on the other mesh), kept when no incident triangle becomes bad
+  // and the energy of the incident triangles decreases.
+  void smooth(std::size_t smoothing_sweeps, Embedding_repair_stats& st)
+  {
     for(std::size_t sweep = 0; sweep < smoothing_sweeps; ++sweep) {
       std::size_t moves = 0;
       for(std::size_t a = 0; a < v_.size(); ++a) {
         if(incident_[a].empty())
           continue;
-        const std::size_t bad_before = bad_around(a);
-        const double e_before = local_energy(a);
         const Embedded_vertex old = v_[a];
-        if(!propose(a, 0.5))
-          continue;
-        if(bad_around(a) <= bad_before && local_energy(a) < e_before) {
+        if(improve(a, false, true)) {
           ++moves;
           if(v_[a].face != old.face)
             ++st.face_changes;
-        } else
-          v_[a] = old;
+        }
       }
       st.smoothing_moves += moves;
       if(moves == 0)
         break;
     }
-    st.after = counts();
-    return st;
   }
 
 private:
+  // How good the triangles around a vertex are: bad ones first, then how deep the flipped ones
+  // are (their signed area against the reference normal, over the source area), then the energy
+  // of the good ones.
+  struct Score
+  {
+    std::size_t bad = 0;
+    double depth = 0;
+    double energy = 0;
+    double worst = 0; // the largest energy of a good triangle
+    bool better_than(const Score& o) const
+    {
+      if(bad != o.bad)
+        return bad < o.bad;
+      if(depth != o.depth)
+        return depth < o.depth;
+      return energy < o.energy;
+    }
+  };
+
+  Score score(std::size_t a) const
+  {
+    Score s;
+    for(std::size_t t : incident_[a]) {
+      const auto& T = tris_[t];
+      const double area = std::sqrt(CGAL::squared_area(pts_[T[0]], pts_[T[1]], pts_[T[2]]));
+      const int k = state(t, v_);
+      if(k > 0) {
+        const double e = energy(t, v_);
+        s.energy += area * e;
+        s.worst = std::max(s.worst, e);
+        continue;
+      }
+      ++s.bad;
+      const Epick_vector n = reference(t, v_);
+      const double ln = std::sqrt(n.squared_length());
+      const Epick_vector c = CGAL::cross_product(v_[T[1]].point - v_[T[0]].point, v_[T[2]].point - v_[T[0]].point);
+      const double d = ln > 0 ? -(c * n) / ln * scale_ * scale_ : 0.0;
+      s.depth += std::max(0.0, d) / (area > 0 ? area : 1.0) + 1e-12;
+    }
+    return s;
+  }
+
+  // Vertex a tries its candidate positions and keeps the best when it improves its score (in
+  // the smoothing: no more bad triangles and a lower energy). True when it moved.
+  bool improve(std::size_t a, bool repairing, bool smoothing)
+  {
+    const Embedded_vertex old = v_[a];
+    const Score s0 = score(a);
+    Score best = s0;
+    Embedded_vertex best_v = old;
+    bool found = false;
+    for(const Epick_point& q : candidates(a, repairing)) {
+      Embedded_vertex e;
+      if(!place(q, e) || e.point == old.point)
+        continue;
+      v_[a] = e;
+      const Score s = score(a);
+      v_[a] = old;
+      // In the repair, a candidate may not make a good triangle worse than `max_repair_energy`
+      // (or than the worst one around the vertex already is): removing a flip by a sliver would
+      // only move the problem into the distortion.
+      const bool ok = smoothing ? (s.bad <= s0.bad && s.depth <= s0.depth && s.energy < best.energy &&
+                                   (s.bad < best.bad || (s.bad == best.bad && s.depth <= best.depth)))
+                                : (s.worst <= std::max(s0.worst, max_repair_energy) && s.better_than(best));
+      if(ok) {
+        best = s;
+        best_v = e;
+        found = true;
+      }
+    }
+    if(found)
+      v_[a] = best_v;
+    return found;
+  }
+
+  // Candidate points (on or near the other polycube) for vertex a: steps towards the mean of its
+  // neighbours on the polycube; the point of the other mesh closest to the mean of the
+  // neighbours' positions there, carried onto the polycube (steps towards it as well); in the
+  // repair also steps towards the centroids of the incident triangles on the polycube.
+  std::vector<Epick_point> candidates(std::size_t a, bool repairing) const
+  {
+    std::vector<Epick_point> out;
+    if(ring_[a].empty())
+      return out;
+    const Epick_point& p = v_[a].on_polycube;
+    auto towards = [&](const std::array<double, 3>& m, double step) {
+      return Epick_point(p.x() + step * (m[0] - p.x()), p.y() + step * (m[1] - p.y()), p.z() + step * (m[2] - p.z()));
+    };
+    std::array<double, 3> m{{0, 0, 0}}, mt{{0, 0, 0}};
+    for(std::size_t b : ring_[a])
+      for(int k = 0; k < 3; ++k) {
+        m[std::size_t(k)] += v_[b].on_polycube[k] / double(ring_[a].size());
+        mt[std::size_t(k)] += v_[b].point[k] / double(ring_[a].size());
+      }
+    const std::array<double, 3> steps_repair{{1.0, 0.5, 0.25}}, steps_smooth{{0.5, 0.25, 0.0}};
+    for(double step : repairing ? steps_repair : steps_smooth)
+      if(step > 0)
+        out.push_back(towards(m, step));
+    // On the other mesh: the closest point to the mean of the neighbours' positions, on the same
+    // side of the surface as the vertex, carried to the polycube through its face's corners.
+    if(tree_ && !fv_.empty()) {
+      const auto hit = tree_->closest_point_and_primitive(Epick_point(mt[0], mt[1], mt[2]));
+      const std::size_t f = std::size_t(hit.second - mesh_triangles_.begin());
+      if(f < fv_.size() && fn_[f] * fn_[v_[a].face] > 0) {
+        const auto b = barycentric(fp_[f], hit.first);
+        std::array<double, 3> q{{0, 0, 0}};
+        for(int k = 0; k < 3; ++k) {
+          const Epick_point& c = to_.image_of_original_vertex(fv_[f][std::size_t(k)]).point;
+          for(int i = 0; i < 3; ++i)
+            q[std::size_t(i)] += b[std::size_t(k)] * c[i];
+        }
+        for(double step : repairing ? steps_repair : steps_smooth)
+          if(step > 0)
+            out.push_back(towards(q, step));
+      }
+    }
+    if(repairing) {
+      for(std::size_t t : incident_[a]) {
+        std::array<double, 3> c{{0, 0, 0}};
+        for(std::size_t b : tris_[t])
+          for(int k = 0; k < 3; ++k)
+            c[std::size_t(k)] += v_[b].on_polycube[k] / 3;
+        out.push_back(towards(c, 0.5));
+        out.push_back(towards(c, 1.0));
+      }
+      for(std::size_t b : ring_[a]) {
+        const std::array<double, 3> c{{v_[b].on_polycube.x(), v_[b].on_polycube.y(), v_[b].on_polycube.z()}};
+        out.push_back(towards(c, 0.3));
+        out.push_back(towards(c, 0.6));
+      }
+    }
+    return out;
+  }
+
+  // Barycentric coordinates of the projection of p in triangle t (clamped to the triangle).
+  static std::array<double, 3> barycentric(const std::array<Epick_point, 3>& t, const Epick_point& p)
+  {
+    const Epick_vector n = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
+    const double nn = n.squared_length();
+    if(!(nn > 0))
+      return {{1.0 / 3, 1.0 / 3, 1.0 / 3}};
+    std::array<double, 3> b{{CGAL::cross_product(t[1] - p, t[2] - p) * n / nn,
+                             CGAL::cross_product(t[2] - p, t[0] - p) * n / nn, 0}};
+    b[2] = 1 - b[0] - b[1];
+    double sum = 0;
+    for(double& x : b) {
+      x = std::max(0.0, x);
+      sum += x;
+    }
+    for(double& x : b)
+      x = sum > 0 ? x / sum : 1.0 / 3;
+    return b;
+  }
+
   // The reference normal of a triangle: the sum of the unit normals of the faces its vertices lie in.
   Epick_vector reference(std::size_t t, const std::vector<Embedded_vertex>& v) const
   {
@@ -193,7 +368,10 @@ private:
     return n;
   }
 
-  // 1 good, 0 degenerate, -1 flipped (exact signs).
+  // 1 good, 0 degenerate, -1 flipped (exact signs). A triangle whose image is nearly flat (its
+  // height below `sliver_ratio` times its longest edge: corners on one polycube edge carried onto
+  // one line of the other mesh) counts as degenerate too, so that the repair moves it apart (such
+  // a triangle would dominate the angle distortion).
   int state(std::size_t t, const std::vector<Embedded_vertex>& v) const
   {
     const Epick_point& q0 = v[tris_[t][0]].point;
@@ -201,8 +379,16 @@ private:
     const Epick_point& q2 = v[tris_[t][2]].point;
     if(internal::distortion::collinear_3(q0, q1, q2))
       return 0;
-    return internal::distortion::sign_against_normal(q0, q1, q2, reference(t, v)) > 0 ? 1 : -1;
+    if(internal::distortion::sign_against_normal(q0, q1, q2, reference(t, v)) <= 0)
+      return -1;
+    const double l = std::max({CGAL::squared_distance(q0, q1), CGAL::squared_distance(q1, q2),
+                               CGAL::squared_distance(q2, q0)});
+    const double twice_area = std::sqrt(CGAL::cross_product(q1 - q0, q2 - q0).squared_length());
+    return twice_area > sliver_ratio * l ? 1 : 0;
   }
+
+  static constexpr double sliver_ratio = 1e-4;
+  static constexpr double max_repair_energy = 100.0;
 
   double energy(std::size_t t, const std::vector<Embedded_vertex>& v) const
   {
@@ -217,39 +403,13 @@ private:
     return 0.25 * (s[0] * s[0] + s[1] * s[1] + 1 / (s[0] * s[0]) + 1 / (s[1] * s[1]));
   }
 
-  std::size_t bad_around(std::size_t a) const
+  // The point q (near the polycube) located on the polycube and on the other mesh; false when
+  // it cannot be placed.
+  bool place(const Epick_point& q, Embedded_vertex& e) const
   {
-    std::size_t b = 0;
-    for(std::size_t t : incident_[a])
-      if(state(t, v_) <= 0)
-        ++b;
-    return b;
-  }
-
-  double local_energy(std::size_t a) const
-  {
-    double e = 0;
-    for(std::size_t t : incident_[a]) {
-      const double area = std::sqrt(CGAL::squared_area(pts_[tris_[t][0]], pts_[tris_[t][1]], pts_[tris_[t][2]]));
-      e += area * (state(t, v_) > 0 ? energy(t, v_) : 1e30);
-    }
-    return e;
-  }
-
-  // Moves vertex a by `step` towards the mean of its neighbours on the polycube, then onto the
-  // polycube and the other mesh; false when it does not move.
-  bool propose(std::size_t a, double step)
-  {
-    if(ring_[a].empty())
-      return false;
-    double m[3] = {0, 0, 0};
-    for(std::size_t b : ring_[a])
-      for(int k = 0; k < 3; ++k)
-        m[k] += v_[b].on_polycube[k] / double(ring_[a].size());
-    const Epick_point& p = v_[a].on_polycube;
-    const Epick_point q(p.x() + step * (m[0] - p.x()), p.y() + step * (m[1] - p.y()), p.z() + step * (m[2] - p.z()));
     const Polycube_map_location loc = to_.locate(q);
-    Embedded_vertex e;
+    if(loc.original_face >= fp_.size())
+      return false;
     e.face = loc.original_face;
     double sum = 0;
     for(int k = 0; k < 3; ++k) {
@@ -263,9 +423,6 @@ private:
                           e.barycentric[0] * t[0].y() + e.barycentric[1] * t[1].y() + e.barycentric[2] * t[2].y(),
                           e.barycentric[0] * t[0].z() + e.barycentric[1] * t[1].z() + e.barycentric[2] * t[2].z());
     e.on_polycube = closest_on_polycube(q, loc);
-    if(e.point == v_[a].point)
-      return false;
-    v_[a] = e;
     return true;
   }
 
@@ -290,6 +447,13 @@ private:
   const Polycube_map& to_;
   const std::vector<std::array<Epick_point, 3>>& fp_;
   const std::vector<Epick_vector>& fn_;
+  std::vector<std::array<std::size_t, 3>> fv_;
+  using Triangle = Exact_predicates_inexact_constructions_kernel::Triangle_3;
+  using Tree = AABB_tree<AABB_traits<Exact_predicates_inexact_constructions_kernel,
+                                     AABB_triangle_primitive<Exact_predicates_inexact_constructions_kernel,
+                                                             std::vector<Triangle>::const_iterator>>>;
+  std::vector<Triangle> mesh_triangles_;
+  std::unique_ptr<Tree> tree_;
   std::vector<std::vector<std::size_t>> incident_;
   std::vector<std::vector<std::size_t>> ring_;
   double scale_ = 1;
