@@ -6,6 +6,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <CGAL/Polycube_cross_param/Polycube_io.h>
 #include <CGAL/Polycube_cross_param/User_polycube_map.h>
+#include <CGAL/polycube_cross_parameterize.h>
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -324,4 +325,57 @@ TEST(UserPolycube, OneFileLabelsBothAnimals)
               << (mb.coordinates_in_map ? "imposed in the map" : mb.in_map_problem) << ")\n";
     expect_consistent(mb, "animal_b onto " + name);
   }
+}
+
+namespace {
+
+// A shipped pair polycube (data/polycubes/NAME, in the source's frame) labels the source and the
+// aligned target with its structure and CGAL::polycube_cross_parameterize() certifies the pair:
+// both polycube maps certified, the structures equal, every chart map one to one.
+void expect_shipped_pair_certified(const std::string& source_name, const std::string& target_name,
+                                   const std::string& polycube_name, std::size_t planes)
+{
+  const Mesh source = read_mesh(pcp_test::shared_mesh(source_name));
+  const Mesh target = read_mesh(pcp_test::shared_mesh(target_name));
+  pcp::Cross_parameterization_options o;
+  o.polycube = pcp::read_polycube(std::string(PCP_TEST_DATA_DIR) + "/../../data/polycubes/" + polycube_name);
+  const pcp::Polycube_surface<> s(*o.polycube);
+  EXPECT_EQ(s.planes().size(), planes) << polycube_name;
+  const pcp::Cross_parameterization_result r = CGAL::polycube_cross_parameterize(source, target, o);
+  ASSERT_TRUE(r.computed()) << r.failed_stage << ": " << r.failure;
+  for(const auto* charts : {&r.cross_map.phi_charts, &r.cross_map.phi_inverse_charts})
+    for(const pcp::Phi_chart_report& c : *charts)
+      if(!c.one_to_one)
+        std::cout << (charts == &r.cross_map.phi_charts ? "Phi" : "Phi^-1") << " not one to one on chart " << c.chart
+                  << " (image chart " << c.image_chart << ", " << c.corners << " corners): " << c.method << ", "
+                  << c.flipped << " flipped, " << c.bad_boundary << " boundary edges off their side\n";
+  EXPECT_TRUE(r.cross_map.source_certified);
+  EXPECT_TRUE(r.cross_map.target_certified);
+  EXPECT_EQ(r.cross_map.charts, planes);
+  EXPECT_EQ(r.cross_map.charts_not_one_to_one, 0u);
+  EXPECT_TRUE(r.bijective);
+  EXPECT_EQ(r.cross_map.source_to_target.size(), num_vertices(source));
+  EXPECT_EQ(r.cross_map.target_to_source.size(), num_vertices(target));
+  std::cout << source_name << " -> " << target_name << " with " << polycube_name << ": bijective " << r.bijective
+            << ", " << r.cross_map.charts << " charts, " << r.cross_map.corners << " corners, cross map E_angle "
+            << r.cross_map.distortion.e_angle << ", E_area " << r.cross_map.distortion.e_area << ", flipped "
+            << r.cross_map.distortion.flipped << "; " << r.total_seconds << " s\n";
+}
+
+} // namespace
+
+// data/polycubes/camel_horse.polycube (hand-made, camel frame; the automatic pairing fails on
+// this pair): the pair is certified through it.
+TEST(UserPolycube, ShippedCamelHorsePolycubeCertifiesThePair)
+{
+  PCP_REQUIRE_MESH_DIR();
+  expect_shipped_pair_certified("camel_closed_cgal.off", "horse_closed_vhacd.off", "camel_horse.polycube", 26);
+}
+
+// data/polycubes/spot_blub.polycube (hand-made, spot's frame; the automatic pairing reaches 34
+// of 37 charts on this pair): the pair is certified through it.
+TEST(UserPolycube, ShippedSpotBlubPolycubeCertifiesThePair)
+{
+  PCP_REQUIRE_MESH_DIR();
+  expect_shipped_pair_certified("spot.obj", "blub_cinolib.obj", "spot_blub.polycube", 10);
 }

@@ -163,7 +163,9 @@ struct User_polycube_options
   std::size_t maximum_samples = 120000; ///< upper bound of the number of polycube triangles
   /// Options of the labeling transfer (those of `pair_target_labeling()`; `source_labeling` is not
   /// used), with other defaults than for a pair of meshes, since a polycube is far from the mesh:
-  /// `distance_scale` 0.05, `normal_weight` 1, `neighbours` 200 (measured on the generated animal).
+  /// `distance_scale` 0.05, `normal_weight` 1, `neighbours` 200 (measured on the generated animal);
+  /// the deformation options (`deformation_iterations` 10) shrink-wrap the subdivided polycube
+  /// onto the mesh before the transfer.
   Pair_polycube_options pairing = internal::user_polycube::default_pairing();
   /// Options of the polycube map.
   Polycube_map_options map;
@@ -338,9 +340,15 @@ The polycube is placed in the mesh's frame (`User_polycube_options::placement`);
 triangles, each labelled with the direction of its squarelet's outward normal, so that its charts
 are the polycube's planes. That labeling must be valid (every plane a disk: a plane with a hole,
 e.g. the bottom of a box with a leg under its middle, cannot be a chart; make the part flush with
-a side instead). `pair_target_labeling()`'s machinery then labels the mesh by the polycube's
-chart ids (nearest chart, then Potts graph cuts, with the chart-aware repair), and the result is
-accepted only when `compare_chart_structures()` finds the same structure.
+a side instead). The triangulated polycube is mapped onto the mesh's bounding box and
+shrink-wrapped onto the mesh (the pairing's non-rigid deformation,
+`Pair_polycube_options::deformation_iterations` of `User_polycube_options::pairing`; 0 keeps the
+bounding-box map), so that thin parts (legs, a neck) lie on their boxes. `pair_target_labeling()`'s
+machinery then labels the mesh by the polycube's chart ids (nearest chart, then Potts graph cuts,
+with the chart-aware repair), and the result is accepted only when `compare_chart_structures()`
+finds the same structure. A polycube grid vertex shared by more than three planes is a corner a
+transferred labeling rarely reproduces (it splits into two corners of three charts): hand-made
+polycubes should avoid them (see `data/polycubes/camel_horse.polycube`).
 \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map
 \param tm the closed triangle mesh
 \param polycube a valid polycube, with the mesh's orientation
