@@ -174,7 +174,7 @@ int main(int argc, char** argv)
       std::cout << " |" << std::endl;
       // cells: 1 voxels, 2 labeling, 3 polycube, 4 cuts, 5 embedding, 6 relaxation, 7 certificate,
       // 8 E_angle, 9 E_area, 10 L2, 11 bijective.
-      if(cells.size() >= 12 && cells[11].find("yes") != std::string::npos) {
+      if(lab.empty() && cells.size() >= 12 && cells[11].find("yes") != std::string::npos) {
         e_angles.push_back(std::atof(cells[8].c_str()));
         e_areas.push_back(std::atof(cells[9].c_str()));
       }
@@ -184,8 +184,12 @@ int main(int argc, char** argv)
       const std::size_t n = v.size();
       return n == 0 ? 0.0 : (n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
     };
-    std::cout << "\n" << e_angles.size() << " of " << names.size() << " rows certified bijective; over them median E_angle "
-              << median(e_angles) << ", median E_area " << median(e_areas) << "\n";
+    std::size_t automatic = 0;
+    for(const std::string& spec : names)
+      automatic += spec.find('=') == std::string::npos;
+    std::cout << "\n" << e_angles.size() << " of " << automatic
+              << " rows with the automatic labeling certified bijective; over them median E_angle " << median(e_angles)
+              << ", median E_area " << median(e_areas) << "\n";
   }
   if(!scaling.empty()) {
     Mesh base;

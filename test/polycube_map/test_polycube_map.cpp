@@ -476,10 +476,10 @@ TEST(PolycubeMap, PlaneCoordinatesOptimisedWithTheMap)
 
 TEST(PolycubeMap, MaxplanckCertifiedOrPreciseFailure)
 {
-  // maxplanck: the automatic labeling is valid (disks, turning numbers), but its arcs order the
-  // planes of axis Y in cycles of two (two arcs between the same two planes, in opposite
-  // directions), and reversing any of them makes a chart turn by another angle than 360 degrees:
-  // the labeling has no polycube. Either the map is certified or the failure names the conflict.
+  // maxplanck: the automatic labeling is valid (disks, turning numbers), but the order of its
+  // planes of axis Y has a cycle (arc 61 between charts 15 and 27 against a separation of the
+  // sides of a non-simple chart polygon) that only reversals breaking a chart's turning would
+  // break. Either the map is certified or the failure names the conflict.
   PCP_REQUIRE_MESH_DIR();
   Mesh m;
   ASSERT_TRUE(CGAL::IO::read_polygon_mesh(pcp_test::shared_mesh("maxplanck_closed_nf25k.off"), m));

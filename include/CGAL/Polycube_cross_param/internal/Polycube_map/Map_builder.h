@@ -550,10 +550,13 @@ public:
                         std::to_string(chain_charts_[k][1]) + ")";
           }
           if(separations > 0)
-            conflict += " and " + std::to_string(separations) + " separation(s) of chart sides";
+            conflict += " and " + std::to_string(separations) + " separation(s) of the sides of a chart";
           conflict += " of axis " + std::to_string(axis) +
-                      " order the planes in a cycle, and reversing any of them makes one of its charts turn by"
-                      " another angle than 360 degrees (the labeling has no polycube)";
+                      " order the planes in a cycle, and reversing any of the arcs makes one of its charts turn by"
+                      " another angle than 360 degrees";
+          conflict += separations > 0 ? " (the separations are chosen one at a time, by the mesh's margin, with no"
+                                        " backtracking)"
+                                      : " (the labeling has no polycube)";
         }
         if(weakest == npos)
           throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
