@@ -190,10 +190,13 @@ void expect_identity(const std::string& name, double max_hausdorff_percent)
       const pcp::Remeshing_hausdorff h = pcp::remeshing_hausdorff(c.source, c.target, r);
       EXPECT_LT(h.source.percent, max_hausdorff_percent) << name;
       EXPECT_LT(h.target.percent, max_hausdorff_percent) << name;
-      // Same surfaces up to 1e-6 before the flip repair, which moves vertices on each side on its
-      // own. The cross map is not yet deterministic from run to run (same binary and input:
-      // source side 1.02-1.12 %, target side within 10 % of it; open problem): 25 % here.
-      EXPECT_NEAR(h.source.percent, h.target.percent, 0.25 * h.source.percent) << name;
+      // Same surfaces up to 1e-6 (the flip repair moves a sample on both sides at once), sampled
+      // alike (remeshing_hausdorff reseeds CGAL's default generator, from which CGAL 5.5 draws the
+      // points inside the faces: that, not the cross map, was the run-to-run spread).
+      EXPECT_NEAR(h.source.percent, h.target.percent, 0.05 * h.source.percent) << name;
+      const pcp::Remeshing_hausdorff again = pcp::remeshing_hausdorff(c.source, c.target, r);
+      EXPECT_EQ(again.source.percent, h.source.percent) << name << ": the distance is reproducible";
+      EXPECT_EQ(again.target.percent, h.target.percent) << name;
       std::printf("[ remesh   ] %s identity samples 4: %zu vertices, %zu triangles, Hausdorff %.3f %% "
                   "(remesh->mesh %.3f %%, mesh->remesh %.3f %%)\n",
                   name.c_str(), r.source_points.size(), r.triangles.size(), h.source.percent,
@@ -361,7 +364,9 @@ TEST(CompatibleRemeshing, AnimalPair)
 // Known failure: the quality the pair should reach. Measured 2026-12-13 16:37 (default options,
 // sampling by length): both maps certified, no chart of Phi left not one-to-one, source side 0
 // flipped at samples 2, 4 and 8, target side 0, 5 of 4044 and 30 of 12936 after the repair (10, 35
-// and 118 before); Hausdorff 1.8 % / 2.4 % at samples 4. Enable when the target flips are gone.
+// and 118 before); Hausdorff 1.8 % / 2.4 % at samples 4. 19:10 (the best of all candidate moves
+// kept, towards the incident triangles' centroids too): target side 4 of 4044 at samples 4
+// (pair_cross_map_table --remesh 4). Enable when the target flips are gone.
 TEST(CompatibleRemeshing, DISABLED_AnimalPairQuality)
 {
   const Pair_case& c = pair_case("animal_a.off", "animal_b.off");
