@@ -296,3 +296,28 @@ TEST(PairPolycube, StructureComparisonDetectsAMissingChart)
   EXPECT_FALSE(other.same);
   EXPECT_FALSE(other.message.empty());
 }
+
+// camel/horse: the camel's labeling (31 charts after the merges of the cross map) carried to the
+// horse needs the local structure repair (before it, one chart touched the big side chart in two
+// runs: neighbours 8 9 0 20 0 for 8 9 20 0, and the horse labeling had violations). Parts only
+// the camel has show as charts of the camel's labeling merged into neighbours (chart_removals)
+// before the shared structure is reached, not as charts of that structure.
+TEST(PairPolycube, CamelHorseShareOneStructure)
+{
+  PCP_REQUIRE_MESH_DIR();
+  const Mesh s = load(pcp_test::shared_mesh("camel_closed_cgal.off"));
+  const Mesh t = load(pcp_test::shared_mesh("horse_closed_vhacd.off"));
+  const pcp::Alignment al = pcp::align_meshes(s, t, {}, pcp::Alignment_options());
+  const pcp::Cross_map_result r = pcp::compute_cross_map(s, t, al.matrix);
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_TRUE(r.pairing.shared) << r.pairing.structure.message;
+  EXPECT_TRUE(r.pairing.source_check.valid()) << r.pairing.source_check.summary();
+  EXPECT_TRUE(r.pairing.target_check.valid()) << r.pairing.target_check.summary();
+  EXPECT_EQ(r.pairing.structure.source_charts, r.pairing.structure.target_charts);
+  EXPECT_EQ(r.pairing.structure.source_corners, r.pairing.structure.target_corners);
+  EXPECT_TRUE(r.source_certified) << r.source_map->certificate().message;
+  std::printf("camel/horse: %zu charts, %zu corners, leader %s, route %s, %zu charts merged, target map %s, %zu charts "
+              "of Phi not one to one, bijective %d\n",
+              r.charts, r.corners, r.leader.c_str(), r.pairing.route.c_str(), r.chart_removals,
+              r.target_certified ? "certified" : "not certified", r.charts_not_one_to_one, int(r.bijective));
+}
