@@ -297,9 +297,10 @@ TEST(PairPolycube, StructureComparisonDetectsAMissingChart)
   EXPECT_FALSE(other.message.empty());
 }
 
-// camel/horse: the camel's labeling (31 charts after the merges of the cross map) carried to the
-// horse needs the local structure repair (before it, one chart touched the big side chart in two
-// runs: neighbours 8 9 0 20 0 for 8 9 20 0, and the horse labeling had violations). Parts only
+// camel/horse: the camel's labeling carried to the horse needs the local structure repair (before
+// it, even after 4 chart merges (31 charts) one chart touched the big side chart in two runs:
+// neighbours 8 9 0 20 0 for 8 9 20 0, and the horse labeling had violations; with it, measured: 37
+// charts, 70 corners after one merge). The camel's tail lies inside its big side chart. Parts only
 // the camel has show as charts of the camel's labeling merged into neighbours (chart_removals)
 // before the shared structure is reached, not as charts of that structure.
 TEST(PairPolycube, CamelHorseShareOneStructure)
