@@ -5,9 +5,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <CGAL/Polycube_cross_param/Alignment.h>
 #include <CGAL/Polycube_cross_param/Cross_map.h>
+#include <CGAL/Polycube_cross_param/Polycube_io.h>
 #include <CGAL/Polycube_cross_param/Polycube_labeling.h>
 #include <CGAL/Polycube_cross_param/Procedural_textures.h>
 #include <CGAL/Polycube_cross_param/Texture_transfer.h>
+#include <CGAL/Polycube_cross_param/User_polycube_map.h>
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -15,6 +17,7 @@
 #include "test_support.h"
 #include "texture/texture_test_util.h"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -288,15 +291,19 @@ TEST(TextureTransfer, SourceLayoutSplitsAlmostEveryTriangle)
     }
 }
 
-TEST(TextureTransfer, AnimalPairCarriesASmoothFunctionWithinTwoPercent)
+namespace {
+
+// A smooth function of the source's position (colour by position) baked into the atlas of the
+// source polycube and carried to the target through the cross map: at every corner of the
+// textured target that is a target vertex (outside clamped triangles), the texture there differs
+// from the function at the corresponding source point by at most 2% of its range; the atlas's
+// gutters are seamless (2/255). At most `max_clamped` target triangles are clamped.
+void expect_transfer_within_two_percent(const Mesh& a, const Mesh& t, const pcp::Cross_map_result& cm,
+                                        const std::string& name, std::size_t max_clamped)
 {
-  Mesh a, t;
-  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(pcp_test::generated_mesh("animal_a.off"), a));
-  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(pcp_test::generated_mesh("animal_b.off"), t));
-  const pcp::Alignment al = pcp::align_meshes(a, t, {});
-  const pcp::Cross_map_result cm = pcp::compute_cross_map(a, t, al.matrix);
-  ASSERT_TRUE(cm.failure.empty()) << cm.failure;
-  ASSERT_TRUE(cm.source_map && cm.source_map->polycube());
+  ASSERT_TRUE(cm.failure.empty()) << name << ": " << cm.failure;
+  ASSERT_TRUE(cm.source_map && cm.source_map->polycube()) << name;
+  ASSERT_EQ(cm.target_to_source.size(), num_vertices(t)) << name;
   const Surface surface(*cm.source_map->polycube());
   const Texturing tx(*cm.source_map, surface, a);
   Atlas atlas(surface);
@@ -304,6 +311,9 @@ TEST(TextureTransfer, AnimalPairCarriesASmoothFunctionWithinTwoPercent)
   const auto spts = pcp::vertex_points(a);
   const pcp::Position_color f = position_color_of(a);
   (void)tx.bake(atlas, [&](std::size_t face, const std::array<double, 3>& b) { return f(point_at(stris, spts, face, b)); });
+  const pcp_test::Seam_report seams = pcp_test::measure_seams(atlas);
+  EXPECT_LE(seams.gutter_vs_neighbour, 2.0 / 255 + 1e-12) << name;
+  EXPECT_LE(seams.bilinear_on_edge, 2.0 / 255 + 1e-12) << name;
   // Target UVs from the target vertices' points on the source polycube.
   std::vector<pcp::Polycube_point> points;
   for(const pcp::Surface_location& l : cm.target_to_source)
@@ -311,7 +321,7 @@ TEST(TextureTransfer, AnimalPairCarriesASmoothFunctionWithinTwoPercent)
   const pcp::Squarelet_unfolder<> unfolder(surface);
   const auto ttris = pcp::index_triangles(t);
   const pcp::Polycube_uv_layout layout = pcp::layout_on_polycube(unfolder, ttris, points);
-  EXPECT_LT(layout.clamped.size(), ttris.size() / 50 + 1); // measured: 118 of 8824
+  EXPECT_LE(layout.clamped.size(), max_clamped) << name;
   std::vector<bool> clamped(ttris.size(), false);
   for(std::size_t k : layout.clamped)
     clamped[k] = true;
@@ -331,15 +341,68 @@ TEST(TextureTransfer, AnimalPairCarriesASmoothFunctionWithinTwoPercent)
       worst = std::max(worst, pcp_test::color_diff({{s[0], s[1], s[2]}}, f(cm.target_to_source[sv.source_vertex].point)));
       ++checked;
     }
-  EXPECT_GT(checked, 3 * num_vertices(t));
-  EXPECT_LE(worst, 0.02);
-  std::cout << "animal pair: " << layout.clamped.size() << " of " << ttris.size() << " target triangles clamped, "
-            << layout.far.size() << " unfolded across more than two squarelet edges; largest difference at "
-            << checked << " corners: " << worst * 255 << "/255\n";
-  pcp::write_textured_obj((pcp_test::output_dir() / "animal_b_textured.obj").string(), tm);
-  const pcp::Textured_mesh back = pcp::read_textured_obj((pcp_test::output_dir() / "animal_b_textured.obj").string());
-  EXPECT_EQ(back.triangles.size(), tm.triangles.size());
-  EXPECT_EQ(back.texture, "t.png");
+  EXPECT_GT(checked, 3 * num_vertices(t) - 3 * max_clamped) << name;
+  EXPECT_LE(worst, 0.02) << name;
+  std::cout << name << ": " << layout.clamped.size() << " of " << ttris.size() << " target triangles clamped, "
+            << layout.far.size() << " unfolded across more than two squarelet edges; largest difference at " << checked
+            << " corners: " << worst * 255 << "/255; seams: gutter " << seams.gutter_vs_neighbour * 255
+            << "/255, bilinear on edges " << seams.bilinear_on_edge * 255 << "/255 over " << seams.edges << " edges\n";
+  pcp::write_textured_obj((pcp_test::output_dir() / (name + "_textured.obj")).string(), tm);
+  const pcp::Textured_mesh back = pcp::read_textured_obj((pcp_test::output_dir() / (name + "_textured.obj")).string());
+  EXPECT_EQ(back.triangles.size(), tm.triangles.size()) << name;
+  EXPECT_EQ(back.texture, "t.png") << name;
+}
+
+// The cross map of a shared-mesh pair through a shipped pair polycube (data/polycubes/...): both
+// meshes labelled with its structure, the target after the alignment.
+pcp::Cross_map_result cross_map_through_polycube(const Mesh& a, const Mesh& t, const std::string& polycube_name)
+{
+  const pcp::Polycube user = pcp::read_polycube(std::string(PCP_TEST_DATA_DIR) + "/../../data/polycubes/" + polycube_name);
+  const pcp::Alignment al = pcp::align_meshes(a, t, {});
+  Mesh aligned = t;
+  for(auto v : vertices(aligned)) {
+    const Kernel::Point_3& p = aligned.point(v);
+    const std::array<double, 3> q = pcp::transform_point(al.matrix, {{p.x(), p.y(), p.z()}});
+    aligned.point(v) = Kernel::Point_3(q[0], q[1], q[2]);
+  }
+  const pcp::User_polycube_labeling ls = pcp::label_mesh_from_polycube(a, user);
+  const pcp::User_polycube_labeling lt = pcp::label_mesh_from_polycube(aligned, user);
+  EXPECT_TRUE(ls.pairing.shared) << polycube_name << ": " << pcp::structure_problem(ls);
+  EXPECT_TRUE(lt.pairing.shared) << polycube_name << ": " << pcp::structure_problem(lt);
+  pcp::Cross_map_options o;
+  o.source_labels = ls.labels;
+  o.target_labels = lt.labels;
+  return pcp::compute_cross_map(a, t, al.matrix, o);
+}
+
+} // namespace
+
+TEST(TextureTransfer, AnimalPairCarriesASmoothFunctionWithinTwoPercent)
+{
+  Mesh a, t;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(pcp_test::generated_mesh("animal_a.off"), a));
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(pcp_test::generated_mesh("animal_b.off"), t));
+  const pcp::Alignment al = pcp::align_meshes(a, t, {});
+  const pcp::Cross_map_result cm = pcp::compute_cross_map(a, t, al.matrix);
+  expect_transfer_within_two_percent(a, t, cm, "animal_b", num_faces(t) / 50 + 1); // measured: 118 of 8824 clamped
+}
+
+// The real pairs through their shipped polycubes (issue 8 acceptance on camel -> horse and
+// spot -> blub): seamless atlas, the smooth function within 2% on the target.
+TEST(TextureTransfer, RealPairsCarryASmoothFunctionWithinTwoPercent)
+{
+  PCP_REQUIRE_MESH_DIR();
+  const std::array<std::array<const char*, 3>, 2> pairs{{{{"camel_closed_cgal.off", "horse_closed_vhacd.off", "camel_horse.polycube"}},
+                                                         {{"spot.obj", "blub_cinolib.obj", "spot_blub.polycube"}}}};
+  for(const auto& pr : pairs) {
+    Mesh a, t;
+    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(pcp_test::shared_mesh(pr[0]), a)) << pr[0];
+    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(pcp_test::shared_mesh(pr[1]), t)) << pr[1];
+    const pcp::Cross_map_result cm = cross_map_through_polycube(a, t, pr[2]);
+    EXPECT_TRUE(cm.bijective) << pr[0] << " -> " << pr[1];
+    const std::string name = std::filesystem::path(pr[1]).stem().string() + "_from_" + std::filesystem::path(pr[0]).stem().string();
+    expect_transfer_within_two_percent(a, t, cm, name, num_faces(t) / 200 + 1); // measured: horse 61 of 39698, blub 18 of 14208
+  }
 }
 
 #ifdef PCP_HAVE_TINYGLTF
