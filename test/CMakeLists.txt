@@ -13,6 +13,11 @@ function(pcp_add_gtest name)
   if(PCP_UNITY_BUILD)
     # One translation unit per binary (UNITY_BUILD_BATCH_SIZE 0: no batching).
     set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+    # GCC warns about a test fixture deriving from a type in an anonymous namespace when the
+    # fixture lies in an included file, which every .cpp is in a unity build.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${name} PRIVATE -Wno-subobject-linkage)
+    endif()
   endif()
   target_compile_definitions(${name} PRIVATE
     PCP_MESH_DIR_DEFAULT="${PCP_MESH_DIR}"
