@@ -81,7 +81,7 @@ json empty_report()
 int main(int argc, char** argv)
 {
   CLI::App app{"Cross-parameterize two closed meshes through one polycube structure and morph between them"};
-  std::string source_file, target_file, polycube_file, features_file, out_dir = "polycube_morph_out";
+  std::string source_file, target_file, polycube_file, features_file, transform_file, out_dir = "polycube_morph_out";
   std::size_t frames = 11, samples = 4;
   std::string texture_image;
   app.add_option("source", source_file, "source mesh (OFF, OBJ, PLY, STL); default: the generated animal_a.off");
@@ -89,6 +89,9 @@ int main(int argc, char** argv)
   app.add_option("--polycube", polycube_file,
                  "one polycube file for both meshes, with the source's orientation (default: automatic)");
   app.add_option("--features", features_file, "feature pairs (README: feature files): the alignment and the feature-constrained cross map");
+  app.add_option("--transform", transform_file,
+                 "alignment given by the user: a 4x4 (or 3x4) matrix, row-major, target to source (README: "
+                 "transform files); it wins over --features and the automatic alignment");
   app.add_option("--frames", frames, "number of morph frames, at least 2 (default 11)");
   app.add_option("--samples", samples, "samples per squarelet edge of the semi-regular mesh (default 4)");
   app.add_option("--out", out_dir, "output folder (default polycube_morph_out)");
@@ -152,6 +155,8 @@ int main(int argc, char** argv)
       inputs.push_back(features_file);
     if(!polycube_file.empty())
       inputs.push_back(polycube_file);
+    if(!transform_file.empty())
+      inputs.push_back(transform_file);
     if(!texture_image.empty())
       inputs.push_back(texture_image);
     std::vector<std::string> names{"source_on_target.off", "remesh_source.off", "remesh_target.off", "morph.glb",
@@ -204,6 +209,8 @@ int main(int argc, char** argv)
     pcp::Cross_parameterization_options options;
     if(!features_file.empty())
       options.features = pcp::read_feature_file(features_file);
+    if(!transform_file.empty())
+      options.alignment.user_matrix = pcp::read_affine_matrix_file(transform_file);
     if(!polycube_file.empty()) {
       const pcp::Polycube p = pcp::read_polycube(polycube_file);
       if(p.genus() != *rs.genus)

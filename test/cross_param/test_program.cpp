@@ -148,6 +148,50 @@ TEST(PolycubeMorphProgram, BadFeatureLineNamesFileAndLine)
   EXPECT_NE(r.err.find("nan.txt:2"), std::string::npos) << r.err;
 }
 
+// --transform FILE: 12 or 16 numbers, comments and CRLF allowed; errors are exit 2 with the file
+// (and the line of a bad token); a good file is the alignment used (method "user").
+TEST(PolycubeMorphProgram, TransformFileIsTheAlignmentOrBadInput)
+{
+  const std::string dir = temp_dir("transform");
+  const std::string blob = quote(pcp_test::generated_mesh("blob.off"));
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream f(dir + "/" + name, std::ios::binary);
+    f << text;
+    return quote(dir + "/" + name);
+  };
+  auto morph = [&](const std::string& transform) {
+    return run(blob + " " + blob + " --transform " + transform + " --frames 2 --samples 2 --out " + quote(dir + "/out"),
+               dir);
+  };
+  Program_run r = morph(write("token.txt", "1 0 0 0\n0 1 0 0 # fine\n0 0 x 0\n"));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("token.txt:3"), std::string::npos) << r.err;
+  r = morph(write("count.txt", "1 0 0 0\n0 1 0 0\n0 0 1\n"));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("12 or 16"), std::string::npos) << r.err;
+  r = morph(write("singular.txt", "1 0 0 0\n0 1 0 0\n0 0 0 0\n"));
+  EXPECT_EQ(r.status, 2) << r.err;
+  r = morph(write("last_row.txt", "1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 1 1\n"));
+  EXPECT_EQ(r.status, 2) << r.err;
+  r = morph(quote(dir + "/missing.txt"));
+  EXPECT_EQ(r.status, 2) << r.err;
+  // blob onto itself through a user identity (12 values, CRLF, comments): certified, method user
+  r = morph(write("identity.txt", "# identity\r\n1 0 0 0\r\n0 1 0 0 0 0 1 0 # two rows\r\n"));
+  EXPECT_EQ(r.status, 0) << r.err;
+#ifdef PCP_HAVE_JSON
+  nlohmann::json j;
+  {
+    std::ifstream in(dir + "/out/report.json");
+    ASSERT_NO_THROW(in >> j);
+  }
+  EXPECT_EQ(j["alignment"]["method"].get<std::string>(), "user");
+  const std::vector<double> m = j["alignment"]["matrix"].get<std::vector<double>>();
+  ASSERT_EQ(m.size(), 16u);
+  for(std::size_t k = 0; k < 16; ++k)
+    EXPECT_EQ(m[k], k % 5 == 0 ? 1.0 : 0.0) << k;
+#endif
+}
+
 TEST(PolycubeMorphProgram, OtherBadInputs)
 {
   const std::string dir = temp_dir("other");

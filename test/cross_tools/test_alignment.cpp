@@ -335,6 +335,34 @@ TEST(AutomaticAlignment, TurnsTheHorseToFaceLikeTheCow)
   EXPECT_EQ(rotate(chosen(a).rotation, {{0, 1, 0}}), (std::array<double, 3>{{0, 1, 0}}));
 }
 
+// The shipped user alignment of blub onto spot (data/transforms/blub_onto_spot.txt, a half turn
+// about y and a scale): blub's bounding box lands on spot's (same centre and diagonal), and blub's
+// long tail (its far end at -z) on spot's back (+z).
+TEST(UserAlignment, ShippedBlubOntoSpotFile)
+{
+  PCP_REQUIRE_MESH_DIR();
+  const PCP::Affine_matrix m =
+      PCP::read_affine_matrix_file(std::string(PCP_TEST_DATA_DIR) + "/../../data/transforms/blub_onto_spot.txt");
+  EXPECT_EQ(PCP::user_alignment(m).method, PCP::Alignment_method::user);
+  const Mesh spot = read_mesh(pcp_test::shared_mesh("spot.obj"));
+  Mesh blub = read_mesh(pcp_test::shared_mesh("blub_cinolib.obj"));
+  const CGAL::Bbox_3 before = CGAL::Polygon_mesh_processing::bbox(blub);
+  PCP::transform_mesh(blub, m);
+  const CGAL::Bbox_3 bs = CGAL::Polygon_mesh_processing::bbox(spot), bb = CGAL::Polygon_mesh_processing::bbox(blub);
+  for(int i = 0; i < 3; ++i)
+    EXPECT_NEAR(bs.min(i) + bs.max(i), bb.min(i) + bb.max(i), 1e-6) << "centre, axis " << i;
+  EXPECT_NEAR(bbox_diagonal(spot), bbox_diagonal(blub), 1e-6);
+  // blub's tail tip (its vertex of least z, at -1.91) becomes the vertex of greatest z, spot's back
+  EXPECT_LT(before.zmin(), -1.9);
+  const Mesh original = read_mesh(pcp_test::shared_mesh("blub_cinolib.obj"));
+  auto tip = *vertices(original).begin();
+  for(auto v : vertices(original))
+    if(original.point(v).z() < original.point(tip).z())
+      tip = v;
+  EXPECT_NEAR(blub.point(tip).z(), bb.zmax(), 1e-9);
+  EXPECT_GT(blub.point(tip).z(), bs.zmax() - 0.05 * bbox_diagonal(spot));
+}
+
 TEST(AutomaticAlignment, BringsTheDonutAxisOntoTheTorusAxis)
 {
   PCP_REQUIRE_MESH_DIR();

@@ -29,6 +29,7 @@ be a finite invertible affine matrix.
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -275,6 +276,61 @@ inline Alignment user_alignment(const Affine_matrix& m)
                      m[2] * (m[4] * m[9] - m[5] * m[8]);
   a.scale = std::cbrt(std::abs(det));
   return a;
+}
+
+/*!
+\brief reads a user transform (target to source) from a text file and checks it.
+
+The file holds the matrix row-major: 12 numbers (the first three rows; the last row is then
+0 0 0 1) or 16. Values may be spread over lines in any way; blank lines, CRLF and `#` comments
+(on their own line or after values) are allowed. For example, the horse turned to face +z
+like the camel (a half turn about y):
+\code
+-1 0  0 0
+ 0 1  0 0
+ 0 0 -1 0
+\endcode
+\param path the file
+\return the matrix (row-major, with its last row)
+\throws Cross_parameterization_error with code `cannot_open_file`; `not_a_number` (message
+        `file:line: `) for a token that is not a finite number; `invalid_transform` when the
+        file holds neither 12 nor 16 values, or as `user_alignment()`
+*/
+inline Affine_matrix read_affine_matrix_file(const std::string& path)
+{
+  using Code = Cross_parameterization_error_code;
+  std::ifstream in(path, std::ios::binary);
+  if(!in)
+    throw Cross_parameterization_error(Code::cannot_open_file, "", path);
+  std::vector<double> values;
+  std::string text;
+  int line_number = 0;
+  while(std::getline(in, text)) {
+    ++line_number;
+    const std::size_t hash = text.find('#');
+    if(hash != std::string::npos)
+      text.erase(hash);
+    std::istringstream tokens(text); // splits on spaces, tabs and the '\r' of CRLF
+    for(std::string t; tokens >> t;) {
+      double x = 0;
+      if(!internal::parse_finite_double(t, x))
+        throw Cross_parameterization_error(Code::not_a_number, "'" + t + "' is not a finite number",
+                                           path, line_number);
+      values.push_back(x);
+    }
+  }
+  if(values.size() != 12 && values.size() != 16)
+    throw Cross_parameterization_error(Code::invalid_transform,
+                                       "a transform file holds 12 or 16 values, this one " +
+                                           std::to_string(values.size()),
+                                       path);
+  Affine_matrix m{};
+  for(std::size_t k = 0; k < values.size(); ++k)
+    m[k] = values[k];
+  if(values.size() == 12)
+    m[15] = 1;
+  user_alignment(m); // throws when not affine or singular
+  return m;
 }
 
 /*!
