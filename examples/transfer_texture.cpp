@@ -52,13 +52,16 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 int main(int argc, char** argv)
 {
   CLI::App app{"Transfer a texture from a source mesh to a target mesh through the polycube"};
-  std::string source_file, target_file, polycube_file, features_file, texture_file, out_dir = "transfer_texture_out";
+  std::string source_file, target_file, polycube_file, features_file, transform_file, texture_file,
+      out_dir = "transfer_texture_out";
   pcp::Texture_transfer_options transfer_options;
   std::size_t frames = 9;
   app.add_option("source", source_file, "closed triangle mesh (OFF, OBJ, PLY, STL); an OBJ with vt and an MTL is textured")->required();
   app.add_option("target", target_file, "closed triangle mesh of the same genus")->required();
   app.add_option("--polycube", polycube_file, "a polycube file for both meshes, with the source's orientation (default: the automatic structure)");
   app.add_option("--features", features_file, "feature pairs (README: feature files) for the alignment");
+  app.add_option("--transform", transform_file,
+                 "alignment given by the user: a 4x4 (or 3x4) matrix, row-major, target to source (README: transform files)");
   app.add_option("--texture", texture_file, "image of the source's per-corner UVs (default: the MTL's map_Kd)");
   app.add_option("--out", out_dir, "output folder");
   app.add_option("--tile", transfer_options.atlas.tile_size, "texels per squarelet side (power of two; 0: automatic)");
@@ -91,13 +94,29 @@ int main(int argc, char** argv)
     }
     const bool image_texture = texture.has_image();
     const std::string image_file = texture.image_file;
+    // Never write over an input: every output name is checked against the input files.
+    for(const char* name : {"target.obj", "target.mtl", "source.obj", "source.mtl", "polycube_texture.png", "morph.glb",
+                            "report.json"})
+      for(const std::string& in :
+          {source_file, target_file, polycube_file, features_file, transform_file, texture_file, image_file,
+           texture.textured.material_file}) {
+        std::error_code ec;
+        if(!in.empty() && fs::equivalent(fs::path(out_dir) / name, in, ec)) {
+          std::cerr << "error: bad input: the output " << (fs::path(out_dir) / name).string()
+                    << " would overwrite the input " << in << '\n';
+          return 2;
+        }
+      }
     report["texture"] = image_texture ? image_file : std::string("procedural 3D checkerboard");
     // Cross map.
     auto t0 = Clock::now();
     std::vector<pcp::Located_feature_pair<Mesh>> pairs;
     if(!features_file.empty())
       pairs = pcp::read_feature_pairs(features_file, source, target);
-    const pcp::Alignment alignment = pcp::align_meshes(source, target, pairs);
+    pcp::Alignment_options alignment_options;
+    if(!transform_file.empty())
+      alignment_options.user_matrix = pcp::read_affine_matrix_file(transform_file);
+    const pcp::Alignment alignment = pcp::align_meshes(source, target, pairs, alignment_options);
     report["seconds"]["alignment"] = since(t0);
     t0 = Clock::now();
     pcp::Cross_map_options cross_options;
