@@ -278,6 +278,27 @@ TEST(PairPolycube, CowHorseShareOneStructure)
   EXPECT_EQ(cmp.source_charts, r.charts);
 }
 
+// A genus-1 pair of different meshes (the donut's axis is y, the torus's z: the alignment turns
+// it): one structure, both maps and Phi certified (measured through polycube_morph: 16 charts,
+// 32 corners, cross map E_angle 1.41, 7 s under load).
+TEST(PairPolycube, TorusDonutIsBijective)
+{
+  PCP_REQUIRE_MESH_DIR();
+  const Mesh s = load(pcp_test::shared_mesh("torus_cinolib.obj"));
+  const Mesh t = load(pcp_test::shared_mesh("donut_jsb.obj"));
+  const pcp::Alignment al = pcp::align_meshes(s, t, {}, pcp::Alignment_options());
+  const pcp::Cross_map_result r = pcp::compute_cross_map(s, t, al.matrix);
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_TRUE(r.pairing.shared) << r.pairing.structure.message;
+  EXPECT_TRUE(r.source_certified);
+  EXPECT_TRUE(r.target_certified);
+  EXPECT_EQ(r.charts_not_one_to_one, 0u);
+  EXPECT_TRUE(r.bijective);
+  ASSERT_TRUE(r.source_map);
+  EXPECT_EQ(r.source_map->genus(), 1);
+  std::printf("torus/donut: %zu charts, %zu corners, %zu charts merged\n", r.charts, r.corners, r.chart_removals);
+}
+
 TEST(PairPolycube, StructureComparisonDetectsAMissingChart)
 {
   const Mesh a = load(pcp_test::generated_mesh("animal_a.off"));
