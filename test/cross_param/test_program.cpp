@@ -48,25 +48,32 @@ std::string temp_dir(const std::string& name)
 
 std::string quote(const std::string& s) { return "'" + s + "'"; }
 
-// Runs polycube_morph with the arguments, stderr captured into a file.
-Program_run run(const std::string& args, const std::string& dir)
+// Runs a program with the arguments, stderr captured into a file.
+Program_run run_program(const std::string& program, const std::string& args, const std::string& dir)
 {
   Program_run r;
-#ifdef PCP_POLYCUBE_MORPH
   const std::string err = dir + "/stderr.txt";
-  const std::string cmd = quote(PCP_POLYCUBE_MORPH) + " " + args + " > " + quote(dir + "/stdout.txt") + " 2> " + quote(err);
+  const std::string cmd = quote(program) + " " + args + " > " + quote(dir + "/stdout.txt") + " 2> " + quote(err);
   const int s = std::system(cmd.c_str());
   r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
   std::ifstream in(err);
   std::stringstream ss;
   ss << in.rdbuf();
   r.err = ss.str();
+  return r;
+}
+
+// Runs polycube_morph with the arguments.
+Program_run run(const std::string& args, const std::string& dir)
+{
+#ifdef PCP_POLYCUBE_MORPH
+  return run_program(PCP_POLYCUBE_MORPH, args, dir);
 #else
   (void)args;
   (void)dir;
   ADD_FAILURE() << "built without the polycube_morph target";
+  return Program_run();
 #endif
-  return r;
 }
 
 struct Off
@@ -189,6 +196,51 @@ TEST(PolycubeMorphProgram, TransformFileIsTheAlignmentOrBadInput)
   ASSERT_EQ(m.size(), 16u);
   for(std::size_t k = 0; k < 16; ++k)
     EXPECT_EQ(m[k], k % 5 == 0 ? 1.0 : 0.0) << k;
+#endif
+}
+
+// transfer_texture never writes over an input: a target named target.obj in the output folder
+// is refused with exit 2 before anything is computed, and the file is left as it was.
+TEST(TransferTextureProgram, NeverOverwritesAnInput)
+{
+#ifdef PCP_TRANSFER_TEXTURE
+  const std::string dir = temp_dir("transfer_overwrite");
+  fs::copy_file(pcp_test::generated_mesh("blob.off"), dir + "/target.off");
+  {
+    // the blob as an OBJ named like the program's output
+    std::ifstream in(dir + "/target.off");
+    std::ofstream out(dir + "/target.obj");
+    std::string header;
+    std::size_t nv = 0, nf = 0, ne = 0;
+    in >> header >> nv >> nf >> ne;
+    for(std::size_t i = 0; i < nv; ++i) {
+      double x, y, z;
+      in >> x >> y >> z;
+      out << "v " << x << ' ' << y << ' ' << z << '\n';
+    }
+    for(std::size_t i = 0; i < nf; ++i) {
+      std::size_t k, a, b, c;
+      in >> k >> a >> b >> c;
+      out << "f " << a + 1 << ' ' << b + 1 << ' ' << c + 1 << '\n';
+    }
+  }
+  auto contents = [](const std::string& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  const std::string before = contents(dir + "/target.obj");
+  ASSERT_GT(before.size(), 100u);
+  const Program_run r = run_program(PCP_TRANSFER_TEXTURE,
+                                    quote(dir + "/target.off") + " " + quote(dir + "/target.obj") + " --out " + quote(dir),
+                                    dir);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("would overwrite the input"), std::string::npos) << r.err;
+  EXPECT_EQ(contents(dir + "/target.obj"), before);
+  EXPECT_FALSE(fs::exists(dir + "/polycube_texture.png"));
+#else
+  ADD_FAILURE() << "built without the transfer_texture target";
 #endif
 }
 
