@@ -271,7 +271,14 @@ public:
   void repair(std::vector<std::size_t>& id) const
   {
     seed_missing(id);
-    for(int pass = 0; pass < 4; ++pass) {
+    repair_contacts(id, 4);
+  }
+
+  // Up to `passes` rounds of connecting every chart id and fixing its contacts (wrong ones
+  // relabelled, missing ones created), until a round changes nothing; connected at the end.
+  void repair_contacts(std::vector<std::size_t>& id, int passes) const
+  {
+    for(int pass = 0; pass < passes; ++pass) {
       connect(id);
       const bool a = fix_contacts(id);
       connect(id);
@@ -434,18 +441,7 @@ private:
 
   bool bad(std::size_t a, std::size_t b) const { return a != b && !adjacent_[a][b]; }
 
-  void repair_after_edit(std::vector<std::size_t>& id) const
-  {
-    for(int pass = 0; pass < 2; ++pass) {
-      connect(id);
-      const bool a = fix_contacts(id);
-      connect(id);
-      const bool b = create_missing_contacts(id);
-      if(!a && !b)
-        break;
-    }
-    connect(id);
-  }
+  void repair_after_edit(std::vector<std::size_t>& id) const { repair_contacts(id, 2); }
 
   // Faces of target chart `chart` (of `st`) within `depth` rings of the seeds (the seeds in it
   // are ring 1).
