@@ -37,3 +37,7 @@ file(GLOB _pcp_suite_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/suites
 foreach(_f IN LISTS _pcp_suite_files)
   include(${_f})
 endforeach()
+
+# Longest tests first under ctest -j (their measured seconds as COST). Appended after every
+# suite's gtest_discover_tests, so ctest reads it once the discovered tests exist.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${PROJECT_SOURCE_DIR}/cmake/pcp_test_costs.cmake")
