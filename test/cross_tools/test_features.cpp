@@ -13,7 +13,7 @@
 #include <sstream>
 
 namespace PCP = CGAL::Polycube_cross_param;
-using Code = PCP::Cross_parameterization_error_code;
+using Cp_code = PCP::Cross_parameterization_error_code;
 using namespace pcp_cross_test;
 
 namespace {
@@ -33,7 +33,7 @@ PCP::Cross_parameterization_error parse_error(const std::string& text)
     return e;
   }
   ADD_FAILURE() << "no error for: " << text;
-  return PCP::Cross_parameterization_error(Code::write_failed);
+  return PCP::Cross_parameterization_error(Cp_code::write_failed);
 }
 
 // The unit cube [0,1]^3 as a triangle mesh (12 faces, 8 vertices).
@@ -80,23 +80,23 @@ TEST(FeatureFile, ReportsEveryErrorWithFileAndLine)
   struct Case
   {
     const char* text;
-    Code code;
+    Cp_code code;
     int line;
   };
   const Case cases[] = {
-      {"0 1\n2\n", Code::bad_token_count, 2},
-      {"0 1 2\n", Code::bad_token_count, 1},
-      {"1 2 3 4 5 6 7\n", Code::bad_token_count, 1},
-      {"\n\n0 x\n", Code::not_a_number, 3},
-      {"0 -1\n", Code::not_a_number, 1},
-      {"0 1.5\n", Code::not_a_number, 1},
-      {"0 1e2\n", Code::not_a_number, 1},
-      {"1 2 3 4 5 nan\n", Code::not_a_number, 1},
-      {"1 2 3 4 5 inf\n", Code::not_a_number, 1},
-      {"1 2 3 4 5 1e999\n", Code::not_a_number, 1},
-      {"1 2 3 4 5 6abc\n", Code::not_a_number, 1},
-      {"0 1\n1 2 3 4 5 6\n", Code::mixed_forms, 2},
-      {"1 2 3 4 5 6\n# c\n0 1\n", Code::mixed_forms, 3},
+      {"0 1\n2\n", Cp_code::bad_token_count, 2},
+      {"0 1 2\n", Cp_code::bad_token_count, 1},
+      {"1 2 3 4 5 6 7\n", Cp_code::bad_token_count, 1},
+      {"\n\n0 x\n", Cp_code::not_a_number, 3},
+      {"0 -1\n", Cp_code::not_a_number, 1},
+      {"0 1.5\n", Cp_code::not_a_number, 1},
+      {"0 1e2\n", Cp_code::not_a_number, 1},
+      {"1 2 3 4 5 nan\n", Cp_code::not_a_number, 1},
+      {"1 2 3 4 5 inf\n", Cp_code::not_a_number, 1},
+      {"1 2 3 4 5 1e999\n", Cp_code::not_a_number, 1},
+      {"1 2 3 4 5 6abc\n", Cp_code::not_a_number, 1},
+      {"0 1\n1 2 3 4 5 6\n", Cp_code::mixed_forms, 2},
+      {"1 2 3 4 5 6\n# c\n0 1\n", Cp_code::mixed_forms, 3},
   };
   for(const Case& c : cases) {
     const PCP::Cross_parameterization_error e = parse_error(c.text);
@@ -111,7 +111,7 @@ TEST(FeatureFile, ReportsEveryErrorWithFileAndLine)
     PCP::read_feature_file(pcp_test::test_data("features/no_such_file.txt"));
     ADD_FAILURE() << "no error";
   } catch(const PCP::Cross_parameterization_error& e) {
-    EXPECT_EQ(e.code(), Code::cannot_open_file);
+    EXPECT_EQ(e.code(), Cp_code::cannot_open_file);
     EXPECT_EQ(e.exit_status(), 2);
   }
 }
@@ -119,13 +119,13 @@ TEST(FeatureFile, ReportsEveryErrorWithFileAndLine)
 TEST(FeatureFile, EveryCodeHasItsOwnMessage)
 {
   std::set<std::string> seen;
-  for(int c = static_cast<int>(Code::cannot_open_file); c <= static_cast<int>(Code::write_failed);
+  for(int c = static_cast<int>(Cp_code::cannot_open_file); c <= static_cast<int>(Cp_code::write_failed);
       ++c) {
-    const std::string m = PCP::message(static_cast<Code>(c));
+    const std::string m = PCP::message(static_cast<Cp_code>(c));
     EXPECT_NE(m, "unknown cross-parameterization error");
     EXPECT_TRUE(seen.insert(m).second) << m;
   }
-  EXPECT_EQ(PCP::kind(Code::write_failed), PCP::Failure_kind::method_failed);
+  EXPECT_EQ(PCP::kind(Cp_code::write_failed), PCP::Failure_kind::method_failed);
 }
 
 TEST(FeatureFile, LocatesIndexPairsAndRejectsOutOfRangeIndices)
@@ -144,7 +144,7 @@ TEST(FeatureFile, LocatesIndexPairsAndRejectsOutOfRangeIndices)
       PCP::locate_feature_pairs(parse(text), cube, cube);
       ADD_FAILURE() << "no error";
     } catch(const PCP::Cross_parameterization_error& e) {
-      EXPECT_EQ(e.code(), Code::index_out_of_range);
+      EXPECT_EQ(e.code(), Cp_code::index_out_of_range);
       EXPECT_EQ(e.line(), 2);
       EXPECT_EQ(std::string(e.what()).rfind("f.txt:2: ", 0), 0u) << e.what();
     }

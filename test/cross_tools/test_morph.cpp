@@ -24,23 +24,23 @@
 #include <iostream>
 
 namespace PCP = CGAL::Polycube_cross_param;
-using Code = PCP::Cross_parameterization_error_code;
+using Cp_code = PCP::Cross_parameterization_error_code;
 using namespace pcp_cross_test;
 
 namespace {
 
 // A compatible pair: a mesh and the same connectivity deformed (a twist and a bulge), far from the
 // origin.
-struct Pair
+struct Morph_pair
 {
   std::vector<Point> source, target;
   std::vector<PCP::Index_triangle> triangles;
   double diagonal = 0;
 };
 
-Pair make_pair_from(const Mesh& m, double offset)
+Morph_pair make_pair_from(const Mesh& m, double offset)
 {
-  Pair p;
+  Morph_pair p;
   p.triangles = PCP::index_triangles(m);
   p.diagonal = bbox_diagonal(m);
   for(const Point& q : PCP::vertex_points(m)) {
@@ -52,7 +52,7 @@ Pair make_pair_from(const Mesh& m, double offset)
   return p;
 }
 
-std::string temp_dir(const std::string& name)
+std::string morph_temp_dir(const std::string& name)
 {
   const std::filesystem::path d =
       std::filesystem::path(PCP_BINARY_DIR) / "test_output" / "cross_tools" / name;
@@ -80,7 +80,7 @@ TEST(LinearInterpolation, InterpolatesAndKeepsTheEndsExact)
     PCP::Linear_interpolation<Point>(a, {Point(0, 0, 0)});
     ADD_FAILURE() << "no error";
   } catch(const PCP::Cross_parameterization_error& e) {
-    EXPECT_EQ(e.code(), Code::incompatible_positions);
+    EXPECT_EQ(e.code(), Cp_code::incompatible_positions);
   }
   const std::vector<double> t = PCP::frame_times(5);
   EXPECT_EQ(t, (std::vector<double>{0, 0.25, 0.5, 0.75, 1}));
@@ -104,9 +104,9 @@ TEST(MorphFrames, WritesNumberedOffFramesThatReadBack)
   EXPECT_EQ(PCP::frame_file_name(12, 2000), "frame_0012.off");
   Mesh m;
   CGAL::make_icosahedron(m, Point(0, 0, 0), 1.0);
-  const Pair p = make_pair_from(m, 1e3);
+  const Morph_pair p = make_pair_from(m, 1e3);
   const PCP::Linear_interpolation<Point> lin(p.source, p.target);
-  const std::string dir = temp_dir("frames");
+  const std::string dir = morph_temp_dir("frames");
   const auto paths = PCP::write_morph_frames_off(dir, p.triangles, lin, 11);
   ASSERT_EQ(paths.size(), 11u);
   EXPECT_EQ(std::filesystem::path(paths[10]).filename().string(), "frame_010.off");
@@ -129,13 +129,13 @@ TEST(MorphFrames, WritesNumberedOffFramesThatReadBack)
     PCP::write_morph_frames_off(dir, bad, lin, 3);
     ADD_FAILURE() << "no error";
   } catch(const PCP::Cross_parameterization_error& e) {
-    EXPECT_EQ(e.code(), Code::incompatible_positions);
+    EXPECT_EQ(e.code(), Cp_code::incompatible_positions);
   }
   try {
     PCP::write_triangle_off(dir, p.source, p.triangles); // a folder, not a file
     ADD_FAILURE() << "no error";
   } catch(const PCP::Cross_parameterization_error& e) {
-    EXPECT_EQ(e.code(), Code::write_failed);
+    EXPECT_EQ(e.code(), Cp_code::write_failed);
     EXPECT_EQ(e.kind(), PCP::Failure_kind::method_failed);
   }
 }
@@ -173,9 +173,9 @@ TEST(MorphGltf, LoadsBackAndReproducesTheFrames)
     CGAL::make_icosahedron(m, Point(0, 0, 0), 1.0);
   for(double offset : {0.0, 1e4}) {
     SCOPED_TRACE("offset " + std::to_string(offset));
-    const Pair p = make_pair_from(m, offset);
+    const Morph_pair p = make_pair_from(m, offset);
     const PCP::Linear_interpolation<Point> lin(p.source, p.target);
-    const std::string dir = temp_dir("gltf");
+    const std::string dir = morph_temp_dir("gltf");
     const std::size_t count = 11;
     const auto t0 = std::chrono::steady_clock::now();
     const auto frames = PCP::write_morph_frames_off(dir, p.triangles, lin, count);
