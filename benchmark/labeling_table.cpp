@@ -1,6 +1,9 @@
-// labeling_table [MESH...] [--compactness C] [--fidelity W] [--lookahead WIDTH TRIALS] [--max-seconds S] [--out DIR]
-// (--compactness C: only that value instead of the default schedule; --lookahead and --max-seconds
-// set Labeling_options::lookahead_width / lookahead_trials and max_seconds). 'misfit' is the
+// labeling_table [MESH...] [--compactness C] [--fidelity W] [--lookahead WIDTH TRIALS] [--max-trials N]
+//                [--max-seconds S] [--no-ridges] [--out DIR]
+// (--compactness C: only that value instead of the default schedule; --lookahead, --max-trials and
+// --max-seconds set Labeling_options::lookahead_width / lookahead_trials, max_trials (0: no
+// limit) and max_seconds). 'total trials' are the candidate edits of all attempts, 'cpu s' the
+// process CPU time of the labeling. 'misfit' is the
 // area-weighted mean of 1 - n.d (face normal against its label's direction).
 // Automatic six-direction polycube labeling (normals, Potts graph cut, validity repair) of each
 // mesh; prints a table: faces, charts after each step, repair rounds, validity (the violation
@@ -15,6 +18,8 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <cstdio>
+#include <ctime>
+#include <limits>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -39,8 +44,13 @@ int main(int argc, char** argv)
     else if(a == "--lookahead" && i + 2 < argc) {
       options.lookahead_width = std::size_t(std::atoi(argv[++i]));
       options.lookahead_trials = std::size_t(std::atoi(argv[++i]));
+    } else if(a == "--max-trials" && i + 1 < argc) {
+      const long n = std::atol(argv[++i]);
+      options.max_trials = n > 0 ? std::size_t(n) : std::numeric_limits<std::size_t>::max();
     } else if(a == "--max-seconds" && i + 1 < argc)
       options.max_seconds = std::atof(argv[++i]);
+    else if(a == "--no-ridges")
+      options.ridge_cuts = false;
     else if(a == "--out" && i + 1 < argc)
       out_dir = argv[++i];
     else
@@ -61,7 +71,7 @@ int main(int argc, char** argv)
   if(!out_dir.empty())
     fs::create_directories(out_dir);
   std::printf("| mesh | faces | charts (normals) | charts (graph cut) | charts (final) | repair rounds / edits / trials "
-              "| compactness, absorb ratio, fidelity weight (attempts) | misfit (normals -> final) | result | graph cut s | repair s |\n|---|---:|---:|---:|---:|---|---|---|---|---:|---:|\n");
+              "| compactness, absorb ratio, fidelity weight (attempts) | misfit (normals -> final) | result | graph cut s | repair s | total trials | cpu s |\n|---|---:|---:|---:|---:|---|---|---|---|---:|---:|---:|---:|\n");
   int status = 0;
   for(const std::string& file : files) {
     Mesh m;
@@ -72,12 +82,14 @@ int main(int argc, char** argv)
       status = 2;
       continue;
     }
+    const std::clock_t cpu0 = std::clock();
     const pcp::Labeling_result r = pcp::compute_polycube_labeling(m, options);
-    std::printf("| %s | %zu | %zu | %zu | %zu | %zu / %zu / %zu | %g, %g, %g (%zu) | %.3f -> %.3f | %s | %.2f | %.2f |\n",
+    const double cpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+    std::printf("| %s | %zu | %zu | %zu | %zu | %zu / %zu / %zu | %g, %g, %g (%zu) | %.3f -> %.3f | %s | %.2f | %.2f | %zu | %.2f |\n",
                 fs::path(file).filename().string().c_str(), std::size_t(num_faces(m)), r.charts_by_normals,
                 r.charts_after_graph_cut, r.charts, r.repair_rounds, r.repair_edits, r.repair_trials,
-                r.compactness, r.absorb_ratio, r.fidelity_weight, r.attempts, r.misfit_by_normals, r.misfit, (r.check.summary() + (r.timed_out ? " (time budget spent)" : "")).c_str(), r.seconds_graph_cut,
-                r.seconds_repair);
+                r.compactness, r.absorb_ratio, r.fidelity_weight, r.attempts, r.misfit_by_normals, r.misfit, (r.check.summary() + (r.ridge_cuts ? " (ridge cuts)" : "") + (r.budget_spent ? " (trial budget spent)" : "") + (r.timed_out ? " (time budget spent)" : "")).c_str(), r.seconds_graph_cut,
+                r.seconds_repair, r.total_trials, cpu);
     std::fflush(stdout);
     for(std::size_t k = 0; k < r.check.violations.size() && k < 5; ++k)
       std::fprintf(stderr, "  %s: %s\n", fs::path(file).filename().string().c_str(),

@@ -399,14 +399,49 @@ TEST(LabelingAutomatic, GeneratedShapesAndRealMeshesBecomeValid)
   }
 }
 
+// The generated genus2.off: the rings around its handles are cut by ridges (the attempts with
+// Labeling_options::ridge_cuts, after the plain ones stayed invalid with degenerate edges at the
+// steps). The labeling is a function of the mesh and the options only (the budget counts trials,
+// not seconds): genus2.off twice gives the same labels and trial count, and a small trial
+// budget is honoured and repeatable too.
+TEST(LabelingAutomatic, RingsCutByRidgesAndTrialBudgetIsDeterministic)
+{
+  const std::string genus2 = pcp_test::generated_mesh("genus2.off");
+  ASSERT_TRUE(std::filesystem::exists(genus2)) << genus2;
+  const Mesh m = read_any(genus2);
+  const pcp::Labeling_result a = pcp::compute_polycube_labeling(m);
+  const pcp::Labeling_result b = pcp::compute_polycube_labeling(m);
+  std::cout << "genus2.off: " << a.check.summary() << ", " << a.attempts << " attempts, " << a.total_trials
+            << " trials, ridge cuts " << a.ridge_cuts << "\n";
+  EXPECT_TRUE(a.check.valid()) << a.check.summary();
+  EXPECT_TRUE(a.ridge_cuts);
+  EXPECT_EQ(a.check.count[std::size_t(pcp::Labeling_violation_code::degenerate_edge)], 0u);
+  EXPECT_FALSE(a.budget_spent);
+  EXPECT_EQ(a.labels, b.labels);
+  EXPECT_EQ(a.total_trials, b.total_trials);
+  // (Without ridge cuts genus2.off stays invalid: 4 degenerate_edge, 1 wrong_turning_number, the
+  // first 8 of these attempts.)
+  // A budget of 100 trials: the repair stops before its next round (at most one round of 200
+  // trials and a look-ahead of 4 x 60 more), no further attempt starts, and the result repeats.
+  pcp::Labeling_options small;
+  small.max_trials = 100;
+  const pcp::Labeling_result c = pcp::compute_polycube_labeling(m, small);
+  const pcp::Labeling_result d = pcp::compute_polycube_labeling(m, small);
+  EXPECT_TRUE(c.budget_spent);
+  EXPECT_GE(c.total_trials, 100u);
+  EXPECT_LE(c.total_trials, 100u + small.max_trials_per_round + small.lookahead_width * small.lookahead_trials);
+  EXPECT_EQ(c.attempts, 1u);
+  EXPECT_EQ(c.labels, d.labels);
+  EXPECT_EQ(c.total_trials, d.total_trials);
+}
+
 TEST(LabelingAutomatic, HardMeshesAreReportedHonestly)
 {
-  // The generated genus2.off keeps degenerate edges the repair does not remove (the check before
-  // degenerate_edge passed it, but its polycube had an edge of length zero), eight_cgal.off
-  // degenerate edges, joint_genus2_cgal.off a chart pinched at a vertex: whatever the outcome,
-  // the reported check must be the independent checker's. (bunny_libigl.off, here until its
-  // three-face chart turning the wrong way round could be flipped, is now in the valid list.)
-  std::vector<std::string> files{pcp_test::generated_mesh("genus2.off")};
+  // eight_cgal.off keeps degenerate edges, joint_genus2_cgal.off a chart pinched at a vertex:
+  // whatever the outcome, the reported check must be the independent checker's. (bunny_libigl.off,
+  // here until its three-face chart turning the wrong way round could be flipped, and the
+  // generated genus2.off, until rings could be cut by ridges, are now valid.)
+  std::vector<std::string> files;
   if(pcp_test::has_mesh_dir())
     for(const char* s : {"eight_cgal.off", "joint_genus2_cgal.off"})
       files.push_back(pcp_test::shared_mesh(s));

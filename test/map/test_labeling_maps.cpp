@@ -63,9 +63,10 @@ void expect_labeling_and_map(const std::string& name)
 // the sign of noise ("the polygon of chart N is clockwise").
 TEST(LabelingMaps, GeneratedTorusHasACertifiedMap) { expect_labeling_and_map("torus.off"); }
 
-// Disabled: the repair leaves degenerate edges on genus2.off (see LabelingAutomatic.HardMeshesAreReportedHonestly;
-// measured 16:00 UTC 2026-12-13: 4 degenerate_edge at the thin strips cutting the rings, 1 wrong_turning_number).
-TEST(LabelingMaps, DISABLED_GeneratedGenus2HasACertifiedMap) { expect_labeling_and_map("genus2.off"); }
+// genus2.off became valid when its rings could be cut by ridges (Labeling_options::ridge_cuts;
+// before: 4 degenerate_edge at the steps cutting the rings, 1 wrong_turning_number). Measured
+// 2026-12-13 22:10 UTC: 25 charts, 54 corners, map certified, E_angle 1.17.
+TEST(LabelingMaps, GeneratedGenus2HasACertifiedMap) { expect_labeling_and_map("genus2.off"); }
 
 // Disabled: the repair leaves tanglecube.off with two charts that are not disks (one with a
 // handle inside: Euler characteristic -1 and one boundary loop, which no strip between two loops

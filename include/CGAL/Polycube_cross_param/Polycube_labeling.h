@@ -529,6 +529,13 @@ struct Labeling_options
   /// far from its normals (misfit 0.41 against 0.13), and the map stage cannot realise it; the
   /// other invalid shared meshes stay invalid.
   std::vector<double> fallback_fidelity_weights = {};
+  /// After every attempt above has stayed invalid, run the whole schedule again with ridge cuts:
+  /// a chart with several boundary loops (a ring around a handle) is first cut once by a ridge or
+  /// a groove (a strip keeping the chart's direction, raised or lowered by two walls) before the
+  /// steps (one wall, which needs a second cut elsewhere to have a height), and a chart pinched at
+  /// a vertex first gives the faces of one of its sectors there to the chart beside them.
+  /// Labelings found valid earlier are unchanged.
+  bool ridge_cuts = true;
   /// Two-edit look-ahead of the repair, used in a round where no single edit lowers the
   /// objective: the number of best rejected edits each followed by a second edit (0: no
   /// look-ahead).
@@ -536,11 +543,18 @@ struct Labeling_options
   /// Two-edit look-ahead: the number of second edits evaluated after each of the
   /// `lookahead_width` rejected edits (the look-ahead evaluates at most the product per round).
   std::size_t lookahead_trials = 60;
-  /// Wall-clock budget of the whole labeling in seconds (all attempts): when it is spent, the
-  /// running repair stops after its current round and no further attempt starts (the result is
-  /// then the best attempt so far, and `Labeling_result::timed_out` is set). A safety bound: with
-  /// it the result may depend on the machine's speed; infinity turns it off.
-  double max_seconds = 300.0;
+  /// Budget of the whole labeling in candidate edits evaluated by the repair (all attempts, the
+  /// look-ahead included): once spent, the running repair stops before its next round or
+  /// look-ahead branch and no further attempt starts (the result is then the best attempt so far,
+  /// and `Labeling_result::budget_spent` is set). The count does not depend on the machine or its
+  /// load, so neither does the result. Measured without a limit: the labelings that end valid
+  /// use at most 15,749 trials (rocker_arm.obj, 22.7 s of CPU; camel_closed_cgal.off 10,932); the
+  /// default caps a mesh that stays invalid at about a minute of CPU.
+  std::size_t max_trials = 40000;
+  /// Wall-clock safety bound of the whole labeling in seconds (all attempts), applied like
+  /// `max_trials` (`Labeling_result::timed_out` is then set). Off (infinity) by default: with a
+  /// finite value the result may depend on the machine's speed and load.
+  double max_seconds = std::numeric_limits<double>::infinity();
 };
 
 /*!
@@ -565,9 +579,12 @@ struct Labeling_result
   double compactness = 0;                 ///< the compactness of the returned attempt
   double absorb_ratio = 0;                ///< the absorb ratio of the returned attempt
   double fidelity_weight = 0;             ///< the repair fidelity weight of the returned attempt
+  bool ridge_cuts = false;                ///< whether the returned attempt cut rings by ridges (`Labeling_options::ridge_cuts`)
   std::size_t attempts = 0;               ///< number of (compactness, absorb ratio, fidelity weight) attempts made
   double seconds_graph_cut = 0;           ///< time of the graph cuts (all attempts)
   double seconds_repair = 0;              ///< time of the repair loops (all attempts)
+  std::size_t total_trials = 0;           ///< candidate edits evaluated by the repairs of all attempts
+  bool budget_spent = false;              ///< the `Labeling_options::max_trials` budget was spent
   bool timed_out = false;                 ///< the `Labeling_options::max_seconds` budget was spent
 };
 
@@ -587,9 +604,11 @@ edit around their violations (a two-edit look-ahead, bounded by `Labeling_option
 and `Labeling_options::lookahead_trials`). Each candidate edit is evaluated on an updated chart
 analysis: the charts the edit does not touch are kept, a big chart the edit only trims or extends
 is updated around the edit, and only the other touched charts are flooded again. The whole
-labeling stops at `Labeling_options::max_seconds`. The attempts run the compactness schedule with
+labeling stops after `Labeling_options::max_trials` candidate edits (a count, so the result does not
+depend on the machine's load), or at `Labeling_options::max_seconds` when that is finite. The attempts run the compactness schedule with
 every absorb ratio, first with `Labeling_options::repair_fidelity_weight`, then with each of
-`Labeling_options::fallback_fidelity_weights`, and stop at the first valid labeling.
+`Labeling_options::fallback_fidelity_weights`, then (`Labeling_options::ridge_cuts`) all of these
+again with rings cut by ridges and grooves before steps, and stop at the first valid labeling.
 
 The result is checked independently; it may still be invalid (see `Labeling_result::check`).
 \tparam TriangleMesh a model of `FaceListGraph`
@@ -611,7 +630,7 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
   if(!g.triangles)
     throw Labeling_error(Labeling_error_code::not_a_triangle_mesh, "a face is not a triangle");
   Labeling_result best;
-  bool have_best = false;
+  bool have_best = false, best_valid = false;
   double best_score = std::numeric_limits<double>::infinity();
   const std::vector<int> by_normals = il::normal_labeling(g);
   const std::size_t charts_by_normals = il::analyse_charts(g, by_normals).charts.size();
@@ -625,22 +644,32 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
   struct Attempt
   {
     double compactness, ratio, fidelity_weight;
+    bool ridges;
   };
   std::vector<Attempt> attempts;
   std::vector<double> weights(1, options.repair_fidelity_weight);
   if(options.repair)
     weights.insert(weights.end(), options.fallback_fidelity_weights.begin(), options.fallback_fidelity_weights.end());
-  for(double w : weights)
-    for(double compactness : schedule)
-      for(double ratio : ratios)
-        attempts.push_back(Attempt{compactness, ratio, w});
+  for(bool ridges : {false, true}) {
+    if(ridges && !(options.repair && options.ridge_cuts))
+      break;
+    for(double w : weights)
+      for(double compactness : schedule)
+        for(double ratio : ratios)
+          attempts.push_back(Attempt{compactness, ratio, w, ridges});
+  }
   const auto start = Clock::now();
   const Clock::time_point deadline =
       options.max_seconds < 1e9
           ? start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>((std::max)(0.0, options.max_seconds)))
           : Clock::time_point::max();
-  bool timed_out = false;
+  bool timed_out = false, budget_spent = false;
+  std::size_t total_trials = 0;
   for(const auto& attempt : attempts) {
+    if(best.attempts > 0 && total_trials >= options.max_trials) {
+      budget_spent = true;
+      break;
+    }
     if(best.attempts > 0 && Clock::now() >= deadline) {
       timed_out = true;
       break;
@@ -658,8 +687,11 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
       const il::Repair_statistics st =
           il::repair(g, r.labels, options.max_repair_rounds, options.min_chart_area_fraction,
                      options.max_trials_per_round, attempt.fidelity_weight, attempt.ratio,
-                     options.lookahead_width, options.lookahead_trials, deadline);
+                     options.lookahead_width, options.lookahead_trials, deadline,
+                     options.max_trials > total_trials ? options.max_trials - total_trials : 0, attempt.ridges);
       timed_out = timed_out || st.timed_out;
+      budget_spent = budget_spent || st.budget_spent;
+      total_trials += st.trials;
       r.repair_rounds = st.iterations;
       r.repair_edits = st.edits;
       r.repair_trials = st.trials;
@@ -670,20 +702,26 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
     r.compactness = compactness;
     r.absorb_ratio = attempt.ratio;
     r.fidelity_weight = attempt.fidelity_weight;
+    r.ridge_cuts = attempt.ridges;
     seconds_graph_cut += std::chrono::duration<double>(t1 - t0).count();
     seconds_repair += std::chrono::duration<double>(t2 - t1).count();
     ++best.attempts;
     // Among invalid attempts, the lowest weighted violation count (the repair's objective): one
     // chart covering a whole genus-2 surface is one violation, but far from a polycube.
-    const double r_score = il::score(g, r.labels, options.repair_fidelity_weight).score;
-    if(!have_best || (r.check.valid() && !best.check.valid()) || (r.check.valid() == best.check.valid() && r_score < best_score)) {
+    const il::Scored r_scored = il::score(g, r.labels, options.repair_fidelity_weight, attempt.ridges);
+    const double r_score = r_scored.score;
+    // A ridge attempt is valid only with a plane order that the mesh's own directions do not
+    // make cyclic (otherwise the map stage must reverse a wall and the wall's chart turns wrongly).
+    const bool r_valid = r.check.valid() && (!attempt.ridges || r_scored.violations == 0);
+    if(!have_best || (r_valid && !best_valid) || (r_valid == best_valid && r_score < best_score)) {
+      best_valid = r_valid;
       best_score = r_score;
       const std::size_t attempts = best.attempts;
       best = std::move(r);
       best.attempts = attempts;
       have_best = true;
     }
-    if(best.check.valid())
+    if(best_valid)
       break;
   }
   auto mean_misfit = [&](const std::vector<int>& labels) {
@@ -697,6 +735,8 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
   best.seconds_graph_cut = seconds_graph_cut;
   best.seconds_repair = seconds_repair;
   best.timed_out = timed_out;
+  best.budget_spent = budget_spent;
+  best.total_trials = total_trials;
   return best;
 }
 

@@ -109,8 +109,11 @@ struct Scored
 };
 
 // The score of `labels` whose chart structure is `s`, with `misfit_sum` the area-weighted sum of
-// 1 - n.d over the faces.
-inline Scored score_structure(const Face_graph& g, Chart_structure&& s, double misfit_sum, double fidelity_weight)
+// 1 - n.d over the faces. `strict_order`: a cycle of the plane order among the directions the
+// mesh decides counts as a violation too (the ridge attempts: walls on a slope decide opposite
+// orders of their two planes).
+inline Scored score_structure(const Face_graph& g, Chart_structure&& s, double misfit_sum, double fidelity_weight,
+                              bool strict_order = false)
 {
   Scored r;
   r.s = std::move(s);
@@ -150,6 +153,11 @@ inline Scored score_structure(const Face_graph& g, Chart_structure&& s, double m
       r.cycle_charts.push_back(dirs.edges[e].chart_a);
       r.cycle_charts.push_back(dirs.edges[e].chart_b);
     }
+    if(strict_order)
+      for(std::size_t e : dirs.mesh_cycle) {
+        r.cycle_charts.push_back(dirs.edges[e].chart_a);
+        r.cycle_charts.push_back(dirs.edges[e].chart_b);
+      }
     std::sort(r.cycle_charts.begin(), r.cycle_charts.end());
     r.cycle_charts.erase(std::unique(r.cycle_charts.begin(), r.cycle_charts.end()), r.cycle_charts.end());
   }
@@ -177,9 +185,10 @@ inline double misfit_sum(const Face_graph& g, const std::vector<int>& labels)
 }
 
 // The score of `labels`, analysed from scratch.
-inline Scored score(const Face_graph& g, const std::vector<int>& labels, double fidelity_weight)
+inline Scored score(const Face_graph& g, const std::vector<int>& labels, double fidelity_weight,
+                    bool strict_order = false)
 {
-  return score_structure(g, analyse_charts(g, labels), misfit_sum(g, labels), fidelity_weight);
+  return score_structure(g, analyse_charts(g, labels), misfit_sum(g, labels), fidelity_weight, strict_order);
 }
 
 // A candidate edit: new labels for some faces.
@@ -189,7 +198,8 @@ using Edit = std::vector<std::pair<std::size_t, int>>;
 // only the charts the edit touches are analysed again (`update_charts`), and the misfit sum
 // changes by the edited faces' terms.
 inline Scored score_edit(const Face_graph& g, const std::vector<int>& labels, const Scored& cur,
-                         const std::vector<int>& trial, const Edit& e, double fidelity_weight)
+                         const std::vector<int>& trial, const Edit& e, double fidelity_weight,
+                         bool strict_order = false)
 {
   std::vector<std::size_t> edited;
   edited.reserve(e.size());
@@ -204,7 +214,7 @@ inline Scored score_edit(const Face_graph& g, const std::vector<int>& labels, co
     edited.push_back(fl.first);
     m += g.areas[fl.first] * (alignment(g, fl.first, labels[fl.first]) - alignment(g, fl.first, trial[fl.first]));
   }
-  return score_structure(g, update_charts(g, cur.s, trial, edited), m, fidelity_weight);
+  return score_structure(g, update_charts(g, cur.s, trial, edited), m, fidelity_weight, strict_order);
 }
 
 inline void apply(std::vector<int>& labels, const Edit& e)
@@ -435,6 +445,187 @@ inline void strip_edits(const Face_graph& g, const Chart_structure& s, std::size
   }
 }
 
+// Cut a chart with several boundary loops once by a ridge (or a groove) along a path of faces
+// joining two loops (found as in strip_edits): the faces around the path (`core`, 1, 2 or 0 rings)
+// keep the chart's label but become a chart of their own, raised (or lowered) by the faces
+// sharing a vertex with them, which take the direction of their side across the path along the
+// axis orthogonal to the chart and to the neighbour where the path starts. One cut makes a ring a
+// disk and both walls join two different charts of the chart's axis, whereas a step (one wall,
+// strip_edits) has the same chart on both sides until a second cut splits it.
+inline void ridge_edits(const Face_graph& g, const Chart_structure& s, std::size_t c, std::vector<Edit>& out)
+{
+  const Chart& chart = s.charts[c];
+  if(chart.loops.size() < 2)
+    return;
+  std::vector<char> target(g.num_faces(), 0);
+  for(std::size_t k = 1; k < chart.loops.size(); ++k)
+    for(const Half& h : chart.loops[k])
+      target[h.f] = 1;
+  const std::vector<Half>& loop = chart.loops[0];
+  auto nb = [&](const Half& h) { return loop_neighbour(g, s, h); };
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
+  const std::size_t start = loop_run_start(g, s, loop);
+  for(std::size_t k = 0; k < loop.size(); ++k) {
+    const std::size_t idx = (start + k) % loop.size();
+    if(runs.empty() || nb(loop[idx]) != nb(loop[(idx + loop.size() - 1) % loop.size()]))
+      runs.emplace_back(idx, 0);
+    ++runs.back().second;
+  }
+  std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  if(runs.size() > 4)
+    runs.resize(4);
+  auto centroid = [&](std::size_t f, int ax) {
+    return (g.points[g.vertices[f][0]][std::size_t(ax)] + g.points[g.vertices[f][1]][std::size_t(ax)] +
+            g.points[g.vertices[f][2]][std::size_t(ax)]) /
+           3.0;
+  };
+  std::vector<std::size_t> parent(g.num_faces());
+  std::vector<char> in_core(g.num_faces(), 0);
+  for(const auto& run : runs) {
+    const Half& mid = loop[(run.first + run.second / 2) % loop.size()];
+    const std::size_t wall = nb(mid);
+    std::fill(parent.begin(), parent.end(), no_index);
+    std::deque<std::size_t> queue(1, mid.f);
+    parent[mid.f] = mid.f;
+    std::size_t hit = no_index;
+    while(!queue.empty()) {
+      const std::size_t f = queue.front();
+      queue.pop_front();
+      if(target[f]) {
+        hit = f;
+        break;
+      }
+      for(int i = 0; i < 3; ++i) {
+        const std::size_t n = g.neighbor[f][std::size_t(i)];
+        if(n != no_index && s.chart_of_face[n] == c && parent[n] == no_index) {
+          parent[n] = f;
+          queue.push_back(n);
+        }
+      }
+    }
+    if(hit == no_index)
+      continue;
+    std::vector<std::size_t> path;
+    for(std::size_t f = hit;; f = parent[f]) {
+      path.push_back(f);
+      if(parent[f] == f)
+        break;
+    }
+    std::vector<int> axes;
+    if(wall != no_index && axis_of(s.charts[wall].label) != axis_of(chart.label))
+      axes.push_back(third_axis(axis_of(chart.label), axis_of(s.charts[wall].label)));
+    for(int ax = 0; ax < 3; ++ax)
+      if(ax != axis_of(chart.label) && std::find(axes.begin(), axes.end(), ax) == axes.end())
+        axes.push_back(ax);
+    for(int rings : {1, 2, 0}) {
+      const std::vector<std::size_t> core = grow(g, s, c, path, rings);
+      for(std::size_t f : core)
+        in_core[f] = 1;
+      // The walls: the chart's faces sharing a vertex with the core, each with the mean position
+      // of the core faces around it.
+      std::vector<std::size_t> flank;
+      std::vector<char> in_flank(g.num_faces(), 0);
+      for(std::size_t f : core)
+        for(int i = 0; i < 3; ++i) {
+          const std::size_t v = g.vertices[f][std::size_t(i)];
+          for(std::size_t k = g.fan_offsets[v]; k < g.fan_offsets[v + 1]; ++k) {
+            const std::size_t x = g.fan_faces[k];
+            if(s.chart_of_face[x] == c && !in_core[x] && !in_flank[x]) {
+              in_flank[x] = 1;
+              flank.push_back(x);
+            }
+          }
+        }
+      for(int ax : axes)
+        for(int raised : {1, -1}) {
+          Edit e;
+          for(std::size_t x : flank) {
+            double sum = 0;
+            std::size_t count = 0;
+            for(int i = 0; i < 3; ++i) {
+              const std::size_t v = g.vertices[x][std::size_t(i)];
+              for(std::size_t k = g.fan_offsets[v]; k < g.fan_offsets[v + 1]; ++k)
+                if(in_core[g.fan_faces[k]]) {
+                  sum += centroid(g.fan_faces[k], ax);
+                  ++count;
+                }
+            }
+            const double side = centroid(x, ax) - (count > 0 ? sum / double(count) : centroid(x, ax));
+            e.emplace_back(x, 2 * ax + ((side >= 0) == (raised > 0) ? 0 : 1));
+          }
+          if(!e.empty())
+            out.push_back(std::move(e));
+        }
+      for(std::size_t f : core)
+        in_core[f] = 0;
+    }
+  }
+}
+
+// A chart pinched at a vertex (its faces around the vertex form several sectors, so the vertex
+// joins two parts of its boundary): each sector, alone or grown by one ring inside the chart,
+// takes the label of the sector before or after it around the vertex. At most two such vertices.
+inline void pinch_edits(const Face_graph& g, const Chart_structure& s, std::size_t c, std::vector<Edit>& out)
+{
+  const Chart& chart = s.charts[c];
+  std::vector<std::size_t> verts;
+  for(std::size_t f : chart.faces)
+    for(int i = 0; i < 3; ++i)
+      verts.push_back(g.vertices[f][std::size_t(i)]);
+  std::sort(verts.begin(), verts.end());
+  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  std::size_t pinches = 0;
+  for(std::size_t v : verts) {
+    const std::size_t* fan = g.fan_faces.data() + g.fan_offsets[v];
+    const std::size_t n = g.fan_offsets[v + 1] - g.fan_offsets[v];
+    if(n < 3)
+      continue;
+    auto in = [&](std::size_t k) { return s.chart_of_face[fan[k % n]] == c; };
+    // Runs of the chart's faces around v, from a position where the run starts.
+    std::size_t first = n;
+    for(std::size_t k = 0; k < n; ++k)
+      if(in(k) && !in(k + n - 1)) {
+        first = k;
+        break;
+      }
+    if(first == n)
+      continue;
+    std::vector<std::vector<std::size_t>> runs;
+    std::vector<std::array<std::size_t, 2>> around; // the faces before and after each run
+    for(std::size_t k = 0; k < n; ++k) {
+      const std::size_t idx = first + k;
+      if(!in(idx))
+        continue;
+      if(k == 0 || !in(idx + n - 1)) {
+        runs.emplace_back();
+        around.push_back({{fan[(idx + n - 1) % n], no_index}});
+      }
+      runs.back().push_back(fan[idx % n]);
+      if(!in(idx + 1))
+        around.back()[1] = fan[(idx + 1) % n];
+    }
+    if(runs.size() < 2)
+      continue;
+    for(std::size_t r = 0; r < runs.size(); ++r)
+      for(int rings : {0, 1}) {
+        const std::vector<std::size_t> region = grow(g, s, c, runs[r], rings);
+        std::vector<int> labels;
+        for(std::size_t f : around[r])
+          if(f != no_index && s.chart_of_face[f] != c &&
+             std::find(labels.begin(), labels.end(), s.charts[s.chart_of_face[f]].label) == labels.end())
+            labels.push_back(s.charts[s.chart_of_face[f]].label);
+        for(int l : labels) {
+          Edit e;
+          for(std::size_t f : region)
+            e.emplace_back(f, l);
+          out.push_back(std::move(e));
+        }
+      }
+    if(++pinches == 2)
+      break;
+  }
+}
+
 // Cut a disk chart in two by a strip of faces joining the middles of the two parts of its
 // boundary between vertices p and q, so that p and q end on different pieces: a degenerate arc
 // whose end corners both touch this chart then joins two charts that can lie on two planes (the
@@ -593,8 +784,10 @@ inline void corner_edits(const Face_graph& g, const Chart_structure& s, const Co
 
 // Candidate edits around every violation of a scored labeling, grouped per violation, the groups
 // of the smallest charts first.
+// With `ridges`, a chart pinched at a vertex first tries pinch_edits, and a chart with several
+// boundary loops is first cut by ridges and grooves (ridge_edits), then by steps (strip_edits).
 inline std::vector<std::pair<double, std::vector<Edit>>> candidate_edits(const Face_graph& g, const Scored& cur,
-                                                                       double max_absorbed_ratio)
+                                                                       double max_absorbed_ratio, bool ridges = false)
 {
   std::vector<std::pair<double, std::vector<Edit>>> groups;
   const Chart_structure& s = cur.s;
@@ -624,6 +817,10 @@ inline std::vector<std::pair<double, std::vector<Edit>>> candidate_edits(const F
             e.emplace_back(f, chart.label);
           edits.push_back(std::move(e));
         }
+      if(ridges) {
+        pinch_edits(g, s, c, edits);
+        ridge_edits(g, s, c, edits);
+      }
       strip_edits(g, s, c, edits);
       absorb_edits(g, s, c, edits);
     } else {
@@ -727,18 +924,26 @@ struct Repair_statistics
   std::size_t trials = 0;
   std::size_t bounded = 0; // candidate edits rejected by the score bound, without analysis
   bool timed_out = false;  // stopped at the deadline
+  bool budget_spent = false; // stopped because `trial_budget` candidate edits were evaluated
 };
 
 // Greedy repair: each round, candidate edits around the violations (smallest charts first); the
-// first edit that lowers the score is kept. Stops when valid, when no edit helps, or after
-// max_rounds.
+// first edit that lowers the score is kept. Stops when valid, when no edit helps, after
+// max_rounds, or (checked before each round and each look-ahead branch) once `trial_budget`
+// candidate edits were evaluated (deterministic) or the wall-clock `deadline` passed. `ridges`:
+// see candidate_edits; the score is then strict about the plane order (score_structure).
 inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, std::size_t max_rounds,
                                 double min_chart_fraction, std::size_t max_trials_per_round, double fidelity_weight,
                                 double max_absorbed_ratio, std::size_t lookahead_width, std::size_t lookahead_trials,
-                                std::chrono::steady_clock::time_point deadline)
+                                std::chrono::steady_clock::time_point deadline,
+                                std::size_t trial_budget = std::numeric_limits<std::size_t>::max(), bool ridges = false)
 {
   Repair_statistics st;
   auto out_of_time = [&]() {
+    if(st.trials >= trial_budget) {
+      st.budget_spent = true;
+      return true;
+    }
     if(std::chrono::steady_clock::now() < deadline)
       return false;
     st.timed_out = true;
@@ -758,7 +963,7 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
   // Two-edit look-ahead when no single edit helps: the best few rejected trials within this much
   // score of the current one, each followed by up to this many second edits.
   const double lookahead_margin = 3.0;
-  Scored cur = score(g, labels, fidelity_weight);
+  Scored cur = score(g, labels, fidelity_weight, ridges);
   // Tiny charts first: absorbed into a neighbour whenever that does not make things worse.
   {
     bool changed = true;
@@ -778,7 +983,7 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
         for(const Edit& e : edits) {
           std::vector<int> trial = labels;
           apply(trial, e);
-          Scored sc = score_edit(g, labels, cur, trial, e, fidelity_weight);
+          Scored sc = score_edit(g, labels, cur, trial, e, fidelity_weight, ridges);
           ++st.trials;
           if(sc.score <= cur.score) {
             labels.swap(trial);
@@ -794,7 +999,7 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
     }
   }
   for(; st.iterations < max_rounds && cur.violations > 0 && !out_of_time(); ++st.iterations) {
-    const std::vector<std::pair<double, std::vector<Edit>>> groups = candidate_edits(g, cur, max_absorbed_ratio);
+    const std::vector<std::pair<double, std::vector<Edit>>> groups = candidate_edits(g, cur, max_absorbed_ratio, ridges);
     bool improved = false;
     // The rejected trials closest to an improvement, for a second edit when no single one helps.
     struct Near
@@ -820,7 +1025,7 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
         }
         std::vector<int> trial = labels;
         apply(trial, e);
-        Scored sc = score_edit(g, labels, cur, trial, e, fidelity_weight);
+        Scored sc = score_edit(g, labels, cur, trial, e, fidelity_weight, ridges);
         ++st.trials;
         ++trials;
         if(sc.score < cur.score - 1e-9) {
@@ -849,7 +1054,7 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
     for(std::size_t k = 0; k < near.size() && !improved && !out_of_time(); ++k) {
       const Scored& mid = near[k].mid;
       std::size_t second_trials = 0;
-      for(const auto& grp : candidate_edits(g, mid, max_absorbed_ratio)) {
+      for(const auto& grp : candidate_edits(g, mid, max_absorbed_ratio, ridges)) {
         for(const Edit& e : grp.second) {
           if(score_lower_bound(g, near[k].labels, mid, e, fidelity_weight) >= cur.score - 1e-9) {
             ++st.bounded;
@@ -859,7 +1064,7 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
           }
           std::vector<int> trial = near[k].labels;
           apply(trial, e);
-          Scored sc = score_edit(g, near[k].labels, mid, trial, e, fidelity_weight);
+          Scored sc = score_edit(g, near[k].labels, mid, trial, e, fidelity_weight, ridges);
           ++st.trials;
           if(sc.score < cur.score - 1e-9) {
             labels.swap(trial);

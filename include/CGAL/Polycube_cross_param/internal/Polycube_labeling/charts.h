@@ -772,6 +772,9 @@ struct Edge_directions
   // the mesh decides have no cycle on their own (the map stage reverses the weakest then).
   std::size_t cycle_edge = no_index;
   std::vector<std::size_t> cycle; // the edges of that cycle
+  // A cycle of the plane order among the directions the mesh decides on its own (then the map
+  // stage reverses the weakest of them, which may make a chart turn wrongly), or empty.
+  std::vector<std::size_t> mesh_cycle;
 };
 
 inline Edge_directions edge_directions(const Chart_structure& s, double free_ratio = 0.2, std::size_t budget = 20000)
@@ -896,7 +899,8 @@ inline Edge_directions edge_directions(const Chart_structure& s, double free_rat
   std::vector<char> decided(r.edges.size());
   for(std::size_t e = 0; e < r.edges.size(); ++e)
     decided[e] = !r.edges[e].free;
-  const bool mesh_order_cyclic = !find_cycle(decided).empty();
+  r.mesh_cycle = find_cycle(decided);
+  const bool mesh_order_cyclic = !r.mesh_cycle.empty();
   // Charts that can turn right on their own (the others are reported by the turning check).
   std::vector<char> solvable(nc, 0);
   std::vector<std::vector<std::size_t>> free_of(nc);
