@@ -8,6 +8,7 @@
 #ifndef CGAL_POLYCUBE_CROSS_PARAM_PAIR_POLYCUBE_H
 #define CGAL_POLYCUBE_CROSS_PARAM_PAIR_POLYCUBE_H
 
+#include <CGAL/Polycube_cross_param/Error.h>
 #include <CGAL/Polycube_cross_param/Polycube_labeling.h>
 #include <CGAL/Polycube_cross_param/internal/Pair_polycube/pairing.h>
 
@@ -18,6 +19,69 @@
 
 namespace CGAL {
 namespace Polycube_cross_param {
+
+/*!
+\brief The reasons why the paired labeling (`pair_target_labeling()`) fails.
+
+Every code has its own message, given by `message(Pair_polycube_error_code)`.
+*/
+enum class Pair_polycube_error_code : int {
+  /// the pairing needed more work than `Pair_polycube_options::max_work` allows
+  work_limit_exceeded = 1
+};
+
+/*!
+\brief returns the message of a paired-labeling error code.
+\param code the error code
+\return a short, human-readable sentence describing the code
+*/
+inline const char* message(Pair_polycube_error_code code)
+{
+  switch(code) {
+  case Pair_polycube_error_code::work_limit_exceeded:
+    return "the paired labeling needed more work than its limit (Pair_polycube_options::max_work) allows";
+  }
+  return "unknown paired-labeling error";
+}
+
+/*!
+\brief Exception thrown by `pair_target_labeling()` and `compute_paired_labelings()`.
+
+Its kind is `Failure_kind::method_failed` (the input is valid, the method gave up): a program
+reports it with exit status 3.
+*/
+class Pair_polycube_error : public Error
+{
+public:
+  /*!
+  \brief constructs an error.
+  \param code what went wrong
+  \param work the work units counted when the pairing stopped
+  \param limit the limit that was passed
+  \param step the step of the pairing that passed it (e.g. "contact repair")
+  */
+  Pair_polycube_error(Pair_polycube_error_code code, std::size_t work, std::size_t limit, const std::string& step)
+      : Error(Failure_kind::method_failed, std::string(message(code)) + ": " + std::to_string(work) + " units for " +
+                                               std::to_string(limit) + ", passed in the " + step),
+        code_(code), work_(work), limit_(limit), step_(step)
+  {
+  }
+
+  /// \return the error code.
+  Pair_polycube_error_code code() const noexcept { return code_; }
+  /// \return the work units counted when the pairing stopped.
+  std::size_t work() const noexcept { return work_; }
+  /// \return the limit that was passed.
+  std::size_t limit() const noexcept { return limit_; }
+  /// \return the step of the pairing that passed the limit.
+  const std::string& step() const noexcept { return step_; }
+
+private:
+  Pair_polycube_error_code code_;
+  std::size_t work_;
+  std::size_t limit_;
+  std::string step_;
+};
 
 /*!
 \brief The result of comparing the chart structures of two labelings under a chart correspondence.
@@ -104,9 +168,16 @@ struct Pair_polycube_options
   /// source's (charts, neighbour sequences, corners, violations) is kept while it gets closer.
   /// 0 disables it. It is not tried when a source chart is missing on the target.
   std::size_t structure_repair_rounds = 12;
-  /// Time budget of the local structure repair of one attempt, in seconds (a safeguard: the rounds
-  /// and candidates are bounded anyway).
-  double structure_repair_seconds = 300;
+  /// Budget of the local structure repair of one attempt: at most this many candidate edits are
+  /// scored (each followed by the chart-aware repair and a structure check). A count, not a time,
+  /// so the result does not depend on the machine or its load.
+  std::size_t structure_repair_evaluations = 400;
+  /// Hard limit of the work of one `pair_target_labeling()` call, in work units (about one face
+  /// visit of the repair loops each; every step is charged before it runs, so the count is
+  /// deterministic). When it is passed the pairing stops with a `Pair_polycube_error` of code
+  /// `Pair_polycube_error_code::work_limit_exceeded`. The default, 4e9, is about a minute of
+  /// CPU; 0 disables the limit.
+  std::size_t max_work = 4000000000u;
   /// Iterations of the non-rigid deformation of the source onto the target before the chart ids
   /// are carried (non-rigid ICP: nearest points of compatible normals both ways, a displacement
   /// field regularised by the source's graph Laplacian, its weight decreasing geometrically from
@@ -137,6 +208,10 @@ struct Pair_labelings
   std::size_t attempts = 0;          ///< target attempts made
   /// One line per target attempt: its route, labeling check and structure comparison.
   std::vector<std::string> attempt_messages;
+  /// Work units counted by the pairing (see `Pair_polycube_options::max_work`).
+  std::size_t work = 0;
+  /// Candidate edits of the local structure repair scored (all attempts).
+  std::size_t structure_evaluations = 0;
   double seconds_source = 0;         ///< time of the source labeling (0 when given)
   double seconds_target = 0;         ///< time of the target labeling (all attempts, repair and checks)
 };
@@ -159,13 +234,17 @@ regions by increasing cost (so every region stays connected), and relabels faces
 between charts that are not adjacent on the source while this lowers the number of such contacts.
 The direction labeling (chart id to its direction) is then checked with
 `check_polycube_labeling()` and `compare_chart_structures()`; the first attempt passing both is
-returned, otherwise the attempt with the fewest problems (`shared` false).
+returned, otherwise the attempt with the fewest problems (`shared` false). Every budget is a count
+(rounds, candidate edits, work units), never a time: the result is the same on every machine and
+under any load.
 \tparam TriangleMesh a model of `FaceListGraph`
 \param source the source mesh
 \param source_labels a valid labeling of the source
 \param aligned_target the target, aligned with the source
 \param options the options
 \return the two labelings and their comparison
+\throws Pair_polycube_error with code `Pair_polycube_error_code::work_limit_exceeded` when the
+pairing needs more than `Pair_polycube_options::max_work` work units
 */
 template <class TriangleMesh>
 Pair_labelings pair_target_labeling(const TriangleMesh& source, const std::vector<int>& source_labels,
@@ -190,11 +269,19 @@ Pair_labelings pair_target_labeling(const TriangleMesh& source, const std::vecto
   pp.max_repair_rounds = options.max_repair_rounds;
   pp.nearest = options.nearest_first;
   pp.structure_rounds = options.structure_repair_rounds;
-  pp.structure_seconds = options.structure_repair_seconds;
+  pp.structure_evaluations = options.structure_repair_evaluations;
+  pp.max_work = options.max_work;
   pp.deformation.iterations = options.deformation_iterations;
   pp.deformation.stiffness_start = options.deformation_stiffness_start;
   pp.deformation.stiffness_end = options.deformation_stiffness_end;
-  ipp::Pairing_result pr = ipp::pair_labeling(gs, ss, gt, pp);
+  ipp::Pairing_result pr;
+  try {
+    pr = ipp::pair_labeling(gs, ss, gt, pp);
+  } catch(const ipp::Work_limit_reached& w) {
+    throw Pair_polycube_error(Pair_polycube_error_code::work_limit_exceeded, w.work, w.limit, w.where);
+  }
+  r.work = pr.work;
+  r.structure_evaluations = pr.evaluations;
   r.target_chart_of_face = std::move(pr.chart_id);
   r.target_labels = std::move(pr.labels);
   r.route = pr.route;
@@ -224,6 +311,7 @@ Pair_labelings pair_target_labeling(const TriangleMesh& source, const std::vecto
 \param options the options
 \return the two labelings and their comparison (`shared` false when the source labeling is not
 valid or the target could not be given its structure)
+\throws Pair_polycube_error as `pair_target_labeling()`
 */
 template <class TriangleMesh>
 Pair_labelings compute_paired_labelings(const TriangleMesh& source, const TriangleMesh& aligned_target,

@@ -21,7 +21,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <functional>
@@ -191,8 +190,18 @@ struct Pairing_parameters
   std::size_t max_repair_rounds = 60;
   bool nearest = true;
   std::size_t structure_rounds = 12;
-  double structure_seconds = 300;
+  std::size_t structure_evaluations = 400; // candidate edits scored per attempt
+  std::size_t max_work = 0;                // work units of the whole pairing; 0: no limit
   Deformation_parameters deformation;
+};
+
+// Thrown when the work of a pairing exceeds `Pairing_parameters::max_work` (the public function
+// turns it into a `Pair_polycube_error`).
+struct Work_limit_reached
+{
+  std::size_t work = 0;  // units counted when the limit was passed
+  std::size_t limit = 0; // the limit
+  std::string where;     // the step that passed it
 };
 
 struct Pairing_result
@@ -202,6 +211,8 @@ struct Pairing_result
   std::string route;
   std::size_t attempts = 0;
   std::vector<std::string> messages;
+  std::size_t work = 0;        // work units counted (all attempts)
+  std::size_t evaluations = 0; // candidate edits of the local structure repair scored (all attempts)
 };
 
 class Pairing
@@ -216,7 +227,24 @@ public:
       for(std::size_t n : ss.charts[c].neighbors)
         if(n < nc_)
           adjacent_[c][n] = adjacent_[n][c] = true;
+    charge(gt.num_faces() * (p.neighbours + 8 * p.deformation.iterations) + gs.num_faces(), "nearest samples");
     candidates();
+  }
+
+  // Work units counted so far. A unit is about one face visit of the repair loops (a face and its
+  // neighbours examined); every step charges its units before it runs, so the count, and where the
+  // limit is passed, depend only on the input and the parameters, never on the machine or its load.
+  std::size_t work() const { return work_; }
+
+  // Candidate edits of the local structure repair scored so far (all calls of refine()).
+  std::size_t evaluations() const { return evaluations_; }
+
+  // Adds `units` of work; throws Work_limit_reached when the total passes the limit.
+  void charge(std::size_t units, const char* where) const
+  {
+    work_ += units;
+    if(p_.max_work > 0 && work_ > p_.max_work)
+      throw Work_limit_reached{work_, p_.max_work, where};
   }
 
   // Nearest chart of every target face (by distance only).
@@ -256,6 +284,8 @@ public:
         edges.emplace_back(f, n);
         w.push_back(smoothness * gt_.edge_length(f, i) / mean_len);
       }
+    // alpha expansion: a few cycles of one max-flow per chart over the face graph
+    charge(4 * nc_ * (nf + edges.size()), "graph cut");
     std::vector<std::vector<double>> cost_matrix(nc_, std::vector<double>(nf));
     for(std::size_t f = 0; f < nf; ++f) {
       const double a = mean_area > 0 ? gt_.areas[f] / mean_area : 1.0;
@@ -297,7 +327,8 @@ public:
   // candidate that lowers the distance is kept, and the search starts again. The arcs of a chart
   // with a violation of the direction labeling (e.g. a wrong turning number) are candidates too.
   // Nothing is tried when a source chart is missing on the target (the edits cannot create one);
-  // the search stops after `structure_seconds`. Returns the final distance.
+  // the search stops after `structure_evaluations` candidates scored (per call). Returns the final
+  // distance.
   std::size_t refine(std::vector<std::size_t>& id) const
   {
     std::size_t d = distance(id);
@@ -307,15 +338,15 @@ public:
       present[c] = true;
     if(std::find(present.begin(), present.end(), false) != present.end())
       return d;
-    const auto t0 = std::chrono::steady_clock::now();
-    auto out_of_time = [&] {
-      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > p_.structure_seconds;
-    };
-    for(std::size_t round = 0; round < p_.structure_rounds && d > 0 && !out_of_time(); ++round) {
+    std::size_t scored = 0;
+    auto exhausted = [&] { return scored >= p_.structure_evaluations; };
+    for(std::size_t round = 0; round < p_.structure_rounds && d > 0 && !exhausted(); ++round) {
       const std::vector<std::vector<std::size_t>> regions = candidate_regions(id);
       std::size_t best_d = d;
       std::vector<std::size_t> best;
-      for(std::size_t k = 0; k + 1 < regions.size() && !out_of_time(); k += 2) {
+      for(std::size_t k = 0; k + 1 < regions.size() && !exhausted(); k += 2) {
+        ++scored;
+        ++evaluations_;
         // regions[k] is a list of faces, regions[k + 1] holds the chart id they take.
         std::vector<std::size_t> trial = id;
         for(std::size_t f : regions[k])
@@ -340,6 +371,7 @@ public:
   // structure_distance() of the direction labeling of the chart ids `id`.
   std::size_t distance(const std::vector<std::size_t>& id) const
   {
+    charge(16 * id.size(), "structure check");
     const std::vector<int> labels = directions(id);
     const Labeling_check chk = il::check(gt_, labels);
     const il::Chart_structure st = il::analyse_charts(gt_, labels);
@@ -477,6 +509,7 @@ private:
   std::vector<std::vector<std::size_t>> candidate_regions(const std::vector<std::size_t>& id) const
   {
     std::vector<std::vector<std::size_t>> out;
+    charge(16 * id.size(), "structure candidates");
     const std::vector<int> labels = directions(id);
     il::Chart_structure st = il::analyse_charts(gt_, labels);
     std::vector<bool> violating(st.charts.size(), false);
@@ -572,6 +605,7 @@ private:
     for(std::size_t c = 0; c < nc_; ++c) {
       if(count[c] > 0)
         continue;
+      charge(id.size(), "seeding a missing chart");
       std::size_t best = none;
       double bc = std::numeric_limits<double>::infinity();
       for(std::size_t f = 0; f < id.size(); ++f) {
@@ -596,6 +630,8 @@ private:
   void connect(std::vector<std::size_t>& id) const
   {
     const std::size_t nf = id.size();
+    // components, then the regrowth: a face popped from the queue per face, 3 pushes each
+    charge(8 * nf, "connect");
     std::vector<std::size_t> comp(nf, none);
     std::vector<double> comp_area;
     std::vector<std::size_t> comp_id;
@@ -654,6 +690,7 @@ private:
   {
     bool changed = false;
     for(std::size_t round = 0; round < p_.max_repair_rounds; ++round) {
+      charge(id.size(), "contact repair");
       std::size_t edits = 0;
       for(std::size_t f = 0; f < id.size(); ++f) {
         int b0 = 0;
@@ -697,6 +734,7 @@ private:
   // shorter side take the first chart, which gives the two charts an edge in common.
   bool create_missing_contacts(std::vector<std::size_t>& id) const
   {
+    charge(2 * id.size() + 8 * gt_.num_vertices() + nc_ * nc_, "missing contacts");
     std::vector<std::vector<bool>> touch(nc_, std::vector<bool>(nc_, false));
     for(std::size_t f = 0; f < id.size(); ++f)
       for(std::size_t n : gt_.neighbor[f])
@@ -744,6 +782,7 @@ private:
   bool connect_pair(std::vector<std::size_t>& id, std::size_t a, std::size_t b) const
   {
     const std::size_t nf = id.size();
+    charge(2 * nf, "connecting two charts");
     std::vector<std::size_t> parent(nf, none), depth(nf, 0);
     std::vector<std::size_t> queue;
     for(std::size_t f = 0; f < nf; ++f)
@@ -775,6 +814,7 @@ private:
   // Number of faces around the vertices of f whose id is a non-neighbour of c.
   int vertex_bad(const std::vector<std::size_t>& id, std::size_t f, std::size_t c) const
   {
+    charge(4, "contact repair");
     int b = 0;
     std::vector<std::pair<std::size_t, int>> fan;
     for(std::size_t v : gt_.vertices[f]) {
@@ -796,6 +836,8 @@ private:
   std::vector<std::vector<bool>> adjacent_;
   std::vector<std::vector<std::pair<std::size_t, double>>> cand_;
   std::vector<double> far_;
+  mutable std::size_t work_ = 0;
+  mutable std::size_t evaluations_ = 0;
 };
 
 inline Pairing_result pair_labeling(const il::Face_graph& gs, const il::Chart_structure& ss, const il::Face_graph& gt,
@@ -828,12 +870,17 @@ inline Pairing_result pair_labeling(const il::Face_graph& gs, const il::Chart_st
     }
     return problems == 0;
   };
+  auto finish = [&]() -> Pairing_result {
+    best.work = pairing.work();
+    best.evaluations = pairing.evaluations();
+    return std::move(best);
+  };
   if(p.nearest && attempt(pairing.nearest(), "nearest"))
-    return best;
+    return finish();
   for(double w : p.smoothness)
     if(w > 0 && attempt(pairing.graph_cut(w), "graph cut w=" + std::to_string(w)))
-      return best;
-  return best;
+      return finish();
+  return finish();
 }
 
 } // namespace pair_polycube
