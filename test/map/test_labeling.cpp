@@ -437,7 +437,8 @@ TEST(LabelingAutomatic, RingsCutByRidgesAndTrialBudgetIsDeterministic)
 
 TEST(LabelingAutomatic, HardMeshesAreReportedHonestly)
 {
-  // eight_cgal.off keeps degenerate edges, joint_genus2_cgal.off a chart pinched at a vertex:
+  // joint_genus2_cgal.off keeps a chart pinched at a vertex; eight_cgal.off kept 2 degenerate edges
+  // until rings could be cut by ridges (measured 22:37 UTC: valid, 23 charts, map certified):
   // whatever the outcome, the reported check must be the independent checker's. (bunny_libigl.off,
   // here until its three-face chart turning the wrong way round could be flipped, and the
   // generated genus2.off, until rings could be cut by ridges, are now valid.)

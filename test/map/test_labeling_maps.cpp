@@ -70,7 +70,10 @@ TEST(LabelingMaps, GeneratedGenus2HasACertifiedMap) { expect_labeling_and_map("g
 
 // Disabled: the repair leaves tanglecube.off with two charts that are not disks (one with a
 // handle inside: Euler characteristic -1 and one boundary loop, which no strip between two loops
-// can cut) and degenerate edges (measured 15:48 UTC 2026-12-13).
+// can cut) and degenerate edges (measured 15:48 UTC 2026-12-13). With ridge cuts (22:39 UTC):
+// 1 degenerate_edge after 16 attempts and the whole trial budget (40058 trials, 33 s CPU);
+// without the rule that the mesh's own directions must not order the planes in a cycle, the
+// ridge attempts end check-valid but the map stage finds a 2-cycle no reversal breaks.
 TEST(LabelingMaps, DISABLED_GeneratedTanglecubeHasACertifiedMap) { expect_labeling_and_map("tanglecube.off"); }
 
 // The shared bunny: its repair ended with a three-face chart whose boundary turned once the wrong
