@@ -27,6 +27,16 @@ namespace {
 
 Mesh load(const std::string& file) { return pcp_cross_test::read_mesh(file); }
 
+// Options for the tests that examine the shared structure and the two polycube maps only: the
+// embedding repair and smoothing, which come after both maps and change neither, are skipped.
+pcp::Cross_map_options structure_only()
+{
+  pcp::Cross_map_options o;
+  o.embedding_repair_rounds = 0;
+  o.embedding_smoothing_sweeps = 0;
+  return o;
+}
+
 double diagonal(const Mesh& m) { return pcp_cross_test::bbox_diagonal(m); }
 
 void expect_identity(const std::string& name)
@@ -118,15 +128,38 @@ TEST(PairPolycube, IdentityOnAnimal) { expect_identity("animal_a.off"); }
 // identity of the torus cannot be built. Enable when the map stage handles it.
 TEST(PairPolycube, DISABLED_IdentityOnTorus) { expect_identity("torus.off"); }
 
+namespace {
+
+// The generated animal pair and its cross map (automatic alignment), computed once for the tests
+// that examine it.
+struct Animal_pair_run
+{
+  Mesh a, b;
+  pcp::Cross_map_result r;
+};
+
+const Animal_pair_run& pair_of_animals()
+{
+  static const Animal_pair_run p = [] {
+    Animal_pair_run q;
+    q.a = load(pcp_test::generated_mesh("animal_a.off"));
+    q.b = load(pcp_test::generated_mesh("animal_b.off"));
+    if(num_faces(q.a) > 0 && num_faces(q.b) > 0)
+      q.r = pcp::compute_cross_map(q.a, q.b, pcp::align_meshes(q.a, q.b, {}, pcp::Alignment_options()).matrix);
+    return q;
+  }();
+  return p;
+}
+
+} // namespace
+
 TEST(PairPolycube, AnimalPairSharesOneStructure)
 {
-  const Mesh a = load(pcp_test::generated_mesh("animal_a.off"));
-  const Mesh b = load(pcp_test::generated_mesh("animal_b.off"));
+  const Mesh& a = pair_of_animals().a;
+  const Mesh& b = pair_of_animals().b;
   ASSERT_GT(num_faces(a), 0u);
   ASSERT_GT(num_faces(b), 0u);
-  pcp::Alignment_options ao;
-  const pcp::Alignment al = pcp::align_meshes(a, b, {}, ao);
-  const pcp::Cross_map_result r = pcp::compute_cross_map(a, b, al.matrix);
+  const pcp::Cross_map_result& r = pair_of_animals().r;
   ASSERT_TRUE(r.failure.empty()) << r.failure;
   EXPECT_TRUE(r.pairing.shared);
   EXPECT_TRUE(r.pairing.source_check.valid()) << r.pairing.source_check.summary();
@@ -173,10 +206,8 @@ TEST(PairPolycube, AnimalPairSharesOneStructure)
 
 TEST(PairPolycube, AnimalPairTargetMapCertified)
 {
-  const Mesh a = load(pcp_test::generated_mesh("animal_a.off"));
-  const Mesh b = load(pcp_test::generated_mesh("animal_b.off"));
-  const pcp::Alignment al = pcp::align_meshes(a, b, {}, pcp::Alignment_options());
-  const pcp::Cross_map_result r = pcp::compute_cross_map(a, b, al.matrix);
+  ASSERT_GT(num_faces(pair_of_animals().b), 0u);
+  const pcp::Cross_map_result& r = pair_of_animals().r;
   ASSERT_TRUE(r.failure.empty()) << r.failure;
   EXPECT_TRUE(r.source_certified) << r.source_map->certificate().message;
   EXPECT_TRUE(r.target_certified) << r.target_map->certificate().message;
@@ -186,10 +217,8 @@ TEST(PairPolycube, AnimalPairTargetMapCertified)
 // (the 4 non-rectangular charts that folded go through the regular polygon and are untangled).
 TEST(PairPolycube, AnimalPairBijective)
 {
-  const Mesh a = load(pcp_test::generated_mesh("animal_a.off"));
-  const Mesh b = load(pcp_test::generated_mesh("animal_b.off"));
-  const pcp::Alignment al = pcp::align_meshes(a, b, {}, pcp::Alignment_options());
-  const pcp::Cross_map_result r = pcp::compute_cross_map(a, b, al.matrix);
+  ASSERT_GT(num_faces(pair_of_animals().b), 0u);
+  const pcp::Cross_map_result& r = pair_of_animals().r;
   ASSERT_TRUE(r.failure.empty()) << r.failure;
   EXPECT_EQ(r.charts_not_one_to_one, 0u);
   EXPECT_TRUE(r.bijective);
@@ -252,15 +281,15 @@ TEST(PairPolycube, CowHorseShareOneStructure)
   const Mesh s = load(pcp_test::shared_mesh("cow_libigl.off"));
   const Mesh t = load(pcp_test::shared_mesh("horse_closed_vhacd.off"));
   const pcp::Alignment al = pcp::align_meshes(s, t, {}, pcp::Alignment_options());
-  const pcp::Cross_map_result r = pcp::compute_cross_map(s, t, al.matrix);
+  const pcp::Cross_map_result r = pcp::compute_cross_map(s, t, al.matrix, structure_only());
   ASSERT_TRUE(r.failure.empty()) << r.failure;
   EXPECT_TRUE(r.pairing.shared) << r.pairing.structure.message;
   EXPECT_TRUE(r.source_certified) << r.source_map->certificate().message;
   EXPECT_TRUE(r.target_certified) << r.target_map->certificate().message;
   std::printf("cow/horse: %zu charts, %zu corners, leader %s, route %s, %zu charts merged, %zu charts of Phi not "
-              "one to one\n",
+              "one to one; pairing %zu work units, %zu structure evaluations\n",
               r.charts, r.corners, r.leader.c_str(), r.pairing.route.c_str(), r.chart_removals,
-              r.charts_not_one_to_one);
+              r.charts_not_one_to_one, r.pairing.work, r.pairing.structure_evaluations);
   Mesh aligned = t;
   pcp::transform_mesh(aligned, al.matrix);
   const std::vector<std::size_t>& target_chart = r.target_map->labeling_check().chart_of_face;
@@ -299,6 +328,51 @@ TEST(PairPolycube, TorusDonutIsBijective)
   std::printf("torus/donut: %zu charts, %zu corners, %zu charts merged\n", r.charts, r.corners, r.chart_removals);
 }
 
+// The pairing's budgets are counts, not times: two runs count the same work and give the same
+// labels; a limit of exactly that work lets the run finish, one unit less stops it with the
+// pairing's own error (method failed, exit status 3), and a tiny limit stops it early.
+TEST(PairPolycube, WorkLimitIsDeterministicAndHasItsOwnError)
+{
+  const Mesh a = load(pcp_test::generated_mesh("animal_a.off"));
+  Mesh b = load(pcp_test::generated_mesh("animal_b.off"));
+  ASSERT_GT(num_faces(a), 0u);
+  ASSERT_GT(num_faces(b), 0u);
+  pcp::transform_mesh(b, pcp::align_meshes(a, b, {}, pcp::Alignment_options()).matrix);
+  const pcp::Labeling_result l = pcp::compute_polycube_labeling(a);
+  ASSERT_TRUE(l.check.valid()) << l.check.summary();
+  pcp::Pair_polycube_options o;
+  o.max_work = 0; // no limit: the whole pairing is counted
+  const pcp::Pair_labelings first = pcp::pair_target_labeling(a, l.labels, b, o);
+  const pcp::Pair_labelings second = pcp::pair_target_labeling(a, l.labels, b, o);
+  EXPECT_GT(first.work, 0u);
+  EXPECT_EQ(first.work, second.work);
+  EXPECT_EQ(first.structure_evaluations, second.structure_evaluations);
+  EXPECT_EQ(first.target_labels, second.target_labels);
+  EXPECT_EQ(first.target_chart_of_face, second.target_chart_of_face);
+  EXPECT_LE(first.structure_evaluations, first.attempts * o.structure_repair_evaluations);
+  std::printf("animal pair: pairing work %zu units, %zu structure evaluations, %zu attempts, route %s\n", first.work,
+              first.structure_evaluations, first.attempts, first.route.c_str());
+  o.max_work = first.work;
+  const pcp::Pair_labelings exact = pcp::pair_target_labeling(a, l.labels, b, o);
+  EXPECT_EQ(exact.target_labels, first.target_labels);
+  for(std::size_t limit : {first.work - 1, std::size_t(1000)}) {
+    o.max_work = limit;
+    try {
+      pcp::pair_target_labeling(a, l.labels, b, o);
+      ADD_FAILURE() << "no error with a limit of " << limit << " units";
+    } catch(const pcp::Pair_polycube_error& e) {
+      EXPECT_EQ(e.code(), pcp::Pair_polycube_error_code::work_limit_exceeded);
+      EXPECT_EQ(e.kind(), pcp::Failure_kind::method_failed);
+      EXPECT_EQ(e.exit_status(), 3);
+      EXPECT_EQ(e.limit(), limit);
+      EXPECT_GT(e.work(), limit);
+      EXPECT_LE(e.work(), first.work);
+      EXPECT_FALSE(e.step().empty());
+      EXPECT_NE(std::string(e.what()).find("max_work"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(PairPolycube, StructureComparisonDetectsAMissingChart)
 {
   const Mesh a = load(pcp_test::generated_mesh("animal_a.off"));
@@ -330,16 +404,26 @@ TEST(PairPolycube, CamelHorseShareOneStructure)
   const Mesh s = load(pcp_test::shared_mesh("camel_closed_cgal.off"));
   const Mesh t = load(pcp_test::shared_mesh("horse_closed_vhacd.off"));
   const pcp::Alignment al = pcp::align_meshes(s, t, {}, pcp::Alignment_options());
-  const pcp::Cross_map_result r = pcp::compute_cross_map(s, t, al.matrix);
+  // The camel leads (what this test is about): the horse leading is not tried.
+  pcp::Cross_map_options o = structure_only();
+  o.try_both_leaders = false;
+  const pcp::Cross_map_result r = pcp::compute_cross_map(s, t, al.matrix, o);
   ASSERT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_EQ(r.leader, "source");
   EXPECT_TRUE(r.pairing.shared) << r.pairing.structure.message;
   EXPECT_TRUE(r.pairing.source_check.valid()) << r.pairing.source_check.summary();
   EXPECT_TRUE(r.pairing.target_check.valid()) << r.pairing.target_check.summary();
   EXPECT_EQ(r.pairing.structure.source_charts, r.pairing.structure.target_charts);
   EXPECT_EQ(r.pairing.structure.source_corners, r.pairing.structure.target_corners);
   EXPECT_TRUE(r.source_certified) << r.source_map->certificate().message;
+  // The local structure repair is what shares the structure here, within its budget of candidate
+  // edits per attempt (measured: 259 evaluations, 8.5e8 work units in the last pairing).
+  EXPECT_GT(r.pairing.structure_evaluations, 0u);
+  EXPECT_LE(r.pairing.structure_evaluations, r.pairing.attempts * o.pairing.structure_repair_evaluations);
+  EXPECT_LE(r.pairing.work, o.pairing.max_work);
   std::printf("camel/horse: %zu charts, %zu corners, leader %s, route %s, %zu charts merged, target map %s, %zu charts "
-              "of Phi not one to one, bijective %d\n",
+              "of Phi not one to one, bijective %d; last pairing %zu work units, %zu structure evaluations\n",
               r.charts, r.corners, r.leader.c_str(), r.pairing.route.c_str(), r.chart_removals,
-              r.target_certified ? "certified" : "not certified", r.charts_not_one_to_one, int(r.bijective));
+              r.target_certified ? "certified" : "not certified", r.charts_not_one_to_one, int(r.bijective),
+              r.pairing.work, r.pairing.structure_evaluations);
 }
