@@ -37,6 +37,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <optional>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -370,6 +371,10 @@ struct Polycube_uv_layout
   /// the squarelet of one of its corners, the other corners unfolded into it where possible and
   /// clamped onto it, so its texture there is only approximate.
   std::vector<std::size_t> clamped;
+  /// Mesh triangles over a polycube corner, split at a point inside them mapped onto the corner
+  /// (a new split vertex, `Split_vertex::source_vertex` none): three triangles, each with the
+  /// corner as a vertex, unfolded and split as the others (exact at the mesh vertices).
+  std::vector<std::size_t> corner_split;
 };
 
 /*!
@@ -917,8 +922,9 @@ std::optional<std::array<Vec2, 3>> unfold_far(const Squarelet_frames<GeomTraits>
 \brief lays out a triangle mesh on the polycube atlas: every triangle between the points of its
 vertices, unfolded (`Squarelet_unfolder::unfold_triangle()`, or breadth-first through up to
 `Polycube_uv_layout_far_steps` squarelet edges when the points are farther apart, e.g. across
-thin squarelets) and split along the squarelet edges; triangles for which that fails are clamped
-into one squarelet (`Polycube_uv_layout::clamped`).
+thin squarelets) and split along the squarelet edges; a triangle over a polycube corner is split
+at a point mapped onto the corner (`Polycube_uv_layout::corner_split`); triangles for which all
+that fails are clamped into one squarelet (`Polycube_uv_layout::clamped`).
 \tparam GeomTraits the kernel of the polycube surface
 \param unfolder the unfolder of the polycube surface
 \param triangles the mesh triangles (vertex indices, counterclockwise seen from outside)
@@ -962,6 +968,84 @@ Polycube_uv_layout layout_on_polycube(const Squarelet_unfolder<GeomTraits>& unfo
   };
   std::vector<std::size_t> good;
   std::vector<Unfolded_triangle> good_soup;
+  // Per soup triangle, the barycentric coordinates of its corners in its mesh triangle (the
+  // identity, except for the three parts of a triangle split at a polycube corner).
+  using Basis = std::array<std::array<double, 3>, 3>;
+  const Basis identity{{{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}}};
+  std::vector<Basis> basis;
+  // Ids of the points put on polycube corners, after the mesh's vertex ids.
+  std::size_t next_corner_id = points.size();
+  const double corner_tolerance = 1e-9;
+  auto signed_area = [](const Unfolded_triangle& ut) {
+    const std::array<std::array<double, 2>, 3>& c = ut.corners;
+    return (c[1][0] - c[0][0]) * (c[2][1] - c[0][1]) - (c[2][0] - c[0][0]) * (c[1][1] - c[0][1]);
+  };
+  // A triangle over a polycube corner: the three triangles between its edges and a point on the
+  // corner, each unfolded and checked as a whole triangle, all three turning the same way (the
+  // corner inside the triangle). The corners tried: those of the squarelets of its three points,
+  // nearest to their mean first.
+  auto split_at_corner = [&](std::size_t t, const std::array<Polycube_point, 3>& q,
+                             std::array<Unfolded_triangle, 3>& parts, std::array<double, 3>& weights) {
+    std::array<std::array<double, 3>, 3> x;
+    std::array<double, 3> mean{{0, 0, 0}};
+    for(std::size_t k = 0; k < 3; ++k) {
+      x[k] = frames.position(q[k].squarelet, q[k].s, q[k].t);
+      for(int a = 0; a < 3; ++a)
+        mean[std::size_t(a)] += x[k][std::size_t(a)] / 3;
+    }
+    std::vector<std::pair<double, Polycube_point>> candidates;
+    for(std::size_t k = 0; k < 3; ++k)
+      for(int c = 0; c < 4; ++c) {
+        const Polycube_point corner{q[k].squarelet, double(c % 2), double(c / 2)};
+        const std::array<double, 3> y = frames.position(corner.squarelet, corner.s, corner.t);
+        double d = 0;
+        for(int a = 0; a < 3; ++a)
+          d += CGAL::square(y[std::size_t(a)] - mean[std::size_t(a)]);
+        bool seen = false;
+        for(const auto& e : candidates) {
+          const std::array<double, 3> z = frames.position(e.second.squarelet, e.second.s, e.second.t);
+          seen = seen || std::fabs(z[0] - y[0]) + std::fabs(z[1] - y[1]) + std::fabs(z[2] - y[2]) <= corner_tolerance * extent;
+        }
+        if(!seen)
+          candidates.emplace_back(d, corner);
+      }
+    std::sort(candidates.begin(), candidates.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    for(const auto& cand : candidates) {
+      const Polycube_point& corner = cand.second;
+      const std::array<double, 3> y = frames.position(corner.squarelet, corner.s, corner.t);
+      bool all = true;
+      int sign = 0;
+      for(std::size_t k = 0; k < 3 && all; ++k) {
+        const std::size_t a = k, b = (k + 1) % 3;
+        const std::array<Polycube_point, 3> qs{{q[a], q[b], corner}};
+        try {
+          const Unfolded_triangle ut = unfolder.unfold_triangle({{triangles[t][a], triangles[t][b], next_corner_id}}, qs);
+          // The squarelets' (s, t) frames turn with their normal's sign: the turn seen from outside.
+          const double area = signed_area(ut) * unfolder.surface().normal_sign_map()[ut.reference];
+          const int sg = area > 0 ? 1 : (area < 0 ? -1 : 0);
+          all = sg != 0 && (sign == 0 || sg == sign) && splits_true(ut, qs);
+          sign = sg;
+          parts[k] = ut;
+        } catch(const Texture_error&) {
+          all = false;
+        }
+      }
+      if(!all)
+        continue;
+      // The point's barycentric coordinates: the nearer a vertex is to the corner, the more weight.
+      double sum = 0;
+      for(std::size_t k = 0; k < 3; ++k) {
+        const double d = std::sqrt(CGAL::square(x[k][0] - y[0]) + CGAL::square(x[k][1] - y[1]) + CGAL::square(x[k][2] - y[2]));
+        weights[k] = 1 / (d + 1e-12 * extent);
+        sum += weights[k];
+      }
+      for(double& w : weights)
+        w /= sum;
+      return true;
+    }
+    return false;
+  };
   out.triangles.resize(triangles.size());
   for(std::size_t t = 0; t < triangles.size(); ++t) {
     std::array<Polycube_point, 3> q;
@@ -1007,9 +1091,28 @@ Polycube_uv_layout layout_on_polycube(const Squarelet_unfolder<GeomTraits>& unfo
       if(ok)
         out.far.push_back(t);
     }
+    std::array<Unfolded_triangle, 3> parts;
+    std::array<double, 3> weights{{0, 0, 0}};
     if(ok) {
       good.push_back(t);
       good_soup.push_back(out.triangles[t]);
+      basis.push_back(identity);
+    } else if(split_at_corner(t, q, parts, weights)) {
+      out.triangles[t].vertices = triangles[t];
+      out.triangles[t].reference = q[0].squarelet;
+      for(std::size_t k = 0; k < 3; ++k)
+        out.triangles[t].corners[k] = {{q[k].s, q[k].t}};
+      for(std::size_t k = 0; k < 3; ++k) {
+        Basis b;
+        b[0] = identity[k];
+        b[1] = identity[(k + 1) % 3];
+        b[2] = weights;
+        good.push_back(t);
+        good_soup.push_back(parts[k]);
+        basis.push_back(b);
+      }
+      ++next_corner_id;
+      out.corner_split.push_back(t);
     } else {
       // Clamped into the squarelet of the corner from which most others unfold.
       std::size_t ref = 0;
@@ -1042,8 +1145,17 @@ Polycube_uv_layout layout_on_polycube(const Squarelet_unfolder<GeomTraits>& unfo
     }
   }
   out.split = unfolder.split(good_soup);
-  for(Split_vertex& v : out.split.vertices)
+  for(Split_vertex& v : out.split.vertices) {
+    const Basis& b = basis[v.triangle];
+    std::array<double, 3> w{{0, 0, 0}};
+    for(std::size_t k = 0; k < 3; ++k)
+      for(std::size_t j = 0; j < 3; ++j)
+        w[j] += v.barycentric[k] * b[k][j];
+    v.barycentric = w;
     v.triangle = good[v.triangle];
+    if(v.source_vertex != (std::numeric_limits<std::size_t>::max)() && v.source_vertex >= points.size())
+      v.source_vertex = (std::numeric_limits<std::size_t>::max)(); // the point on a polycube corner
+  }
   for(Split_triangle& st : out.split.triangles)
     st.source = good[st.source];
   // The clamped triangles, whole, with their original vertices.
@@ -1075,6 +1187,83 @@ Polycube_uv_layout layout_on_polycube(const Squarelet_unfolder<GeomTraits>& unfo
     out.split.triangles.push_back(st);
   }
   return out;
+}
+
+/*!
+\brief finds the texture coordinates a laid-out mesh has at a point of one of its triangles:
+the piece of that triangle containing the point, and the interpolation of the piece's corners'
+texture coordinates there (what a renderer of the textured mesh shows at that point).
+\tparam GeomTraits the kernel of the polycube surface
+\param layout the layout of the mesh (`layout_on_polycube()`)
+\param atlas the atlas the texture coordinates are in
+\param triangle the mesh triangle (an index into `layout.triangles`)
+\param barycentric the point's barycentric coordinates in that triangle, in the order of its
+       vertices (`Unfolded_triangle::vertices`, e.g. the order of `index_triangles()`)
+\return the texture coordinates; empty when no piece of the triangle contains the point within
+        1e-9 in barycentric coordinates
+*/
+template <class GeomTraits>
+std::optional<std::array<double, 2>> uv_at(const Polycube_uv_layout& layout, const Polycube_texture_atlas<GeomTraits>& atlas,
+                                           std::size_t triangle, const std::array<double, 3>& barycentric)
+{
+  if(triangle >= layout.triangles.size())
+    return std::nullopt;
+  const std::array<std::size_t, 3>& ids = layout.triangles[triangle].vertices;
+  // Barycentric coordinates of a split vertex in `triangle` (a shared vertex may be recorded on a
+  // neighbouring triangle: its weights are moved to the same vertex ids here).
+  auto in_triangle = [&](const Split_vertex& sv, std::array<double, 3>& b) {
+    b = {{0, 0, 0}};
+    if(sv.source_vertex != (std::numeric_limits<std::size_t>::max)()) {
+      for(std::size_t k = 0; k < 3; ++k)
+        if(ids[k] == sv.source_vertex) {
+          b[k] = 1;
+          return true;
+        }
+      return false;
+    }
+    if(sv.triangle >= layout.triangles.size())
+      return false;
+    const std::array<std::size_t, 3>& other = layout.triangles[sv.triangle].vertices;
+    for(std::size_t j = 0; j < 3; ++j) {
+      if(std::fabs(sv.barycentric[j]) <= 1e-12)
+        continue;
+      std::size_t k = 0;
+      while(k < 3 && ids[k] != other[j])
+        ++k;
+      if(k == 3)
+        return false;
+      b[k] += sv.barycentric[j];
+    }
+    return true;
+  };
+  double best = -std::numeric_limits<double>::infinity();
+  std::array<double, 2> uv{{0, 0}};
+  for(const Split_triangle& st : layout.split.triangles) {
+    if(st.source != triangle)
+      continue;
+    std::array<std::array<double, 3>, 3> c;
+    bool known = true;
+    for(std::size_t k = 0; k < 3 && known; ++k)
+      known = in_triangle(layout.split.vertices.at(st.vertices[k]), c[k]);
+    if(!known)
+      continue;
+    // The point's barycentric coordinates in the piece, in the plane of (b1, b2).
+    const double x1 = c[1][1] - c[0][1], y1 = c[1][2] - c[0][2], x2 = c[2][1] - c[0][1], y2 = c[2][2] - c[0][2];
+    const double px = barycentric[1] - c[0][1], py = barycentric[2] - c[0][2];
+    const double det = x1 * y2 - x2 * y1;
+    if(std::fabs(det) <= 1e-300)
+      continue;
+    const double l1 = (px * y2 - x2 * py) / det, l2 = (x1 * py - px * y1) / det, l0 = 1 - l1 - l2;
+    const double worst = (std::min)({l0, l1, l2});
+    if(worst <= best)
+      continue;
+    best = worst;
+    const std::array<double, 2> a = atlas.uv(st.corners[0]), b = atlas.uv(st.corners[1]), d = atlas.uv(st.corners[2]);
+    uv = {{l0 * a[0] + l1 * b[0] + l2 * d[0], l0 * a[1] + l1 * b[1] + l2 * d[1]}};
+  }
+  if(best < -1e-9)
+    return std::nullopt;
+  return uv;
 }
 
 /*!
@@ -1241,6 +1430,39 @@ Checkerboard_3d checkerboard_of(const Mesh& mesh, int cells)
   return checker;
 }
 
+/*!
+\brief returns the smooth procedural texture of a mesh: the colour by position spanning its
+bounding box (R, G, B the x, y, z coordinates, each mapped from the box's extent to [0, 1]).
+\tparam Mesh a model of `VertexListGraph` with an internal vertex point map
+\param mesh the mesh
+\return a `Position_color` with `lo`, `hi` the corners of the bounding box (a flat axis widened by 1e-12)
+*/
+template <class Mesh>
+Position_color position_color_of_mesh(const Mesh& mesh)
+{
+  Position_color c;
+  c.lo = {{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()}};
+  c.hi = {{-c.lo[0], -c.lo[0], -c.lo[0]}};
+  for(const auto& p : vertex_points(mesh)) {
+    const double x[3] = {to_double(p.x()), to_double(p.y()), to_double(p.z())};
+    for(std::size_t a = 0; a < 3; ++a) {
+      c.lo[a] = (std::min)(c.lo[a], x[a]);
+      c.hi[a] = (std::max)(c.hi[a], x[a]);
+    }
+  }
+  for(std::size_t a = 0; a < 3; ++a)
+    if(!(c.hi[a] > c.lo[a]))
+      c.hi[a] = c.lo[a] + 1e-12;
+  return c;
+}
+
+/// The procedural texture a source without one gets (`Texture_transfer_options::procedural`).
+enum class Procedural_texture
+{
+  checkerboard, ///< `checkerboard_of()`: a 3D checkerboard of the position
+  position      ///< `position_color_of_mesh()`: the colour by position, a smooth function
+};
+
 /// Options of `Polycube_texture_transfer`, with their defaults.
 struct Texture_transfer_options
 {
@@ -1251,6 +1473,8 @@ struct Texture_transfer_options
   std::size_t max_squarelets = 760;
   /// Procedural texture (a source without one): checker cubes along the bounding-box diagonal. Default 12.
   int checker_cells = 12;
+  /// Which procedural texture a source without one gets. Default the checkerboard.
+  Procedural_texture procedural = Procedural_texture::checkerboard;
 };
 
 /*!
@@ -1311,7 +1535,8 @@ public:
   /*!
   \brief bakes the source's own texture into the atlas: its image sampled at the per-corner UVs
   when `texture.has_image()` (the source mesh must then be `make_surface_mesh(texture.textured)`),
-  else the procedural `checkerboard_of(source, checker_cells)`.
+  else the procedural texture of the options: `checkerboard_of(source, checker_cells)` or
+  `position_color_of_mesh(source)`.
   \tparam TriangleMesh a model of `FaceListGraph` with an internal vertex point map
   \param source the source mesh (the one given to the constructor)
   \param texture the source's texture (`read_source_texture()`)
@@ -1323,6 +1548,8 @@ public:
   {
     if(texture.has_image())
       return bake(Uv_image_color(source, texture.textured, read_image(texture.image_file)));
+    if(options_.procedural == Procedural_texture::position)
+      return bake(Surface_point_color<Position_color>(source, position_color_of_mesh(source)));
     return bake(Surface_point_color<Checkerboard_3d>(source, checkerboard_of(source, options_.checker_cells)));
   }
 
