@@ -331,14 +331,20 @@ namespace {
 
 // A shipped pair polycube (data/polycubes/NAME, in the source's frame) labels the source and the
 // aligned target with its structure and CGAL::polycube_cross_parameterize() certifies the pair:
-// both polycube maps certified, the structures equal, every chart map one to one.
+// both polycube maps certified, the structures equal, every chart map one to one. With
+// `transform_name`, the alignment is the shipped data/transforms/ file (as the polycube's header
+// prescribes), else the automatic one.
 void expect_shipped_pair_certified(const std::string& source_name, const std::string& target_name,
-                                   const std::string& polycube_name, std::size_t planes)
+                                   const std::string& polycube_name, std::size_t planes,
+                                   const std::string& transform_name = "")
 {
   const Mesh source = read_mesh(pcp_test::shared_mesh(source_name));
   const Mesh target = read_mesh(pcp_test::shared_mesh(target_name));
   pcp::Cross_parameterization_options o;
-  o.polycube = pcp::read_polycube(std::string(PCP_TEST_DATA_DIR) + "/../../data/polycubes/" + polycube_name);
+  const std::string data = std::string(PCP_TEST_DATA_DIR) + "/../../data/";
+  o.polycube = pcp::read_polycube(data + "polycubes/" + polycube_name);
+  if(!transform_name.empty())
+    o.alignment.user_matrix = pcp::read_affine_matrix_file(data + "transforms/" + transform_name);
   const pcp::Polycube_surface<> s(*o.polycube);
   EXPECT_EQ(s.planes().size(), planes) << polycube_name;
   const pcp::Cross_parameterization_result r = CGAL::polycube_cross_parameterize(source, target, o);
@@ -373,9 +379,46 @@ TEST(UserPolycube, ShippedCamelHorsePolycubeCertifiesThePair)
 }
 
 // data/polycubes/spot_blub.polycube (hand-made, spot's frame; the automatic pairing reaches 34
-// of 37 charts on this pair): the pair is certified through it.
+// of 37 charts on this pair): the pair is certified through it, with the shipped alignment
+// data/transforms/blub_onto_spot.txt that its header prescribes (blub turned to face spot's way).
 TEST(UserPolycube, ShippedSpotBlubPolycubeCertifiesThePair)
 {
   PCP_REQUIRE_MESH_DIR();
-  expect_shipped_pair_certified("spot.obj", "blub_cinolib.obj", "spot_blub.polycube", 10);
+  expect_shipped_pair_certified("spot.obj", "blub_cinolib.obj", "spot_blub.polycube", 10, "blub_onto_spot.txt");
+}
+
+// data/polycubes/spot_blub_tail.polycube (hand-made, spot's frame: spot_blub.polycube with a tail
+// box for blub's tail): the pair is certified through it with the shipped alignment.
+TEST(UserPolycube, ShippedSpotBlubTailPolycubeCertifiesThePair)
+{
+  PCP_REQUIRE_MESH_DIR();
+  expect_shipped_pair_certified("spot.obj", "blub_cinolib.obj", "spot_blub_tail.polycube", 14, "blub_onto_spot.txt");
+}
+
+// data/polycubes/eight_pair.polycube (hand-made, eight_cgal's frame; the automatic labeling of
+// both eights is invalid): the genus-2 pair is certified through it, with the automatic alignment
+// (eight_766v_cfwen lies along y, eight_cgal along z). 14 planes, about 3 s of CPU.
+TEST(UserPolycube, ShippedEightPolycubeCertifiesTheGenus2Pair)
+{
+  PCP_REQUIRE_MESH_DIR();
+  expect_shipped_pair_certified("eight_cgal.off", "eight_766v_cfwen.off", "eight_pair.polycube", 14);
+}
+
+// data/polycubes/venus_maxplanck.polycube (hand-made, Venus's frame: one box; the automatic labeling
+// of maxplanck gives no polycube map): Max Planck, the side the automatic route fails on, is
+// labelled with the box's structure and its map is certified (the whole pair with 8 features takes
+// about a minute of CPU, too long for the suite; its numbers are in the file's header).
+TEST(UserPolycube, ShippedVenusMaxPlanckPolycubeCertifiesMaxPlanck)
+{
+  PCP_REQUIRE_MESH_DIR();
+  const Mesh m = read_mesh(pcp_test::shared_mesh("maxplanck_closed_nf25k.off"));
+  const pcp::Polycube p =
+      pcp::read_polycube(std::string(PCP_TEST_DATA_DIR) + "/../../data/polycubes/venus_maxplanck.polycube");
+  const pcp::User_polycube_labeling l = pcp::label_mesh_from_polycube(m, p);
+  ASSERT_TRUE(l.pairing.shared) << pcp::structure_problem(l);
+  EXPECT_EQ(l.planes.size(), 6u);
+  const pcp::User_polycube_map r = pcp::map_onto_user_polycube(m, l);
+  ASSERT_TRUE(r.map.has_value());
+  EXPECT_TRUE(r.map->certificate().bijective) << r.map->certificate().message;
+  expect_consistent(r, "maxplanck onto venus_maxplanck.polycube");
 }

@@ -137,7 +137,7 @@ inline Pair_polycube_options default_pairing()
   Pair_polycube_options o;
   o.distance_scale = 0.05;
   o.normal_weight = 1.0;
-  o.neighbours = 200;
+  o.neighbours = 64;
   return o;
 }
 } // namespace user_polycube
@@ -157,13 +157,15 @@ struct User_polycube_options
   Polycube_fitting_options fitting;
   /// Number of triangles the polycube surface is cut into for the labeling transfer, as a multiple
   /// of the mesh's face count (every grid cell is subdivided uniformly, so shared edges match);
-  /// clamped to [`minimum_samples`, `maximum_samples`].
-  double samples_per_mesh_face = 1.0;
+  /// clamped to [`minimum_samples`, `maximum_samples`]. 0.5 with 64 `neighbours` halves the
+  /// transfer's time against 1 and 200 (measured on camel_horse.polycube: camel 25 -> 8 s, horse
+  /// 63 -> 34 s under load, both reaching the structure with the nearest-chart transfer).
+  double samples_per_mesh_face = 0.5;
   std::size_t minimum_samples = 4000;   ///< lower bound of the number of polycube triangles
   std::size_t maximum_samples = 120000; ///< upper bound of the number of polycube triangles
   /// Options of the labeling transfer (those of `pair_target_labeling()`; `source_labeling` is not
   /// used), with other defaults than for a pair of meshes, since a polycube is far from the mesh:
-  /// `distance_scale` 0.05, `normal_weight` 1, `neighbours` 200 (measured on the generated animal);
+  /// `distance_scale` 0.05, `normal_weight` 1, `neighbours` 64 (200 before the shrink-wrap, measured on the generated animal);
   /// the deformation options (`deformation_iterations` 10) shrink-wrap the subdivided polycube
   /// onto the mesh before the transfer.
   Pair_polycube_options pairing = internal::user_polycube::default_pairing();
