@@ -175,6 +175,90 @@ inline void add_cross_plane_features(std::mt19937& rng, const Surface& s0, const
   }
 }
 
+// The point at `lambda` along the squarelet side of h (a polycube edge when its two squarelets
+// lie in different planes), in whichever of the two squarelets gives it exactly on the side
+// (s or t = 1 can round the position off the grid line).
+inline PCP::Polycube_point point_on_side(const Surface& s, Surface::halfedge_descriptor h,
+                                         double lambda)
+{
+  const auto& m = s.mesh();
+  const auto a = m.point(m.source(h)), b = m.point(m.target(h));
+  const auto x = a + lambda * (b - a);
+  const double xa[3] = {x.x(), x.y(), x.z()}, aa[3] = {a.x(), a.y(), a.z()},
+               ba[3] = {b.x(), b.y(), b.z()};
+  PCP::Polycube_point best = s.locate(x);
+  for(auto f : {m.face(h), m.face(m.opposite(h))}) {
+    const int ax = s.planes()[s.plane_map()[f]].axis, u = (ax + 1) % 3, v = (ax + 2) % 3;
+    const PCP::Cell g = s.lower_grid_vertex(f);
+    const auto& Lu = s.polycube().grid_lines(u);
+    const auto& Lv = s.polycube().grid_lines(v);
+    PCP::Polycube_point q;
+    q.squarelet = f;
+    q.s = (std::min)(1.0, (std::max)(0.0, (xa[u] - Lu[g[u]]) / (Lu[g[u] + 1] - Lu[g[u]])));
+    q.t = (std::min)(1.0, (std::max)(0.0, (xa[v] - Lv[g[v]]) / (Lv[g[v] + 1] - Lv[g[v]])));
+    const auto p = s.point(q);
+    const double pa[3] = {p.x(), p.y(), p.z()};
+    bool exact = true;
+    for(int c = 0; c < 3; ++c)
+      if(aa[c] == ba[c])
+        exact = exact && pa[c] == aa[c];
+    if(exact)
+      return q;
+  }
+  return best;
+}
+
+// Adds `m` feature pairs lying exactly on polycube edges or corners. Mode 0: on the same run of
+// a polycube edge on both polycubes (at random, slightly different places along it); mode 1: on
+// the edge on polycube 0, inside a squarelet next to it on polycube 1; mode 2: the same with the
+// polycubes swapped; mode 3: at the same polycube corner on both (one pair).
+inline void add_edge_features(std::mt19937& rng, const Surface& s0, const Surface& s1,
+                              std::size_t m, int mode, Features& f)
+{
+  const auto& mesh = s0.mesh();
+  if(mode == 3) {
+    std::vector<Surface::vertex_descriptor> corners;
+    for(auto v : mesh.vertices())
+      if(mesh.degree(v) != 4)
+        corners.push_back(v);
+    if(corners.empty())
+      return;
+    const auto v = corners[std::uniform_int_distribution<std::size_t>(0, corners.size() - 1)(rng)];
+    f.pairs.push_back({f.p0.size(), f.p1.size()});
+    f.p0.push_back(s0.locate(s0.mesh().point(v)));
+    f.p1.push_back(s1.locate(s1.mesh().point(v)));
+    return;
+  }
+  std::vector<Surface::halfedge_descriptor> sides;
+  for(auto h : mesh.halfedges())
+    if(s0.plane_map()[mesh.face(h)] != s0.plane_map()[mesh.face(mesh.opposite(h))])
+      sides.push_back(h);
+  if(sides.empty())
+    return;
+  std::uniform_int_distribution<std::size_t> pick(0, sides.size() - 1);
+  std::uniform_real_distribution<double> along(0.1, 0.9), shift(-0.05, 0.05), inside(0.1, 0.9);
+  auto on_edge = [](const Surface& s, Surface::halfedge_descriptor h, double lambda) {
+    return point_on_side(s, h, lambda);
+  };
+  for(std::size_t i = 0; i < m; ++i) {
+    const auto h = sides[pick(rng)];
+    const double lambda = along(rng);
+    PCP::Polycube_point q0 = on_edge(s0, h, lambda), q1;
+    if(mode == 0)
+      q1 = on_edge(s1, h, lambda + shift(rng));
+    else {
+      q1.squarelet = s1.mesh().face(h);
+      q1.s = inside(rng);
+      q1.t = inside(rng);
+      if(mode == 2)
+        std::swap(q0, q1);
+    }
+    f.pairs.push_back({f.p0.size(), f.p1.size()});
+    f.p0.push_back(q0);
+    f.p1.push_back(q1);
+  }
+}
+
 } // namespace pcp_layout_test
 
 #endif

@@ -544,7 +544,8 @@ compute_feature_cross_map(const TriangleMesh& source, const TriangleMesh& target
           std::array<Point_3, 3> p, q, o;
           triangle(x, p, q, o);
           return ifc::gram(p, o, d);
-        });
+        },
+        options.optimization.metric_subdivisions);
   }
   if(options.relax)
     r.relaxation = r.layout->relax(options.optimization);

@@ -19,6 +19,7 @@
 #include <memory>
 #include <ostream>
 #include <queue>
+#include <random>
 #include <set>
 #include <string>
 #include <utility>
@@ -39,8 +40,11 @@ enum class Patch_layout_error_code : int {
   same_vertex_twice,          ///< two feature pairs use the same point index on one polycube
   invalid_point,              ///< a point names no squarelet or has s, t outside [0, 1]
   coincident_features,        ///< two features lie at the same point of one polycube
-  feature_on_corner,          ///< a feature lies on a polycube corner
-  feature_on_edge, ///< a feature lies on a polycube edge (between two planes) or where planes meet
+  feature_on_corner, ///< a feature lies on a polycube corner and its partner not on the same one
+  feature_on_edge,   ///< a feature on a polycube edge or where planes meet cannot be placed: its
+                     ///< partner not at the same flat vertex where three planes meet, two features
+                     ///< in different orders along one edge, or a pair on two different boundary
+                     ///< paths
   feature_plane_mismatch,   ///< a feature pair lies in two planes that cannot be developed
                             ///< together (not adjacent, already in two different developed
                             ///< regions, or neither the development of the whole planes nor a
@@ -72,9 +76,9 @@ inline const char* message(Patch_layout_error_code code)
   case C::coincident_features:
     return "two features lie at the same point";
   case C::feature_on_corner:
-    return "a feature lies on a polycube corner";
+    return "a feature lies on a polycube corner that its partner is not on";
   case C::feature_on_edge:
-    return "a feature lies on a polycube edge";
+    return "a feature on a polycube edge cannot be placed";
   case C::feature_plane_mismatch:
     return "the two features of a pair lie in planes that cannot be developed together";
   case C::unmatchable_cyclic_order:
@@ -233,6 +237,11 @@ struct Layout_optimization_options
   /// Refinement: patches whose energy is below this value are not refined (the minimum is
   /// \f$2^{1+\theta}\f$, 4 for \f$\theta = 1\f$).
   double energy_threshold = 4.4;
+  /// With metrics (`Patch_layout::set_metrics()`): each patch's developed triangle is cut into
+  /// `metric_subdivisions`\f$^2\f$ equal triangles and its energy is their mean weighted by the
+  /// metric area, each measured at its centroid (1: the patch's centroid alone). Used by
+  /// `compute_feature_cross_map()`, which passes it to `set_metrics()`.
+  std::size_t metric_subdivisions = 4;
 };
 
 /*!
@@ -284,6 +293,16 @@ of full columns, in that order), the rest of that plane a region of its own; the
 two parts is made of boundary paths whose ends and turns are layout vertices at grid vertices
 (the same on both polycubes). A local development needs the rest of the plane connected, both
 developments embedded on both polycubes and no feature on the cut or split between the two parts.
+
+Features on polycube edges and corners (issue 7 Deliver 5): a feature pair on the same polycube
+corner, or on the same flat vertex where three planes meet, on both polycubes is that structure
+vertex. A feature point inside a polycube edge (or at a grid vertex of only two planes) lies in
+both planes of that edge, and its paths leave it into both: when the pair's two points lie on
+one straight run of the same edge, the feature splits the boundary path along that run (the two
+regions on either side both have it on their boundary, and features on one run must come in the
+same order on both polycubes); otherwise the two planes of the edge are developed together (as
+for a pair in two adjacent planes), so that the feature lies on the common line inside the
+region, with a plane of its partner's joined too when the two points share no plane.
 
 \tparam GeomTraits the kernel of the polycube surfaces
 */
@@ -364,10 +383,12 @@ public:
   /*!
   \brief checks the two layouts independently of their construction, with exact predicates.
 
-  Checked: every vertex on the surface and off polycube edges; every corner a layout vertex
-  (the same on both polycubes); path pieces chained, inside their planes; paths meeting only at
+  Checked: every vertex on the surface (inside a plane, inside an edge of two planes, or at a
+  grid vertex); every corner a layout vertex; a vertex at a grid vertex where three or more
+  planes meet the same one on both polycubes; path pieces chained, inside their planes; paths meeting only at
   shared end vertices; no vertex on a path it does not end; the same cyclic order of paths around
-  every vertex on both polycubes (quadrants around grid vertices, so the cone angle counts); a
+  every vertex on both polycubes (quadrants around grid vertices, so the cone angle counts, and
+  the two half-planes around a point inside a polycube edge); a
   connected graph whose faces, traced from the common rotation system, are triangles with
   V - E + F = 2 - 2 genus; each face a positive triangle of one plane on both polycubes; and the
   stored patches are exactly these faces.
@@ -519,19 +540,30 @@ public:
   \brief measures `energy()`, `relax()` and `refine()` through two metrics instead of the
   polycubes' flat metric: each patch's map is then the mesh map
   \f$G_1^{1/2} A\, G_0^{-1/2}\f$ (\f$A\f$ the affine map between its developed triangles, \f$G_k\f$
-  the metric of polycube `k` at the patch's centroid there), polycube 1 scaled to the total
-  metric area of polycube 0, and the weight of a patch is its mean metric area.
+  the metric of polycube `k` at corresponding points of the two triangles), integrated over the
+  patch: its triangle is cut into `subdivisions`\f$^2\f$ equal triangles, each measured at its
+  centroid (on both polycubes: the same barycentric point) and weighted by its metric area on
+  polycube 0 (samples where a metric is degenerate are skipped). Polycube 1 is scaled to the
+  total metric area of polycube 0, and the weight of a patch is its mean metric area.
   \param metric0 the metric on polycube 0
   \param metric1 the metric on polycube 1
+  \param subdivisions the subdivisions of a patch side (at least 1; 1 measures the centroid)
   */
-  void set_metrics(const Layout_metric& metric0, const Layout_metric& metric1)
+  void set_metrics(const Layout_metric& metric0, const Layout_metric& metric1,
+                   std::size_t subdivisions = 4)
   {
     metrics_ = {{metric0, metric1}};
+    metric_subdivisions_ = (std::max)(std::size_t(1), subdivisions);
     metric_scale_ = 1;
     double a[2] = {0, 0};
     for(std::size_t t = 0; t < patches_.size(); ++t)
-      for(int k = 0; k < 2; ++k)
-        a[k] += std::sqrt((std::max)(0.0, det2(metric_at(t, k)))) * patch_area(t, k);
+      for(int k = 0; k < 2; ++k) {
+        double density = 0;
+        const std::vector<std::array<double, 3>> bs = metric_samples();
+        for(const std::array<double, 3>& b : bs)
+          density += std::sqrt((std::max)(0.0, det2(metric_at(t, k, b))));
+        a[k] += density / static_cast<double>(bs.size()) * patch_area(t, k);
+      }
     metric_scale_ = a[1] > 0 ? std::sqrt(a[0] / a[1]) : 1.0;
   }
 
@@ -691,21 +723,43 @@ private:
   // {Degener energy, weight} of one patch.
   static double det2(const std::array<double, 3>& g) { return g[0] * g[2] - g[1] * g[1]; }
 
-  // The metric of polycube k at the centroid of patch t, in the developed frame of its region.
-  std::array<double, 3> metric_at(std::size_t t, int k) const
+  // The barycentric centroids of the metric_subdivisions_^2 equal triangles of a patch.
+  std::vector<std::array<double, 3>> metric_samples() const
+  {
+    const std::size_t m = metric_subdivisions_;
+    const double h = 1.0 / static_cast<double>(m);
+    std::vector<std::array<double, 3>> out;
+    for(std::size_t i = 0; i < m; ++i)
+      for(std::size_t j = 0; i + j < m; ++j) {
+        const double x = (static_cast<double>(i) + 1.0 / 3) * h,
+                     y = (static_cast<double>(j) + 1.0 / 3) * h;
+        out.push_back({{1 - x - y, x, y}});
+        if(i + j + 2 <= m) {
+          const double xd = (static_cast<double>(i) + 2.0 / 3) * h,
+                       yd = (static_cast<double>(j) + 2.0 / 3) * h;
+          out.push_back({{1 - xd - yd, xd, yd}});
+        }
+      }
+    return out;
+  }
+
+  // The metric of polycube k at the barycentric point b of patch t, in the developed frame of
+  // its region.
+  std::array<double, 3> metric_at(std::size_t t, int k, const std::array<double, 3>& b) const
   {
     const auto& U = unfolding(k, t);
     std::array<double, 2> c{{0, 0}};
-    for(std::size_t v : patches_[t].vertices) {
-      const std::array<double, 2> x = U.raw(vertices_[v].position[k]);
-      c[0] += x[0] / 3;
-      c[1] += x[1] / 3;
+    for(int i = 0; i < 3; ++i) {
+      const std::array<double, 2> x = U.raw(vertices_[patches_[t].vertices[i]].position[k]);
+      c[0] += b[i] * x[0];
+      c[1] += b[i] * x[1];
     }
     const internal::Patch_layout_impl::P3 x = U.lift(c);
     return metrics_[k](x, U.tangent_axes(x));
   }
 
-  // {Degener energy, weight} of the mesh map of patch t through the metrics.
+  // {Degener energy, weight} of the mesh map of patch t through the metrics, integrated over
+  // the patch (metric_samples()).
   std::array<double, 2> metric_patch_energy(std::size_t t, double theta, double sc) const
   {
     const Layout_patch& p = patches_[t];
@@ -714,11 +768,9 @@ private:
       a[i] = unfolding(0, t).raw(vertices_[p.vertices[i]].position[0]);
       b[i] = unfolding(1, t).raw(vertices_[p.vertices[i]].position[1]);
     }
-    const std::array<double, 3> g0 = metric_at(t, 0), g1 = metric_at(t, 1);
-    const double w = 0.5 * (std::sqrt((std::max)(0.0, det2(g0))) * patch_area(t, 0) +
-                            sc * sc * std::sqrt((std::max)(0.0, det2(g1))) * patch_area(t, 1));
-    if(!patch_positive(t, 0) || !patch_positive(t, 1) || !(det2(g0) > 0) || !(det2(g1) > 0))
-      return {{std::numeric_limits<double>::infinity(), w}};
+    const double inf = std::numeric_limits<double>::infinity();
+    if(!patch_positive(t, 0) || !patch_positive(t, 1))
+      return {{inf, 0.5 * (patch_area(t, 0) + sc * sc * patch_area(t, 1))}};
     // A = E1 E0^-1 with E the edge matrices (columns b1 - b0, b2 - b0).
     const double e00 = a[1][0] - a[0][0], e01 = a[2][0] - a[0][0], e10 = a[1][1] - a[0][1],
                  e11 = a[2][1] - a[0][1];
@@ -726,25 +778,41 @@ private:
                  f11 = b[2][1] - b[0][1];
     const double de = e00 * e11 - e01 * e10;
     if(de == 0)
-      return {{std::numeric_limits<double>::infinity(), w}};
+      return {{inf, 0.5 * (patch_area(t, 0) + sc * sc * patch_area(t, 1))}};
     const double i00 = e11 / de, i01 = -e01 / de, i10 = -e10 / de, i11 = e00 / de;
     const double A00 = f00 * i00 + f01 * i10, A01 = f00 * i01 + f01 * i11,
                  A10 = f10 * i00 + f11 * i10, A11 = f10 * i01 + f11 * i11;
-    // H = sc^2 A^T G1 A; the squared singular values are the eigenvalues of G0^-1 H.
-    const double G00 = g1[0], G01 = g1[1], G11 = g1[2];
-    const double GA00 = G00 * A00 + G01 * A10, GA01 = G00 * A01 + G01 * A11,
-                 GA10 = G01 * A00 + G11 * A10, GA11 = G01 * A01 + G11 * A11;
     const double s2 = sc * sc;
-    const double H00 = s2 * (A00 * GA00 + A10 * GA10), H01 = s2 * (A00 * GA01 + A10 * GA11),
-                 H11 = s2 * (A01 * GA01 + A11 * GA11);
-    const double d0 = det2(g0);
-    const double N00 = (g0[2] * H00 - g0[1] * H01) / d0, N11 = (-g0[1] * H01 + g0[0] * H11) / d0;
-    const double tr = N00 + N11, dt = (H00 * H11 - H01 * H01) / d0;
-    const double disc = std::sqrt((std::max)(0.0, 0.25 * tr * tr - dt));
-    const double l1 = 0.5 * tr + disc, l2 = 0.5 * tr - disc;
-    if(!(l2 > 0))
-      return {{std::numeric_limits<double>::infinity(), w}};
-    return {{degener_energy(std::sqrt(l1), std::sqrt(l2), theta), w}};
+    double esum = 0, d0sum = 0, d1sum = 0;
+    const std::vector<std::array<double, 3>> bs = metric_samples();
+    for(const std::array<double, 3>& bc : bs) {
+      const std::array<double, 3> g0 = metric_at(t, 0, bc), g1 = metric_at(t, 1, bc);
+      const double d0 = det2(g0), d1 = det2(g1);
+      if(!(d0 > 0) || !(d1 > 0))
+        continue; // a degenerate sample
+      // H = sc^2 A^T G1 A; the squared singular values are the eigenvalues of G0^-1 H.
+      const double G00 = g1[0], G01 = g1[1], G11 = g1[2];
+      const double GA00 = G00 * A00 + G01 * A10, GA01 = G00 * A01 + G01 * A11,
+                   GA10 = G01 * A00 + G11 * A10, GA11 = G01 * A01 + G11 * A11;
+      const double H00 = s2 * (A00 * GA00 + A10 * GA10), H01 = s2 * (A00 * GA01 + A10 * GA11),
+                   H11 = s2 * (A01 * GA01 + A11 * GA11);
+      const double N00 = (g0[2] * H00 - g0[1] * H01) / d0,
+                   N11 = (-g0[1] * H01 + g0[0] * H11) / d0;
+      const double tr = N00 + N11, dt = (H00 * H11 - H01 * H01) / d0;
+      const double disc = std::sqrt((std::max)(0.0, 0.25 * tr * tr - dt));
+      const double l1 = 0.5 * tr + disc, l2 = 0.5 * tr - disc;
+      if(!(l2 > 0))
+        return {{inf, 0.5 * (patch_area(t, 0) + s2 * patch_area(t, 1))}};
+      const double w0 = std::sqrt(d0);
+      esum += w0 * degener_energy(std::sqrt(l1), std::sqrt(l2), theta);
+      d0sum += w0;
+      d1sum += std::sqrt(d1);
+    }
+    const double n = static_cast<double>(bs.size());
+    const double w = 0.5 * (d0sum / n * patch_area(t, 0) + s2 * d1sum / n * patch_area(t, 1));
+    if(!(d0sum > 0))
+      return {{inf, 0.5 * (patch_area(t, 0) + s2 * patch_area(t, 1))}};
+    return {{esum / d0sum, w}};
   }
 
   std::array<double, 2> patch_energy(std::size_t t, double theta, double sc) const
@@ -1035,21 +1103,101 @@ private:
       keep(box);
       keep(wide);
     }
+    // A candidate that cuts the rest of the plane into pieces also comes with all pieces but
+    // the largest developed with the centre (the rest of a plane must be connected).
+    const std::size_t n_first = out.size();
+    for(std::size_t i = 0; i < n_first; ++i) {
+      Cell_set rest;
+      std::set_difference(cells.begin(), cells.end(), out[i].begin(), out[i].end(),
+                          std::inserter(rest, rest.end()));
+      std::vector<Cell_set> parts;
+      while(!rest.empty()) {
+        Cell_set part{*rest.begin()};
+        std::vector<std::pair<int, int>> stack{*rest.begin()};
+        rest.erase(rest.begin());
+        while(!stack.empty()) {
+          const std::pair<int, int> x = stack.back();
+          stack.pop_back();
+          for(const std::pair<int, int>& y :
+              {std::make_pair(x.first + 1, x.second), std::make_pair(x.first - 1, x.second),
+               std::make_pair(x.first, x.second + 1), std::make_pair(x.first, x.second - 1)}) {
+            const auto it = rest.find(y);
+            if(it != rest.end()) {
+              rest.erase(it);
+              part.insert(y);
+              stack.push_back(y);
+            }
+          }
+        }
+        parts.push_back(std::move(part));
+      }
+      if(parts.size() < 2)
+        continue;
+      std::size_t largest = 0;
+      for(std::size_t j = 1; j < parts.size(); ++j)
+        if(parts[j].size() > parts[largest].size())
+          largest = j;
+      Cell_set grown = out[i];
+      for(std::size_t j = 0; j < parts.size(); ++j)
+        if(j != largest)
+          grown.insert(parts[j].begin(), parts[j].end());
+      keep(grown);
+    }
     return out;
   }
 
-  // The points in plane q of the feature pairs lying in planes c and q, each with its polycube.
+  // The points in plane q of the feature pairs lying in planes c and q (a point on a polycube
+  // edge lies in both of its planes), each with its polycube.
   static std::vector<std::pair<internal::Patch_layout_impl::P3, int>>
   points_in(std::size_t c, std::size_t q,
             const std::vector<std::array<internal::Patch_layout_impl::P3, 2>>& fpos,
-            const std::vector<std::array<std::size_t, 2>>& fplane)
+            const std::vector<std::array<std::vector<std::size_t>, 2>>& fplanes)
   {
     std::vector<std::pair<internal::Patch_layout_impl::P3, int>> out;
+    auto has = [](const std::vector<std::size_t>& v, std::size_t x) {
+      return std::find(v.begin(), v.end(), x) != v.end();
+    };
     for(std::size_t j = 0; j < fpos.size(); ++j)
       for(int k = 0; k < 2; ++k)
-        if(fplane[j][k] == q && fplane[j][1 - k] == c)
+        if(has(fplanes[j][k], q) && (has(fplanes[j][1 - k], c) || has(fplanes[j][k], c)))
           out.push_back({fpos[j][k], k});
     return out;
+  }
+
+  // Whether two points (on polycubes 0 and 1), each on the polycube edge between the planes H,
+  // lie on one straight run of it: every grid vertex between them (by grid indices, the same
+  // on both polycubes) a flat vertex of only these two planes.
+  bool same_edge_run(const std::array<internal::Patch_layout_impl::P3, 2>& x,
+                     const std::vector<std::size_t>& H) const
+  {
+    using namespace internal::Patch_layout_impl;
+    const Geometry& g0 = *geometry_[0];
+    if(H.size() != 2 || g0.axis(H[0]) == g0.axis(H[1]))
+      return false;
+    const int a = g0.axis(H[0]), b = g0.axis(H[1]), l = 3 - a - b;
+    std::array<int, 2> h{{0, 0}}; // twice the grid index along the edge (odd: inside a cell)
+    for(int k = 0; k < 2; ++k) {
+      const int j = geometry_[k]->line_index(l, x[k][l]);
+      if(j >= 0)
+        h[k] = 2 * j;
+      else {
+        const std::vector<int> c = geometry_[k]->cells_holding(l, EFT(x[k][l]));
+        if(c.size() != 1)
+          return false;
+        h[k] = 2 * c.front() + 1;
+      }
+    }
+    Cell gv;
+    gv[a] = static_cast<int>(surface(0).planes()[H[0]].level);
+    gv[b] = static_cast<int>(surface(0).planes()[H[1]].level);
+    const int lo = (std::min)(h[0], h[1]), hi = (std::max)(h[0], h[1]);
+    for(int j = (lo + 1) / 2; 2 * j <= hi; ++j) {
+      gv[l] = j;
+      const auto it = g0.vertex_of_.find(gv);
+      if(it == g0.vertex_of_.end() || g0.vertex_planes(it->second) != H)
+        return false;
+    }
+    return true;
   }
 
   // Why the centre c with its leaves `ls` (restricted by `rs`) and the cells S of plane q cannot
@@ -1133,7 +1281,8 @@ private:
     const std::array<const std::vector<Polycube_point>*, 2> pts{{&points0, &points1}};
     std::array<std::set<std::size_t>, 2> used;
     std::vector<std::array<P3, 2>> fpos(features.size());
-    std::vector<std::array<std::size_t, 2>> fplane(features.size());
+    // The planes holding each point: one, or the two of the polycube edge it lies on.
+    std::vector<std::array<std::vector<std::size_t>, 2>> fplanes(features.size());
     // Developed regions: the centre of every plane in one (npos for a plane alone) and the
     // leaves of every centre.
     std::vector<std::size_t> centre(s0.planes().size(), npos);
@@ -1146,9 +1295,11 @@ private:
       return partial.count(x) != 0 || partial_centres.count(x) != 0;
     };
     std::vector<P3> canonical_image(features.size());
+    // The structure vertex (surface vertex index) a pair lies on on both polycubes, or npos.
+    std::vector<std::size_t> at_structure(features.size(), npos);
     for(std::size_t i = 0; i < features.size(); ++i) {
       const std::array<std::size_t, 2> idx{{features[i].first, features[i].second}};
-      std::array<std::size_t, 2> plane{};
+      std::array<std::size_t, 2> grid{{npos, npos}};
       for(int k = 0; k < 2; ++k) {
         if(idx[k] >= pts[k]->size())
           throw Patch_layout_error(
@@ -1171,141 +1322,221 @@ private:
         fpos[i][k] = {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
         const Point_class c = geometry_[k]->classify(fpos[i][k]);
         if(c.kind == Point_class::grid_vertex) {
-          const auto vd = typename Surface::vertex_descriptor(
-              static_cast<typename Surface::Mesh::size_type>(c.vertex));
-          if(surface(k).mesh().degree(vd) != 4)
-            throw Patch_layout_error(
-                C::feature_on_corner,
-                "pair " + std::to_string(i) + " on polycube " + std::to_string(k), i);
-          throw Patch_layout_error(C::feature_on_edge,
-                                   "pair " + std::to_string(i) + " on polycube " +
-                                       std::to_string(k) + " lies where three planes meet",
-                                   i);
-        }
-        if(c.kind != Point_class::plane_interior)
+          const std::vector<std::size_t>& vp = geometry_[k]->vertex_planes(c.vertex);
+          if(vp.size() >= 3) {
+            // A corner or a flat turn of plane boundaries: a structure vertex of the layouts,
+            // which corresponds canonically, so the feature must be the same one on both.
+            grid[k] = c.vertex;
+            fplanes[i][k] = vp;
+          } else
+            fplanes[i][k] = vp; // on a polycube edge, at a grid vertex of two planes
+        } else if(c.kind == Point_class::plane_edge) {
+          if(geometry_[k]->edge_quadrants(fpos[i][k]).empty())
+            throw Patch_layout_error(C::feature_on_edge,
+                                     "pair " + std::to_string(i) + " on polycube " +
+                                         std::to_string(k) + " lies where planes meet irregularly",
+                                     i);
+          fplanes[i][k] = c.planes;
+        } else if(c.kind == Point_class::plane_interior)
+          fplanes[i][k] = {c.plane};
+        else
           throw Patch_layout_error(
-              C::feature_on_edge, "pair " + std::to_string(i) + " on polycube " + std::to_string(k),
+              C::invalid_point,
+              "pair " + std::to_string(i) + " on polycube " + std::to_string(k) + " off the surface",
               i);
-        plane[k] = c.plane;
         if(k == 0) {
           const auto ci = surface(1).point(q); // the same squarelet and s, t on polycube 1
           canonical_image[i] = {
               {CGAL::to_double(ci.x()), CGAL::to_double(ci.y()), CGAL::to_double(ci.z())}};
         }
       }
-      fplane[i] = plane;
+      if(grid[0] != npos || grid[1] != npos) {
+        if(grid[0] != grid[1]) {
+          const int k = grid[0] != npos ? 0 : 1;
+          const auto vd = typename Surface::vertex_descriptor(
+              static_cast<typename Surface::Mesh::size_type>(grid[k]));
+          if(surface(k).mesh().degree(vd) != 4)
+            throw Patch_layout_error(C::feature_on_corner,
+                                     "pair " + std::to_string(i) + " on polycube " +
+                                         std::to_string(k) +
+                                         " (its partner is not the same corner)",
+                                     i);
+          throw Patch_layout_error(C::feature_on_edge,
+                                   "pair " + std::to_string(i) + " on polycube " +
+                                       std::to_string(k) +
+                                       " lies where three planes meet (its partner elsewhere)",
+                                   i);
+        }
+        at_structure[i] = grid[0];
+      }
     }
+    // The pairs of planes to develop together: the two planes of an edge holding a feature (its
+    // paths leave it into both), and a plane of each point when the two points of a pair share
+    // none. Two points on one straight run of the same polycube edge need nothing: the feature
+    // then splits the boundary path along that run unless its planes are developed together.
+    std::vector<std::array<std::size_t, 3>> joins; // (pair, plane, plane)
     for(std::size_t i = 0; i < features.size(); ++i) {
-      const std::array<std::size_t, 2> plane = fplane[i];
-      if(plane[0] != plane[1]) {
-        // Develop the two planes together (paths straight in their unfolding around their
-        // common line): a region is a centre plane and leaves adjacent to it (pairwise not
-        // adjacent), and its development must be embedded on both polycubes.
-        const std::size_t a = plane[0], b = plane[1];
-        if(centre[a] != npos && centre[a] == centre[b])
-          continue; // already developed together
-        std::string why;
-        std::vector<std::pair<std::size_t, std::vector<std::size_t>>> tries;
-        const std::vector<std::size_t> adj = s0.adjacent_planes(a);
-        if(!std::binary_search(adj.begin(), adj.end(), b))
-          why = "not adjacent";
-        else if(centre[a] != npos && centre[b] != npos)
-          why = "already in two developed regions";
-        else {
-          const std::size_t in = centre[a] != npos ? a : b, out = in == a ? b : a;
-          if(centre[in] == npos) // two free planes
-            tries = {{a, {b}}, {b, {a}}};
-          else if(centre[in] == in) { // `in` is a centre: `out` becomes one of its leaves
-            std::vector<std::size_t> l = leaves[in];
-            l.push_back(out);
-            tries.push_back({in, l});
-          } else if(in_partial(centre[in]))
-            why = "plane " + std::to_string(in) + " is in a local development";
-          else if(leaves[centre[in]].size() == 1) // {c, in}: centred on `in` with c and `out`
-            tries.push_back({in, {centre[in], out}});
-          else
-            why = "plane " + std::to_string(in) + " is a leaf of a region with several leaves";
-        }
-        bool done = false;
-        for(const auto& t : tries) {
-          std::string w;
-          std::map<std::size_t, Cell_set> rs;
-          for(std::size_t x : t.second)
-            if(partial.count(x))
-              rs[x] = partial[x];
-          for(int k = 0; k < 2 && w.empty(); ++k)
-            w = Unfolding<Surface>(*geometry_[k], t.first, t.second, rs).problem();
-          if(w.empty()) {
-            // Install the region (dropping the old one it replaces).
-            for(std::size_t x : t.second)
-              if(centre[x] != npos && centre[x] != t.first) {
-                const std::size_t c = centre[x];
-                for(std::size_t y : leaves[c])
-                  centre[y] = npos;
-                leaves[c].clear();
-                centre[c] = npos;
-              }
-            if(centre[t.first] != npos && centre[t.first] != t.first) {
-              const std::size_t c = centre[t.first];
-              for(std::size_t y : leaves[c])
-                centre[y] = npos;
-              leaves[c].clear();
-              centre[c] = npos;
-            }
-            centre[t.first] = t.first;
-            leaves[t.first] = t.second;
-            for(std::size_t x : t.second)
-              centre[x] = t.first;
-            done = true;
-            break;
+      if(at_structure[i] != npos)
+        continue;
+      const std::array<std::vector<std::size_t>, 2>& H = fplanes[i];
+      if(H[0] == H[1] && H[0].size() == 2 && same_edge_run(fpos[i], H[0]))
+        continue;
+      for(int k = 0; k < 2; ++k)
+        if(H[k].size() == 2 && (k == 0 || H[1] != H[0]))
+          joins.push_back({{i, H[k][0], H[k][1]}});
+      bool share = false;
+      for(std::size_t x : H[0])
+        share = share || std::find(H[1].begin(), H[1].end(), x) != H[1].end();
+      if(!share) {
+        std::array<std::size_t, 3> j{{i, H[0].front(), H[1].front()}};
+        for(std::size_t x : H[0])
+          for(std::size_t y : H[1]) {
+            const std::vector<std::size_t> adj = s0.adjacent_planes(x);
+            if(std::binary_search(adj.begin(), adj.end(), y))
+              j = {{i, x, y}};
           }
-          why = w;
-        }
-        if(!done && centre[a] == npos && centre[b] == npos) {
-          // A local development: the centre plane with only the cells of the other plane near
-          // their common line (a rectangle reaching the feature), the rest of that plane alone.
-          for(int side = 0; side < 2 && !done; ++side) {
-            const std::size_t c = side == 0 ? a : b, q = side == 0 ? b : a;
-            for(const Cell_set& S : strip_candidates(c, q, points_in(c, q, fpos, fplane))) {
-              std::string w = local_development_problem(c, {}, {}, q, S, fpos);
+        joins.push_back(j);
+      }
+    }
+    // The joins in turn; when one fails, again in the reverse order, then in a few shuffled
+    // orders (fixed seeds): which planes end up developed with which depends on the order. The
+    // first error is kept when every order fails.
+    std::unique_ptr<Patch_layout_error> first_error;
+    for(int attempt = 0;; ++attempt) {
+      std::fill(centre.begin(), centre.end(), npos);
+      for(std::vector<std::size_t>& l : leaves)
+        l.clear();
+      partial.clear();
+      partial_centres.clear();
+      try {
+        for(const std::array<std::size_t, 3>& join : joins) {
+          const std::size_t i = join[0];
+          const std::array<std::size_t, 2> plane{{join[1], join[2]}};
+          if(plane[0] != plane[1]) {
+            // Develop the two planes together (paths straight in their unfolding around their
+            // common line): a region is a centre plane and leaves adjacent to it (pairwise not
+            // adjacent), and its development must be embedded on both polycubes.
+            const std::size_t a = plane[0], b = plane[1];
+            if(centre[a] != npos && centre[a] == centre[b])
+              continue; // already developed together
+            std::string why;
+            std::vector<std::pair<std::size_t, std::vector<std::size_t>>> tries;
+            const std::vector<std::size_t> adj = s0.adjacent_planes(a);
+            if(!std::binary_search(adj.begin(), adj.end(), b))
+              why = "not adjacent";
+            else if(centre[a] != npos && centre[b] != npos)
+              why = "already in two developed regions";
+            else {
+              const std::size_t in = centre[a] != npos ? a : b, out = in == a ? b : a;
+              if(centre[in] == npos) // two free planes
+                tries = {{a, {b}}, {b, {a}}};
+              else if(centre[in] == in) { // `in` is a centre: `out` becomes one of its leaves
+                std::vector<std::size_t> l = leaves[in];
+                l.push_back(out);
+                tries.push_back({in, l});
+              } else if(in_partial(centre[in]))
+                why = "plane " + std::to_string(in) + " is in a local development";
+              else if(leaves[centre[in]].size() == 1) // {c, in}: centred on `in` with c and `out`
+                tries.push_back({in, {centre[in], out}});
+              else
+                why = "plane " + std::to_string(in) + " is a leaf of a region with several leaves";
+            }
+            bool done = false;
+            for(const auto& t : tries) {
+              std::string w;
+              std::map<std::size_t, Cell_set> rs;
+              for(std::size_t x : t.second)
+                if(partial.count(x))
+                  rs[x] = partial[x];
+              for(int k = 0; k < 2 && w.empty(); ++k)
+                w = Unfolding<Surface>(*geometry_[k], t.first, t.second, rs).problem();
               if(w.empty()) {
-                centre[c] = c;
-                leaves[c] = {q};
-                centre[q] = c;
-                partial[q] = S;
-                partial_centres.insert(c);
+                // Install the region (dropping the old one it replaces).
+                for(std::size_t x : t.second)
+                  if(centre[x] != npos && centre[x] != t.first) {
+                    const std::size_t c = centre[x];
+                    for(std::size_t y : leaves[c])
+                      centre[y] = npos;
+                    leaves[c].clear();
+                    centre[c] = npos;
+                  }
+                if(centre[t.first] != npos && centre[t.first] != t.first) {
+                  const std::size_t c = centre[t.first];
+                  for(std::size_t y : leaves[c])
+                    centre[y] = npos;
+                  leaves[c].clear();
+                  centre[c] = npos;
+                }
+                centre[t.first] = t.first;
+                leaves[t.first] = t.second;
+                for(std::size_t x : t.second)
+                  centre[x] = t.first;
                 done = true;
                 break;
               }
               why = w;
             }
-          }
-        }
-        if(!done && ((centre[a] == a && centre[b] == npos) || (centre[b] == b && centre[a] == npos))) {
-          // A local development of the free plane added to the region of the other.
-          const std::size_t c = centre[a] == a ? a : b, q = c == a ? b : a;
-          std::map<std::size_t, Cell_set> rs;
-          for(std::size_t x : leaves[c])
-            if(partial.count(x))
-              rs[x] = partial[x];
-          for(const Cell_set& S : strip_candidates(c, q, points_in(c, q, fpos, fplane))) {
-            std::string w = local_development_problem(c, leaves[c], rs, q, S, fpos);
-            if(w.empty()) {
-              leaves[c].push_back(q);
-              centre[q] = c;
-              partial[q] = S;
-              partial_centres.insert(c);
-              done = true;
-              break;
+            if(!done && centre[a] == npos && centre[b] == npos) {
+              // A local development: the centre plane with only the cells of the other plane near
+              // their common line (a rectangle reaching the feature), the rest of that plane alone.
+              for(int side = 0; side < 2 && !done; ++side) {
+                const std::size_t c = side == 0 ? a : b, q = side == 0 ? b : a;
+                for(const Cell_set& S : strip_candidates(c, q, points_in(c, q, fpos, fplanes))) {
+                  std::string w = local_development_problem(c, {}, {}, q, S, fpos);
+                  if(w.empty()) {
+                    centre[c] = c;
+                    leaves[c] = {q};
+                    centre[q] = c;
+                    partial[q] = S;
+                    partial_centres.insert(c);
+                    done = true;
+                    break;
+                  }
+                  why = w;
+                }
+              }
             }
-            why = w;
+            if(!done && ((centre[a] == a && centre[b] == npos) || (centre[b] == b && centre[a] == npos))) {
+              // A local development of the free plane added to the region of the other.
+              const std::size_t c = centre[a] == a ? a : b, q = c == a ? b : a;
+              std::map<std::size_t, Cell_set> rs;
+              for(std::size_t x : leaves[c])
+                if(partial.count(x))
+                  rs[x] = partial[x];
+              for(const Cell_set& S : strip_candidates(c, q, points_in(c, q, fpos, fplanes))) {
+                std::string w = local_development_problem(c, leaves[c], rs, q, S, fpos);
+                if(w.empty()) {
+                  leaves[c].push_back(q);
+                  centre[q] = c;
+                  partial[q] = S;
+                  partial_centres.insert(c);
+                  done = true;
+                  break;
+                }
+                why = w;
+              }
+            }
+            if(!done)
+              throw Patch_layout_error(C::feature_plane_mismatch,
+                                       "pair " + std::to_string(i) + ": planes " + std::to_string(a) +
+                                           " and " + std::to_string(b) + ": " + why,
+                                       i);
           }
         }
-        if(!done)
-          throw Patch_layout_error(C::feature_plane_mismatch,
-                                   "pair " + std::to_string(i) + ": planes " + std::to_string(a) +
-                                       " and " + std::to_string(b) + ": " + why,
-                                   i);
+        break;
+      } catch(const Patch_layout_error& e) {
+        if(joins.size() < 2)
+          throw;
+        if(attempt == 0)
+          first_error = std::make_unique<Patch_layout_error>(e);
+        if(attempt >= 5)
+          throw *first_error;
+        if(attempt == 0)
+          std::reverse(joins.begin(), joins.end());
+        else {
+          std::mt19937 order(static_cast<unsigned>(attempt));
+          std::shuffle(joins.begin(), joins.end(), order);
+        }
       }
     }
     for(int k = 0; k < 2; ++k) {
@@ -1342,33 +1573,47 @@ private:
       return centre[z] != npos ? centre[z] : z;
     };
     auto plane_of_zone = [np](std::size_t z) { return z >= np ? z - np : z; };
-    // Both points of every feature pair in one region (not on the cut of a local development).
+    // Both points of every feature pair in one region (not on the cut of a local development),
+    // or both on the boundary between the same two regions (a feature on a polycube edge whose
+    // planes are not developed together: it splits the boundary path there).
+    std::vector<char> on_boundary(features.size(), 0);
     for(std::size_t i = 0; i < features.size(); ++i) {
-      std::array<std::size_t, 2> reg{{npos, npos}};
-      for(int k = 0; k < 2; ++k) {
-        const std::size_t z = fplane[i][k];
-        const auto it = partial.find(z);
-        std::size_t zone = z;
-        if(it != partial.end()) {
+      if(at_structure[i] != npos)
+        continue;
+      std::array<std::set<std::size_t>, 2> reg;
+      for(int k = 0; k < 2; ++k)
+        for(const std::size_t z : fplanes[i][k]) {
+          const auto it = partial.find(z);
+          if(it == partial.end()) {
+            reg[k].insert(region_of_zone(z));
+            continue;
+          }
           const int ax = s0.planes()[z].axis, u = (ax + 1) % 3, v = (ax + 2) % 3;
           bool in = false, out = false;
           for(int cu : geometry_[k]->cells_holding(u, EFT(fpos[i][k][u])))
             for(int cv : geometry_[k]->cells_holding(v, EFT(fpos[i][k][v])))
               if(geometry_[k]->has_cell(z, cu, cv))
                 (it->second.count({cu, cv}) ? in : out) = true;
-          if(in && out)
+          if(in && out && fplanes[i][k].size() == 1)
             throw Patch_layout_error(C::feature_plane_mismatch,
                                      "pair " + std::to_string(i) + " lies on the cut of plane " +
                                          std::to_string(z) + " (polycube " + std::to_string(k) +
                                          ")",
                                      i);
-          zone = in ? np + z : z;
+          if(in)
+            reg[k].insert(region_of_zone(np + z));
+          if(out)
+            reg[k].insert(region_of_zone(z));
         }
-        reg[k] = region_of_zone(zone);
+      if(reg[0].size() == 1 && reg[0] == reg[1])
+        continue;
+      if(reg[0].size() == 2 && reg[0] == reg[1] && fplanes[i][0].size() == 2 &&
+         fplanes[i][1].size() == 2) {
+        on_boundary[i] = 1;
+        continue;
       }
-      if(reg[0] != reg[1])
-        throw Patch_layout_error(C::feature_plane_mismatch,
-                                 "pair " + std::to_string(i) + " lies in two regions", i);
+      throw Patch_layout_error(C::feature_plane_mismatch,
+                               "pair " + std::to_string(i) + " lies in two regions", i);
     }
     // Structure vertices: corners, and flat vertices where three or more zones meet or where
     // the boundary between two zones turns.
@@ -1399,7 +1644,31 @@ private:
       layout_of[vi] = vertices_.size();
       vertices_.push_back(lv);
     }
+    // Feature vertices; a pair on a structure vertex (the same grid vertex on both polycubes)
+    // is that vertex.
+    std::array<std::map<P3, std::size_t>, 2> structure_at;
+    for(std::size_t v = 0; v < vertices_.size(); ++v)
+      for(int k = 0; k < 2; ++k)
+        structure_at[k][vertices_[v].position[k]] = v;
     for(std::size_t i = 0; i < features.size(); ++i) {
+      std::array<std::size_t, 2> sv{{npos, npos}};
+      for(int k = 0; k < 2; ++k) {
+        const auto it = structure_at[k].find(fpos[i][k]);
+        if(it != structure_at[k].end())
+          sv[k] = it->second;
+      }
+      if(sv[0] != npos && sv[0] == sv[1]) {
+        vertices_[sv[0]].kind = Layout_vertex_kind::hard_feature;
+        vertices_[sv[0]].feature = i;
+        feature_vertex_.push_back(sv[0]);
+        continue;
+      }
+      if(sv[0] != npos || sv[1] != npos)
+        throw Patch_layout_error(C::feature_on_edge,
+                                 "pair " + std::to_string(i) + " lies on a vertex of the layouts' "
+                                 "structure (where planes or developed parts meet) on polycube " +
+                                     std::to_string(sv[0] != npos ? 0 : 1) + " only",
+                                 i);
       Layout_vertex lv;
       lv.kind = Layout_vertex_kind::hard_feature;
       lv.position = fpos[i];
@@ -1407,6 +1676,9 @@ private:
       feature_vertex_.push_back(vertices_.size());
       vertices_.push_back(lv);
     }
+    std::vector<char> placed_on_boundary(features.size(), 0);
+    // The parameter along its run on polycube 1 of a feature vertex splitting a boundary path.
+    std::map<std::size_t, double> run_parameter;
     // Boundary paths: maximal straight chains of squarelet edges between two zones of different
     // regions.
     std::vector<char> seen(mesh.number_of_edges(), 0);
@@ -1451,20 +1723,81 @@ private:
       };
       const auto wt = walk(h);
       const auto ws = walk(mesh.opposite(h));
-      Layout_path path;
-      path.source = layout_of[static_cast<std::size_t>(ws)];
-      path.target = layout_of[static_cast<std::size_t>(wt)];
-      for(int k = 0; k < 2; ++k) {
-        Path_piece pc;
-        pc.plane = plane_of_zone(pq.first);
-        pc.source = vertices_[path.source].position[k];
-        pc.target = vertices_[path.target].position[k];
-        path.pieces[k].push_back(pc);
+      const std::size_t vs = layout_of[static_cast<std::size_t>(ws)],
+                        vt = layout_of[static_cast<std::size_t>(wt)];
+      // Features on this run of the polycube edge split it, in the same order on both.
+      std::vector<std::pair<double, std::size_t>> on_run; // (parameter on polycube 0, vertex)
+      for(std::size_t i = 0; i < features.size(); ++i) {
+        if(!on_boundary[i] || placed_on_boundary[i])
+          continue;
+        std::array<bool, 2> on{{false, false}};
+        std::array<double, 2> par{{0, 0}};
+        for(int k = 0; k < 2; ++k) {
+          const P3& a = vertices_[vs].position[k];
+          const P3& b = vertices_[vt].position[k];
+          const P3& x = fpos[i][k];
+          bool ok = true;
+          int along = -1;
+          for(int ax = 0; ax < 3; ++ax) {
+            if(a[ax] != b[ax])
+              along = ax;
+            else
+              ok = ok && x[ax] == a[ax];
+          }
+          if(ok && along >= 0 && (std::min)(a[along], b[along]) < x[along] &&
+             x[along] < (std::max)(a[along], b[along])) {
+            on[k] = true;
+            par[k] = (x[along] - a[along]) / (b[along] - a[along]);
+          }
+        }
+        if(on[0] != on[1])
+          throw Patch_layout_error(C::feature_on_edge,
+                                   "pair " + std::to_string(i) +
+                                       " lies on two different boundary paths of the layouts "
+                                       "(pieces of polycube edges between regions)",
+                                   i);
+        if(on[0]) {
+          placed_on_boundary[i] = 1;
+          on_run.push_back({par[0], feature_vertex_[i]});
+          run_parameter[feature_vertex_[i]] = par[1];
+        }
       }
-      boundary_planes_.push_back({plane_of_zone(pq.first), plane_of_zone(pq.second)});
-      boundary_zones.push_back(pq);
-      paths_.push_back(path);
+      std::sort(on_run.begin(), on_run.end());
+      for(std::size_t j = 0; j + 1 < on_run.size(); ++j)
+        if(!(run_parameter[on_run[j].second] < run_parameter[on_run[j + 1].second]))
+          throw Patch_layout_error(
+              C::feature_on_edge,
+              "pairs " + std::to_string(vertices_[on_run[j].second].feature) + " and " +
+                  std::to_string(vertices_[on_run[j + 1].second].feature) +
+                  " lie in different orders along a polycube edge on the two polycubes",
+              vertices_[on_run[j].second].feature);
+      std::vector<std::size_t> chain{vs};
+      for(const auto& x : on_run)
+        chain.push_back(x.second);
+      chain.push_back(vt);
+      for(std::size_t j = 0; j + 1 < chain.size(); ++j) {
+        Layout_path path;
+        path.source = chain[j];
+        path.target = chain[j + 1];
+        for(int k = 0; k < 2; ++k) {
+          Path_piece pc;
+          pc.plane = plane_of_zone(pq.first);
+          pc.source = vertices_[path.source].position[k];
+          pc.target = vertices_[path.target].position[k];
+          path.pieces[k].push_back(pc);
+        }
+        boundary_planes_.push_back({plane_of_zone(pq.first), plane_of_zone(pq.second)});
+        boundary_zones.push_back(pq);
+        boundary_run_.push_back({vs, vt});
+        paths_.push_back(path);
+      }
     }
+    for(std::size_t i = 0; i < features.size(); ++i)
+      if(on_boundary[i] && !placed_on_boundary[i])
+        throw Patch_layout_error(C::feature_on_edge,
+                                 "pair " + std::to_string(i) +
+                                     " lies on no boundary path between its two regions",
+                                 i);
     // Region by region: one plane, or two adjacent planes developed together.
     const std::array<const Geometry*, 2> g{{geometry_[0].get(), geometry_[1].get()}};
     patches_of_plane_.assign(s0.planes().size(), {});
@@ -1506,7 +1839,10 @@ private:
         std::map<std::size_t, std::size_t> local;
         std::vector<std::pair<std::size_t, P3>> targets;
         for(std::size_t v = 0; v < vertices_.size(); ++v) {
-          const bool feature = vertices_[v].kind == Layout_vertex_kind::hard_feature;
+          // Features on a region's boundary (on a polycube edge or a structure vertex) stay.
+          const bool feature = vertices_[v].kind == Layout_vertex_kind::hard_feature &&
+                               !on_boundary[vertices_[v].feature] &&
+                               at_structure[vertices_[v].feature] == npos;
           const bool in = region[0].contains(vertices_[v].position[0]);
           if(!in)
             continue;
@@ -1528,9 +1864,10 @@ private:
             continue;
           const std::size_t inner = plane_of_zone(zin);
           const Layout_path& p = paths_[e];
+          // The side of the whole run (grid vertices at its ends; a feature may split it).
           const int left = g[0]->side_of_boundary(inner, region[0].cells_of(inner),
-                                                  vertices_[p.source].position[0],
-                                                  vertices_[p.target].position[0]) *
+                                                  vertices_[boundary_run_[e].first].position[0],
+                                                  vertices_[boundary_run_[e].second].position[0]) *
                            region[0].orientation_of(inner);
           b.add_boundary_edge(local.at(p.source), local.at(p.target), e, left);
         }
@@ -1625,12 +1962,15 @@ private:
   std::vector<Layout_patch> patches_;
   std::vector<std::size_t> feature_vertex_;
   std::vector<std::pair<std::size_t, std::size_t>> boundary_planes_;
+  // The grid-vertex ends of the run of polycube edge each boundary path lies on.
+  std::vector<std::pair<std::size_t, std::size_t>> boundary_run_;
   std::vector<std::vector<std::size_t>> patches_of_plane_;
   std::map<std::size_t, std::size_t> strategy_use_;
   std::size_t developed_regions_ = 0;
   std::size_t local_regions_ = 0;
   std::array<Layout_metric, 2> metrics_;
   double metric_scale_ = 1;
+  std::size_t metric_subdivisions_ = 4;
   // The development of every region, by its centre plane.
   std::array<std::map<std::size_t, internal::Patch_layout_impl::Unfolding<Surface>>, 2> unfoldings_;
 };

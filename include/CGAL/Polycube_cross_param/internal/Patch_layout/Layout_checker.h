@@ -6,7 +6,8 @@
 // each polycube it decides, with exact predicates (Epeck, in each plane's 2D coordinates):
 // pieces inside their planes and chained; paths meeting only at shared layout vertices; no
 // vertex on a path it does not end; the same cyclic order of paths around every vertex on both
-// polycubes (quadrants around grid vertices, so the cone angle at corners counts); a connected
+// polycubes (quadrants around grid vertices, so the cone angle at corners counts, and the two
+// half-planes around a vertex inside a polycube edge, whose paths may leave into both); a connected
 // graph whose faces, traced from that common rotation system, are triangles with
 // V - E + F = 2 - 2 genus; every polycube corner a layout vertex; every patch a positively
 // oriented triangle of one plane, or of two adjacent planes developed around their common line
@@ -90,9 +91,11 @@ public:
       for(std::size_t i = 0; i < nv; ++i) {
         cls[k].push_back(g_[k]->classify(V_[i].position[k]));
         if(cls[k].back().kind == Point_class::off_surface ||
-           cls[k].back().kind == Point_class::plane_edge) {
+           (cls[k].back().kind == Point_class::plane_edge &&
+            g_[k]->edge_quadrants(V_[i].position[k]).empty())) {
           r.fail("vertex " + std::to_string(i) +
-                 " is off the surface or on a polycube edge (polycube " + std::to_string(k) + ")");
+                 " is off the surface or on no edge of two planes (polycube " + std::to_string(k) +
+                 ")");
           return r;
         }
       }
@@ -109,10 +112,15 @@ public:
           return r;
         }
     }
-    // A vertex at a grid vertex where planes meet is the same grid vertex on both polycubes.
+    // A vertex at a grid vertex where three or more planes meet (a corner, or a turn of a
+    // plane's boundary) is the same grid vertex on both polycubes; a vertex on a polycube edge
+    // (inside it or at a grid vertex of only two planes) may lie anywhere on the other polycube.
     for(std::size_t i = 0; i < nv; ++i) {
-      const bool g0 = cls[0][i].kind == Point_class::grid_vertex,
-                 g1 = cls[1][i].kind == Point_class::grid_vertex;
+      auto meeting = [&](int k) {
+        return cls[k][i].kind == Point_class::grid_vertex &&
+               g_[k]->vertex_planes(cls[k][i].vertex).size() >= 3;
+      };
+      const bool g0 = meeting(0), g1 = meeting(1);
       if((g0 || g1) && !(g0 && g1 && cls[0][i].vertex == cls[1][i].vertex)) {
         r.fail("vertex " + std::to_string(i) +
                " is a grid vertex on one polycube only, or two different ones");
@@ -516,7 +524,10 @@ private:
       key.dir = two(plane);
       return true;
     }
-    const std::vector<Quadrant>& qs = g_[k]->quadrants(c.vertex);
+    // Around a grid vertex its squarelet corners; inside a polycube edge its two half-planes.
+    const std::vector<Quadrant> qs = c.kind == Point_class::plane_edge
+                                         ? g_[k]->edge_quadrants(from)
+                                         : g_[k]->quadrants(c.vertex);
     const bool plain = c.kind == Point_class::plane_interior;
     for(std::size_t m = 0; m < qs.size(); ++m) {
       const std::size_t pl = qs[m].plane;
@@ -527,7 +538,8 @@ private:
       const EVector2 s(s2[0], s2[1]), e(e2[0], e2[1]);
       const CGAL::Orientation o1 = CGAL::orientation(s, dd), o2 = CGAL::orientation(dd, e);
       const bool along_start = o1 == CGAL::COLLINEAR && s * dd > 0;
-      if((o1 == CGAL::LEFT_TURN || along_start) && o2 == CGAL::LEFT_TURN) {
+      // (Along the start of a half-plane around an edge point, o2 is collinear.)
+      if(along_start || (o1 == CGAL::LEFT_TURN && o2 == CGAL::LEFT_TURN)) {
         key.quadrant = m;
         key.at_start = along_start;
         key.dir = dd;

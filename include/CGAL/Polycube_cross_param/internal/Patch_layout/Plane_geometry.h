@@ -47,6 +47,7 @@ struct Point_class
   enum Kind { off_surface, plane_interior, grid_vertex, plane_edge } kind = off_surface;
   std::size_t plane = npos;  // for plane_interior
   std::size_t vertex = npos; // surface vertex index for grid_vertex
+  std::vector<std::size_t> planes; // the planes holding a point on a polycube edge (plane_edge)
 };
 
 template <class Surface> class Plane_geometry
@@ -208,7 +209,58 @@ public:
       return c;
     }
     c.kind = Point_class::plane_edge;
+    c.planes = holding;
     return c;
+  }
+
+  // The two half-planes around a point inside a polycube edge (between two grid vertices), as
+  // quadrants in counterclockwise order seen from outside: each goes from one direction along
+  // the edge, through its plane, to the opposite direction. Empty when the point is not inside
+  // an edge of exactly two planes each on one side of it.
+  std::vector<Quadrant> edge_quadrants(const P3& p) const
+  {
+    const Point_class c = classify(p);
+    if(c.kind != Point_class::plane_edge || c.planes.size() != 2)
+      return {};
+    std::vector<Quadrant> out;
+    for(int i = 0; i < 2; ++i) {
+      const std::size_t P = c.planes[std::size_t(i)], Q = c.planes[std::size_t(1 - i)];
+      const int aP = axis(P), aQ = axis(Q);
+      if(aP == aQ)
+        return {};
+      const int l = 3 - aP - aQ;
+      // The side of the edge (along Q's axis) where P's cells touching p lie.
+      const int jl = line_index(aQ, level(Q));
+      if(jl < 0)
+        return {};
+      bool plus = false, minus = false;
+      const int uP = (aP + 1) % 3;
+      for(int cl : cells_holding(l, EFT(p[l]))) {
+        const int cu_plus = uP == aQ ? jl : cl, cv_plus = uP == aQ ? cl : jl;
+        const int cu_minus = uP == aQ ? jl - 1 : cl, cv_minus = uP == aQ ? cl : jl - 1;
+        plus = plus || has_cell(P, cu_plus, cv_plus);
+        minus = minus || has_cell(P, cu_minus, cv_minus);
+      }
+      if(plus == minus)
+        return {};
+      P3 n{{0, 0, 0}}, e{{0, 0, 0}};
+      n[aQ] = plus ? 1.0 : -1.0;
+      e[l] = 1.0;
+      const std::array<double, 2> n2 = to2(P, n), e2 = to2(P, e);
+      // Counterclockwise in P from `start` through n to -start.
+      const bool e_first = e2[0] * n2[1] - e2[1] * n2[0] > 0;
+      Quadrant q;
+      q.plane = P;
+      for(int a = 0; a < 3; ++a) {
+        q.start[a] = e_first ? e[a] : -e[a];
+        q.end[a] = -q.start[a];
+      }
+      out.push_back(q);
+    }
+    // The second half-plane starts where the first one ends (an oriented surface).
+    if(out[1].start != out[0].end)
+      return {};
+    return out;
   }
 
   bool has_cell(std::size_t plane, int cu, int cv) const
