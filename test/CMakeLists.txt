@@ -3,9 +3,50 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Grouped test binaries (option PCP_GROUPED_TESTS; scripts/test.sh, and so the CI, turns it on).
+# Most of the compile time of a test binary that uses the pipeline (labeling, polycube map,
+# pairing, cross map) is the pipeline's own inline code, compiled again in every binary: test_pair's
+# two files took 129 and 132 s of CPU alone and 141 s as one unit. With the option, the stage
+# binaries of a group below are compiled as one unity binary, so that code is compiled once for
+# the group; the tests (names, sources, definitions) are the same. Off by default, so that working
+# on one stage rebuilds only its own binary. All files of a group are one translation unit: their
+# file-scope names (anonymous namespaces, `using` aliases) must differ across the whole group.
+# Measured (CPU s, user + sys, under load 10-16): test_group_maps 264 s and 3.5 GB, where test_map
+# and test_pair took 114 + 152 s as two binaries, so test_polycube_map's unit is saved whole.
+# Not grouped yet, because of name clashes: test_user_polycube.cpp and test_labeling.cpp both
+# define read_mesh(); cross_tools/test_morph.cpp defines Pair and temp_dir(), as do layout/ and
+# cross_param/test_program.cpp, and cross_tools/ aliases Code to another enum than texture/.
+# {test_cross_param, test_layout, test_texture} has no clash (front end checked, 106 s, no
+# warning) but its full compile and tests were not run: add it as a group after one full run.
+option(PCP_GROUPED_TESTS "Compile the stage test binaries of a group as one unity binary (CI)" OFF)
+set(PCP_TEST_GROUP_test_group_maps test_map test_polycube_map test_pair)
+set(PCP_TEST_GROUPS test_group_maps)
+
+# pcp_gtest_target(out name): the target that builds the stage binary `name` (its group with
+# PCP_GROUPED_TESTS and unity builds on, else `name`). Use it for any setting added after
+# pcp_add_gtest(name ...).
+function(pcp_gtest_target out name)
+  set(_t ${name})
+  if(PCP_GROUPED_TESTS AND PCP_UNITY_BUILD)
+    foreach(_g IN LISTS PCP_TEST_GROUPS)
+      if(name IN_LIST PCP_TEST_GROUP_${_g})
+        set(_t ${_g})
+      endif()
+    endforeach()
+  endif()
+  set(${out} ${_t} PARENT_SCOPE)
+endfunction()
+
 # pcp_add_gtest(name source...): one GoogleTest binary, every TEST registered with ctest.
 # A test that calls GTEST_SKIP (e.g. PCP_MESH_DIR absent outside CI) is reported as skipped.
+# With PCP_GROUPED_TESTS the sources go into the group's binary (created by its first stage).
 function(pcp_add_gtest name)
+  pcp_gtest_target(_t ${name})
+  if(TARGET ${_t})
+    target_sources(${_t} PRIVATE ${ARGN})
+    return()
+  endif()
+  set(name ${_t})
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE Polycube_cross_param pcp_build_flags GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,8 +3,9 @@ pcp_add_gtest(test_input
   ${CMAKE_CURRENT_SOURCE_DIR}/input/test_input_formats.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/input/test_input_corpus.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/input/test_input_repairs.cpp)
+pcp_gtest_target(_t test_input)
 if(TARGET nlohmann_json::nlohmann_json)
-  target_link_libraries(test_input PRIVATE nlohmann_json::nlohmann_json)
+  target_link_libraries(${_t} PRIVATE nlohmann_json::nlohmann_json)
 endif()
 # The check_mesh program: exit statuses, JSON, --repair, --output never overwriting a file.
 if(TARGET check_mesh)

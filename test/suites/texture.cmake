@@ -6,7 +6,8 @@ pcp_add_gtest(test_texture
   ${CMAKE_CURRENT_SOURCE_DIR}/texture/test_texture_split_obj.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/texture/test_texture_transfer.cpp
 )
+pcp_gtest_target(_t test_texture)
 if(TARGET TinyGLTF::TinyGLTF)
-  target_link_libraries(test_texture PRIVATE TinyGLTF::TinyGLTF)
-  target_compile_definitions(test_texture PRIVATE PCP_HAVE_TINYGLTF=1)
+  target_link_libraries(${_t} PRIVATE TinyGLTF::TinyGLTF)
+  target_compile_definitions(${_t} PRIVATE PCP_HAVE_TINYGLTF=1)
 endif()
