@@ -12,7 +12,8 @@ cd "$(dirname "$0")/.."
 # (PCP_GROUPED_TESTS, on here), since most of a unit's CPU is the pipeline's shared inline code:
 # measured CPU s (user + sys, under load 10-16): precompiled header 48; examples/polycube_map.cpp
 # 152 at -O3 (141 at -O2, 45 front end only; clang++ 14 without precompiled header 133 and half
-# the memory); test_pair 152, test_map 114, test_polycube_map about 150 as three binaries.
+# the memory); test_map 114 + test_pair 152 + test_polycube_map 96 = 362 as three binaries, 264
+# as test_group_maps.
 # ctest starts the slow tests first (COST, cmake/pcp_test_costs.cmake). Measure a whole build with
 # cmake/pcp_time_launcher.sh. Stage binaries only, or no unity builds:
 # PCP_CMAKE_ARGS='-DPCP_BUILD_BENCHMARKS=OFF -DPCP_GROUPED_TESTS=OFF' bash scripts/test.sh

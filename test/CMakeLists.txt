@@ -11,8 +11,8 @@ include(GoogleTest)
 # the group; the tests (names, sources, definitions) are the same. Off by default, so that working
 # on one stage rebuilds only its own binary. All files of a group are one translation unit: their
 # file-scope names (anonymous namespaces, `using` aliases) must differ across the whole group.
-# Measured (CPU s, user + sys, under load 10-16): test_group_maps 264 s and 3.5 GB, where test_map
-# and test_pair took 114 + 152 s as two binaries, so test_polycube_map's unit is saved whole.
+# Measured (CPU s, user + sys, under load 10-16): test_group_maps 264 s and 3.5 GB, where the three
+# binaries took 114 + 152 + 96 = 362 s (test_map, test_pair, test_polycube_map; 2.1-3.3 GB each).
 # Not grouped yet, because of name clashes: test_user_polycube.cpp and test_labeling.cpp both
 # define read_mesh(); cross_tools/test_morph.cpp defines Pair and temp_dir(), as do layout/ and
 # cross_param/test_program.cpp, and cross_tools/ aliases Code to another enum than texture/.
