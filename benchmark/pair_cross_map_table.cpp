@@ -1,20 +1,28 @@
 // Measures the shared polycube structure and the cross map on pairs of meshes (issue 6 item 3):
 // one table row per pair (charts, corners, certificates, cross-map distortion, seconds per step).
 // usage: pair_cross_map_table [--out DIR] [--repair-rounds N] [--smoothing-sweeps N] [--remesh N]
-//                             [--identity] [SOURCE TARGET ...]
+//                             [--region-rings N] [--remesh-rings N] [--identity] [--fixed-planes]
+//                             [--polycube FILE] [SOURCE TARGET ...]
 //   With no pair, runs the generated pairs and the real pairs of PCP_MESH_DIR. With --out, writes
 //   per pair DIR/<name>_source_charts.txt, DIR/<name>_target_aligned.off and
 //   DIR/<name>_target_charts.txt (one colour value per face, equal for corresponding charts), and
 //   DIR/<name>_source_on_target.off (the source connectivity at its images on the target) with
 //   DIR/<name>_source_on_target_flipped.txt (1 per flipped face, else 0).
 //   --repair-rounds and --smoothing-sweeps set Cross_map_options::embedding_repair_rounds and
-//   embedding_smoothing_sweeps (0 0 shows the embedding before its repair). --remesh N adds the
+//   embedding_smoothing_sweeps (0 0 shows the embedding before its repair), --region-rings
+//   Cross_map_options::embedding_region_rings (0: no region relaxation). --remesh N adds the
 //   compatible remeshing at samples N (flipped triangles on each side before and after its repair,
-//   Hausdorff distances). --identity maps with the identity matrix instead of align_meshes().
+//   Hausdorff distances), --remesh-rings N its Compatible_remeshing_options::region_rings.
+//   --identity maps with the identity matrix instead of align_meshes().
+//   --fixed-planes sets Polycube_map_options::optimize_plane_coordinates to false. --polycube FILE
+//   labels both meshes (the target aligned) with that polycube's structure
+//   (label_mesh_from_polycube()), as polycube_morph --polycube does.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <CGAL/Polycube_cross_param/Alignment.h>
 #include <CGAL/Polycube_cross_param/Compatible_remeshing.h>
 #include <CGAL/Polycube_cross_param/Cross_map.h>
+#include <CGAL/Polycube_cross_param/Polycube_io.h>
+#include <CGAL/Polycube_cross_param/User_polycube_map.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -75,7 +83,9 @@ int main(int argc, char** argv)
   std::vector<std::string> files;
   pcp::Cross_map_options options;
   std::size_t remesh_samples = 0;
+  std::size_t remesh_rings = pcp::Compatible_remeshing_options().region_rings;
   bool identity = false;
+  std::string polycube_file;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--out" && i + 1 < argc)
@@ -86,6 +96,14 @@ int main(int argc, char** argv)
       remesh_samples = std::size_t(std::stoul(argv[++i]));
     else if(a == "--identity")
       identity = true;
+    else if(a == "--region-rings" && i + 1 < argc)
+      options.embedding_region_rings = std::size_t(std::stoul(argv[++i]));
+    else if(a == "--remesh-rings" && i + 1 < argc)
+      remesh_rings = std::size_t(std::stoul(argv[++i]));
+    else if(a == "--polycube" && i + 1 < argc)
+      polycube_file = argv[++i];
+    else if(a == "--fixed-planes")
+      options.map.optimize_plane_coordinates = false;
     else if(a == "--smoothing-sweeps" && i + 1 < argc)
       options.embedding_smoothing_sweeps = std::size_t(std::stoul(argv[++i]));
     else
@@ -128,7 +146,22 @@ int main(int argc, char** argv)
     const double t_align = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     pcp::Cross_map_result r;
     try {
-      r = pcp::compute_cross_map(s, t, al.matrix, options);
+      pcp::Cross_map_options o = options;
+      if(!polycube_file.empty()) {
+        const pcp::Polycube polycube = pcp::read_polycube(polycube_file);
+        Mesh aligned = t;
+        pcp::transform_mesh(aligned, al.matrix);
+        const pcp::User_polycube_labeling ls = pcp::label_mesh_from_polycube(s, polycube);
+        const pcp::User_polycube_labeling lt = pcp::label_mesh_from_polycube(aligned, polycube);
+        if(!ls.pairing.shared || !lt.pairing.shared) {
+          std::printf("%-44s the polycube's structure: source %s, target %s\n", name.c_str(),
+                      pcp::structure_problem(ls).c_str(), pcp::structure_problem(lt).c_str());
+          continue;
+        }
+        o.source_labels = ls.labels;
+        o.target_labels = lt.labels;
+      }
+      r = pcp::compute_cross_map(s, t, al.matrix, o);
     } catch(const std::exception& e) {
       std::printf("%-44s failed: %s\n", name.c_str(), e.what());
       continue;
@@ -167,9 +200,10 @@ int main(int argc, char** argv)
       const pcp::Embedding_quality& q = r.source_on_target;
       const pcp::Embedding_quality& b = r.target_on_source;
       std::printf("    embedding: source on target flipped %zu -> %zu, degenerate %zu -> %zu (%zu + %zu moves, %zu face "
-                  "changes); target on source flipped %zu -> %zu, degenerate %zu -> %zu; leader %s, %zu charts merged\n",
+                  "changes, %zu region moves); target on source flipped %zu -> %zu, degenerate %zu -> %zu (%zu region "
+                  "moves); leader %s, %zu charts merged\n",
                   q.flipped_before, q.flipped, q.degenerate_before, q.degenerate, q.repair_moves, q.smoothing_moves,
-                  q.face_changes, b.flipped_before, b.flipped, b.degenerate_before, b.degenerate, r.leader.c_str(),
+                  q.face_changes, q.region_moves, b.flipped_before, b.flipped, b.degenerate_before, b.degenerate, b.region_moves, r.leader.c_str(),
                   r.chart_removals);
       std::printf("    embedding energy: source on target %.4f -> %.4f, target on source %.4f -> %.4f; flipped by the "
                   "distortion %zu and %zu; fingerprints %016llx %016llx\n", q.energy_before, q.energy,
@@ -179,14 +213,15 @@ int main(int argc, char** argv)
       if(remesh_samples > 0) {
         pcp::Compatible_remeshing_options ro;
         ro.samples = remesh_samples;
+        ro.region_rings = remesh_rings;
         try {
           const pcp::Compatible_meshes m = pcp::compatible_remeshing(s, t, r, ro);
           const pcp::Remeshing_hausdorff h = pcp::remeshing_hausdorff(s, t, m);
           std::printf("    remesh samples %zu: %zu triangles; flipped source %zu -> %zu, target %zu -> %zu, polycube %zu; "
-                      "%zu vertices moved, %zu edges flipped; Hausdorff source %.9f %%, target %.9f %%; %.2f s\n",
+                      "%zu vertices moved, %zu edges flipped, %zu region moves; Hausdorff source %.9f %%, target %.9f %%; %.2f s\n",
                       remesh_samples, m.triangles.size(), m.source_flipped_before_repair, m.source_flipped,
                       m.target_flipped_before_repair, m.target_flipped, m.polycube_flipped, m.repaired_vertices,
-                      m.flipped_edges, h.source.percent, h.target.percent, m.seconds);
+                      m.flipped_edges, m.region_moves, h.source.percent, h.target.percent, m.seconds);
         } catch(const std::exception& e) {
           std::printf("    remesh failed: %s\n", e.what());
         }

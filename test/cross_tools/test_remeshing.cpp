@@ -175,7 +175,7 @@ void expect_identity(const std::string& name, double max_hausdorff_percent)
     EXPECT_EQ(r.polycube_flipped, 0u) << name;
     // Flips (the straight triangle through three surface points opposing the normal) come from
     // the anisotropy of the polycube map; the repair lowers them but does not always reach 0 (see
-    // DISABLED_NoFlippedTriangleOnAnimal): at most 1 % of the triangles, never more than before.
+    // NoFlippedTriangleOnAnimal): at most 1 % of the triangles, never more than before.
     EXPECT_LE(r.source_flipped, r.source_flipped_before_repair) << name;
     EXPECT_LE(100.0 * double(r.source_flipped), 1.0 * double(r.triangles.size())) << name << " samples " << n;
     // The identity: the same triangles flip on both sides (up to near-degenerate ones, whose
@@ -290,10 +290,14 @@ TEST(CompatibleRemeshing, NoFlippedTriangleOnAnimal)
     expect_no_flipped_triangle_on_animal(n);
 }
 
-// Known failure (a regression of the fourth session, not bisected): at samples 8 the identity
-// animal had 0 flipped triangles on both sides; the CI run of 2026-12-13 20:40 (HEAD d6cb426,
-// after the plane coordinates became unknowns of the polycube map and the remesh repair changed)
-// measured 2 on each side. Enable when it is 0 again.
+// At samples 8 the identity animal had 0 flipped triangles on both sides, then 2 on each side
+// (51 before the repair, 14680 triangles) after the plane coordinates became unknowns of the
+// polycube map (4c61e1e; with Polycube_map_options::optimize_plane_coordinates false the same
+// code gives 30 -> 0 on 12936 triangles): another valid polycube, not a defect of the map. The two
+// left are neighbours across one edge in the fold between the head and an ear (remesh triangles
+// 9135 and 9732 around (0.08, 1.27, -0.69)); neither the steps along the polycube nor the region
+// moves added in the fifth session undo them (still 2 each side, build-h6, 2026-12-13 23:05).
+// Enable when it is 0 again. Run with --gtest_also_run_disabled_tests.
 TEST(CompatibleRemeshing, DISABLED_NoFlippedTriangleOnAnimalAtSamples8) { expect_no_flipped_triangle_on_animal(8); }
 
 // The flip repair and the sampling on the identity animal: flipped triangles before and after
@@ -378,8 +382,9 @@ TEST(CompatibleRemeshing, AnimalPair)
 // flipped at samples 2, 4 and 8, target side 0, 5 of 4044 and 30 of 12936 after the repair (10, 35
 // and 118 before); Hausdorff 1.8 % / 2.4 % at samples 4. 19:10 (the best of all candidate moves
 // kept, towards the incident triangles' centroids too): target side 4 of 4044 at samples 4
-// (pair_cross_map_table --remesh 4). Enable when the target flips are gone.
-TEST(CompatibleRemeshing, DISABLED_AnimalPairQuality)
+// (pair_cross_map_table --remesh 4). On the tree of 2026-12-13 22:05 (fifth-session maps and pairing):
+// source 17 -> 0, target 24 -> 0 of 4144, Hausdorff 0.64 % / 0.81 %.
+TEST(CompatibleRemeshing, AnimalPairQuality)
 {
   const Pair_case& c = pair_case("animal_a.off", "animal_b.off");
   ASSERT_TRUE(c.cross.failure.empty()) << c.cross.failure;

@@ -206,7 +206,8 @@ TEST(CrossMap, AnimalPairPhiCertified)
 // of the other mesh's normals at the three corners): each way at most a tenth of the flipped
 // triangles is left, and no (nearly) degenerate one (measured 2026-12-13 at db54450: source on
 // target 245 -> 16, large stretched source triangles on the target's neck, 4-10 target edges long; target
-// on source 200 -> 0; the bar of 0 is DISABLED_AnimalPairEmbeddingHasNoFlippedTriangle); the
+// on source 200 -> 0; on the tree of 2026-12-13 22:05, pair_cross_map_table: 104 -> 0 and
+// 171 -> 0, E_angle 1.269 / 1.211; the bar of 0 is AnimalPairEmbeddingHasNoFlippedTriangle); the
 // energy falls, every image is a point of a face of the other mesh, and the certificate holds.
 TEST(CrossMap, AnimalPairEmbeddingRepair)
 {
@@ -273,9 +274,9 @@ TEST(CrossMap, AnimalPairEmbeddingRepair)
   EXPECT_EQ(check(r.target_to_source, a), 0u);
 }
 
-// The bar of issue 6: no flipped triangle either way on the animal pair (fails at db54450: 16
-// left on the target's neck, see AnimalPairEmbeddingRepair). Run with --gtest_also_run_disabled_tests.
-TEST(CrossMap, DISABLED_AnimalPairEmbeddingHasNoFlippedTriangle)
+// The bar of issue 6: no flipped triangle either way on the animal pair (failed at db54450 with 16
+// left on the target's neck; 0 both ways on the tree of 2026-12-13 22:05, see AnimalPairEmbeddingRepair).
+TEST(CrossMap, AnimalPairEmbeddingHasNoFlippedTriangle)
 {
   const pcp::Cross_map_result& r = animal_pair();
   ASSERT_TRUE(r.failure.empty()) << r.failure;

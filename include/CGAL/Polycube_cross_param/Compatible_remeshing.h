@@ -17,6 +17,7 @@ of each to its original.
 #include <CGAL/Polycube_cross_param/Polycube_map.h>
 #include <CGAL/Polycube_cross_param/Polycube_surface.h>
 #include <CGAL/Polycube_cross_param/Shape_interpolation.h>
+#include <CGAL/Polycube_cross_param/internal/Compatible_remeshing/projected_barycentric.h>
 #include <CGAL/Polycube_cross_param/internal/Compatible_remeshing/sampling.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -141,16 +142,25 @@ struct Compatible_remeshing_options
   /// flipped triangles do not increase on either side and decrease in total (the connectivity is
   /// shared, so a flip changes both sides alike). Vertex moves, source side: every vertex of a
   /// triangle whose normal opposes the source's normal is moved towards the centroid of its
-  /// neighbours' source positions (full step, half, quarter), projected onto the source and carried
-  /// to both polycubes and the target; a move is kept when it lowers the flipped triangles around
-  /// the vertex (on the source; or as many there and fewer on the target) and flips none on the
-  /// polycube. Then the target side likewise, in the target's metric (through \f$F_T\f$ and
-  /// \f$\Phi^{-1}\f$, `Cross_map_result::phi_inverse_of_target_refined_vertex`), a move being kept
-  /// when it lowers the target flips around the vertex without adding any on the source or polycube.
-  /// Every kept change lowers (source flips, target flips) lexicographically, so the repair ends.
+  /// neighbours' source positions (full step, half, quarter), towards one neighbour or the centroid
+  /// of an incident triangle, projected onto the source and carried to both polycubes and the
+  /// target, or along the polycube towards or away from a neighbour of the same chart (half,
+  /// quarter, minus a quarter); the best candidate is kept when it lowers the flipped triangles around
+  /// the vertex on both sides together and flips none more on the polycube. Then the target side
+  /// likewise, in the target's metric (through \f$F_T\f$ and \f$\Phi^{-1}\f$,
+  /// `Cross_map_result::phi_inverse_of_target_refined_vertex`), a move being kept on the same rule.
+  /// Then the region moves (`region_rings`). Every kept change lowers the flips of both sides
+  /// together, so the repair ends.
   std::size_t repair_passes = 20;
   /// Whether the repair flips edges (the vertex moves alone when false).
   bool edge_flips = true;
+  /// Region moves of the flip repair, after the vertex moves of each side: around every triangle
+  /// still flipped on that side, the vertices within 0, 1, ... rings of its corners (up to this
+  /// many rings minus one) move together, the next ring fixed, each to the mean of its neighbours
+  /// on that mesh (Gauss-Seidel sweeps: a Tutte embedding of the region), projected onto the mesh
+  /// and carried to \f$P_S\f$, full and half way; kept on the rule of the vertex moves, counted
+  /// over the triangles around the region. 0 disables them.
+  std::size_t region_rings = 3;
 };
 
 /*!
@@ -195,6 +205,7 @@ struct Compatible_meshes
   std::size_t target_flipped_before_repair = 0; ///< `target_flipped` of the regular grid, before the flip repair
   std::size_t repaired_vertices = 0; ///< vertices moved off the regular grid by the flip repair
   std::size_t flipped_edges = 0;     ///< edges flipped by the flip repair
+  std::size_t region_moves = 0;      ///< accepted region moves of the flip repair (`Compatible_remeshing_options::region_rings`)
   std::vector<std::size_t> source_flipped_triangles; ///< the triangles counted in `source_flipped`
   std::vector<std::size_t> target_flipped_triangles; ///< the triangles counted in `target_flipped`
   /// Largest distance from a sample's image \f$\Phi(p)\f$ to the target polycube, over the
@@ -272,13 +283,7 @@ inline bool flipped(const Point_3& a, const Point_3& b, const Point_3& c, const 
 // Barycentric coordinates of a point (in the triangle's plane) in a triangle.
 inline std::array<double, 3> barycentric(const Point_3& a, const Point_3& b, const Point_3& c, const Point_3& p)
 {
-  const auto n = CGAL::cross_product(b - a, c - a);
-  const double nn = n.squared_length();
-  if(!(nn > 0))
-    return {{1.0 / 3, 1.0 / 3, 1.0 / 3}};
-  std::array<double, 3> r{{CGAL::cross_product(b - p, c - p) * n / nn, CGAL::cross_product(c - p, a - p) * n / nn, 0}};
-  r[2] = 1 - r[0] - r[1];
-  return r;
+  return projected_barycentric(a, b, c, p);
 }
 
 } // namespace compatible_remeshing
@@ -713,10 +718,144 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
           }
           samples[v] = old;
         }
+        // Steps on the polycube itself, towards and away from each neighbour of the same chart
+        // (so the point stays in the chart's plane; kept only when it lies on P_S): the image on
+        // the mesh then moves along F_S's own directions, which the projected steps above miss
+        // where the map is strongly anisotropic.
+        for(std::size_t w : neighbours[v]) {
+          if(samples[w].polycube.chart != old.polycube.chart)
+            continue;
+          for(double step : {0.5, 0.25, -0.25}) {
+            const Point_3& a = old.polycube.point;
+            const Point_3& b = samples[w].polycube.point;
+            const Point_3 q(a.x() + step * (b.x() - a.x()), a.y() + step * (b.y() - a.y()), a.z() + step * (b.z() - a.z()));
+            if(!(fs.locate(q).distance <= 1e-9 * diag))
+              continue;
+            samples[v] = evaluate(q);
+            count_around(v, after);
+            if(after[0] <= before[0] && better(after, best)) {
+              best = after;
+              best_sample = samples[v];
+              found = true;
+            }
+            samples[v] = old;
+          }
+        }
         if(found && best[1] + best[2] < before[1] + before[2]) {
           samples[v] = best_sample;
           moved[v] = 1;
           any = true;
+        }
+      }
+      // Region moves: a flipped triangle whose vertices cannot move one at a time (each held by
+      // its neighbours) is relaxed with the vertices within k - 1 rings of its corners (k = 1, 2,
+      // 3, up to `Compatible_remeshing_options::region_rings`) moved together, the next ring
+      // fixed: Gauss-Seidel sweeps of the uniform Laplacian on this mesh's side (a Tutte embedding
+      // of the region), each point projected onto the polycube map's refined mesh and carried to
+      // P_S, full and half way; kept on the same rule as a vertex move, counted over the triangles
+      // around the region.
+      if(options.region_rings > 0) {
+        std::vector<char> in_region(n, 0);
+        for(std::size_t f0 = 0; f0 < r.triangles.size(); ++f0) {
+          if(!side_flipped(f0, on_target))
+            continue;
+          for(std::size_t k = 1; k <= options.region_rings; ++k) {
+            std::vector<std::size_t> region(r.triangles[f0].begin(), r.triangles[f0].end());
+            for(std::size_t v : region)
+              in_region[v] = 1;
+            for(std::size_t ring = 1, begin = 0; ring < k; ++ring) {
+              const std::size_t end = region.size();
+              for(std::size_t i = begin; i < end; ++i)
+                for(std::size_t w : neighbours[region[i]])
+                  if(!in_region[w]) {
+                    in_region[w] = 1;
+                    region.push_back(w);
+                  }
+              begin = end;
+            }
+            std::set<std::size_t> region_tris;
+            for(std::size_t v : region)
+              region_tris.insert(incident[v].begin(), incident[v].end());
+            auto count_region = [&]() {
+              std::array<std::size_t, 3> c{{0, 0, 0}};
+              for(std::size_t f : region_tris) {
+                c[0] += polycube_flipped(f) ? 1 : 0;
+                c[1] += side_flipped(f, false) ? 1 : 0;
+                c[2] += side_flipped(f, true) ? 1 : 0;
+              }
+              return c;
+            };
+            const std::array<std::size_t, 3> before = count_region();
+            std::vector<std::array<double, 3>> x(region.size());
+            std::vector<Sample> old(region.size());
+            std::map<std::size_t, std::size_t> slot;
+            for(std::size_t i = 0; i < region.size(); ++i) {
+              const Point_3 p = position(region[i]);
+              x[i] = {{p.x(), p.y(), p.z()}};
+              old[i] = samples[region[i]];
+              slot[region[i]] = i;
+            }
+            for(int sweep = 0; sweep < 300; ++sweep) {
+              double change = 0;
+              for(std::size_t i = 0; i < region.size(); ++i) {
+                std::array<double, 3> y{{0, 0, 0}};
+                for(std::size_t w : neighbours[region[i]]) {
+                  const auto it = slot.find(w);
+                  const Point_3 q = it == slot.end() ? position(w) : Point_3(x[it->second][0], x[it->second][1], x[it->second][2]);
+                  for(int c = 0; c < 3; ++c)
+                    y[std::size_t(c)] += q.cartesian(c) / double(neighbours[region[i]].size());
+                }
+                for(int c = 0; c < 3; ++c)
+                  change = std::max(change, std::abs(y[std::size_t(c)] - x[i][std::size_t(c)]));
+                x[i] = y;
+              }
+              if(change <= 1e-12 * diag)
+                break;
+            }
+            // Fewest flipped on the polycube, then on both sides together, then on this side.
+            auto better = [&](const std::array<std::size_t, 3>& a, const std::array<std::size_t, 3>& b) {
+              if(a[0] != b[0])
+                return a[0] < b[0];
+              if(a[1] + a[2] != b[1] + b[2])
+                return a[1] + a[2] < b[1] + b[2];
+              return a[key] < b[key];
+            };
+            std::array<std::size_t, 3> best = before;
+            std::vector<Sample> best_samples;
+            for(double step : {1.0, 0.5}) {
+              for(std::size_t i = 0; i < region.size(); ++i) {
+                const Point_3 o = old[i].source.point;
+                const Point_3 p = on_target ? old[i].aligned : o;
+                const Point_3 y(p.x() + step * (x[i][0] - p.x()), p.y() + step * (x[i][1] - p.y()),
+                                p.z() + step * (x[i][2] - p.z()));
+                const auto hit = tree->closest_point_and_primitive(y);
+                const std::size_t f = std::size_t(hit.second);
+                const auto& tv = im.triangles[f];
+                auto P = [&](std::size_t c) { return rm.point(Refined::Vertex_index(static_cast<Refined::size_type>(tv[c]))); };
+                samples[region[i]] = evaluate(to_source_polycube(f, icr::barycentric(P(0), P(1), P(2), hit.first)));
+              }
+              const std::array<std::size_t, 3> after = count_region();
+              if(after[0] <= before[0] && after[1] + after[2] < before[1] + before[2] && better(after, best)) {
+                best = after;
+                best_samples.clear();
+                for(std::size_t v : region)
+                  best_samples.push_back(samples[v]);
+              }
+              for(std::size_t i = 0; i < region.size(); ++i)
+                samples[region[i]] = old[i];
+            }
+            for(std::size_t v : region)
+              in_region[v] = 0;
+            if(!best_samples.empty()) {
+              for(std::size_t i = 0; i < region.size(); ++i) {
+                samples[region[i]] = best_samples[i];
+                moved[region[i]] = 1;
+              }
+              any = true;
+              ++r.region_moves;
+              break;
+            }
+          }
         }
       }
       return any;

@@ -77,6 +77,15 @@ struct Cross_map_options
   /// when no incident triangle becomes bad and their symmetric Dirichlet energy decreases); 0
   /// disables it.
   std::size_t embedding_smoothing_sweeps = 5;
+  /// Largest region of the region relaxation of the embedded connectivity, in rings: around every
+  /// flipped or (nearly) degenerate triangle the vertex-by-vertex repair left, the vertices
+  /// within 0, 1, 2, 3 and then 5 rings of its corners (up to this many rings minus one) are placed
+  /// together, the next ring fixed, each at the mean of its neighbours weighted by the mean-value
+  /// weights of its own mesh (a Tutte embedding of the region, on the other polycube and on the
+  /// other mesh), so that a stretched triangle shrinks while its neighbours grow; kept when the
+  /// region has fewer bad triangles and no good one above symmetric Dirichlet 100 (or the worst
+  /// there before); the repair runs again after it. 0 disables it.
+  std::size_t embedding_region_rings = 6;
   /// A labeling of the source to use instead of the automatic one (0..5 per face, face index
   /// order; it must be valid, see `check_polycube_labeling()`). Unset by default.
   /// With `target_labels` also given, there is no automatic labeling and no pairing: the chart
@@ -111,6 +120,7 @@ struct Embedding_quality
   std::size_t repair_moves = 0;      ///< accepted 1-ring averaging moves of vertices of bad triangles
   std::size_t smoothing_moves = 0;   ///< accepted smoothing moves
   std::size_t face_changes = 0;      ///< accepted moves that put a vertex into another face of the other mesh
+  std::size_t region_moves = 0;      ///< accepted region relaxations (`Cross_map_options::embedding_region_rings`)
 };
 
 /*!
@@ -464,7 +474,7 @@ auto distortion_of_embedding(const TriangleMesh& from, const TriangleMesh& to, c
 template <class TriangleMesh>
 Embedding_quality repair_embedding(const TriangleMesh& from, const TriangleMesh& to, const Polycube_map& to_map,
                                    std::vector<Surface_location>& image, const std::vector<Epick_point>& on_polycube,
-                                   std::size_t rounds, std::size_t sweeps)
+                                   std::size_t rounds, std::size_t sweeps, std::size_t region_rings = 0)
 {
   std::vector<std::array<Epick_point, 3>> fp;
   std::vector<Epick_vector> fn;
@@ -506,7 +516,7 @@ Embedding_quality repair_embedding(const TriangleMesh& from, const TriangleMesh&
     }
   }
   Embedding_repair repair(tris, pts, ev, to_map, fp, fn, to_faces);
-  const Embedding_repair_stats st = repair.run(rounds, sweeps);
+  const Embedding_repair_stats st = repair.run(rounds, sweeps, region_rings);
   for(std::size_t i = 0; i < image.size(); ++i) {
     image[i].face = ev[i].face;
     image[i].barycentric = ev[i].barycentric;
@@ -522,6 +532,7 @@ Embedding_quality repair_embedding(const TriangleMesh& from, const TriangleMesh&
   q.repair_moves = st.repair_moves;
   q.smoothing_moves = st.smoothing_moves;
   q.face_changes = st.face_changes;
+  q.region_moves = st.region_moves;
   return q;
 }
 
@@ -995,9 +1006,11 @@ Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMes
                                     r.phi_inverse_charts);
   lap("composition");
   r.source_on_target = ipp::repair_embedding(source, target, *r.target_map, r.source_to_target, forward_on_polycube,
-                                             options.embedding_repair_rounds, options.embedding_smoothing_sweeps);
+                                             options.embedding_repair_rounds, options.embedding_smoothing_sweeps,
+                                             options.embedding_region_rings);
   r.target_on_source = ipp::repair_embedding(target, source, *r.source_map, r.target_to_source, backward_on_polycube,
-                                             options.embedding_repair_rounds, options.embedding_smoothing_sweeps);
+                                             options.embedding_repair_rounds, options.embedding_smoothing_sweeps,
+                                             options.embedding_region_rings);
   lap("embedding_repair");
   r.charts_not_one_to_one = std::max(bad_forward, bad_backward);
   r.max_projection = std::max(proj_forward, proj_backward);

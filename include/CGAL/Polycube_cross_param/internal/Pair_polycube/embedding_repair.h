@@ -6,7 +6,9 @@
 // 1-ring averaging (candidate positions: steps towards the neighbours' mean on the other mesh's
 // polycube, towards the point of the other mesh nearest to the neighbours' mean there, towards
 // the incident triangles' centroids; the best kept when it lowers the number of bad triangles
-// around the vertex, then how deeply they are flipped, then the energy), then smoothing that lets
+// around the vertex, then how deeply they are flipped, then the energy), a region relaxation for
+// the bad triangles left (a Tutte embedding of the k-ring around each, the next ring fixed, with the
+// mean-value weights of the connectivity's own geometry), then smoothing that lets
 // vertices migrate across faces (of the polycube and of the mesh); a smoothing move is kept only
 // when no incident triangle becomes bad and the symmetric Dirichlet energy of the incident
 // triangles decreases. Every position is a point of the other polycube mapped down by the
@@ -15,6 +17,7 @@
 #define CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_PAIR_POLYCUBE_EMBEDDING_REPAIR_H
 
 #include <CGAL/Polycube_cross_param/Polycube_map.h>
+#include <CGAL/Polycube_cross_param/internal/Compatible_remeshing/projected_barycentric.h>
 #include <CGAL/Polycube_cross_param/internal/Distortion_metrics/exact_signs.h>
 
 #include <CGAL/AABB_traits.h>
@@ -61,6 +64,7 @@ struct Embedding_repair_stats
   std::size_t repair_moves = 0;    // accepted 1-ring averaging moves of vertices of bad triangles
   std::size_t smoothing_moves = 0; // accepted smoothing moves
   std::size_t face_changes = 0;    // accepted moves that put a vertex in another face of the other mesh
+  std::size_t region_moves = 0;    // accepted region relaxations (relax_regions())
 };
 
 class Embedding_repair
@@ -124,16 +128,29 @@ public:
     return c;
   }
 
-  Embedding_repair_stats run(std::size_t repair_rounds, std::size_t smoothing_sweeps)
+  Embedding_repair_stats run(std::size_t repair_rounds, std::size_t smoothing_sweeps, std::size_t region_rings = 0)
   {
     Embedding_repair_stats st;
     st.before = counts();
-    // The repair, the smoothing, then both again where bad triangles are left (the smoothing
-    // moves vertices so that other candidates open up).
+    auto bad_left = [&]() {
+      const Embedding_counts c = counts();
+      return c.flipped > 0 || c.degenerate > 0;
+    };
+    // The repair, the region relaxation where bad triangles are left, the smoothing, then all
+    // again where bad triangles are left (the smoothing moves vertices so that other candidates
+    // open up).
     repair(repair_rounds, st);
-    smooth(smoothing_sweeps, st);
-    if(smoothing_sweeps > 0 && (counts().flipped > 0 || counts().degenerate > 0)) {
+    if(region_rings > 0 && bad_left()) {
+      relax_regions(region_rings, st);
       repair(repair_rounds, st);
+    }
+    smooth(smoothing_sweeps, st);
+    if((smoothing_sweeps > 0 || region_rings > 0) && bad_left()) {
+      repair(repair_rounds, st);
+      if(region_rings > 0) {
+        relax_regions(region_rings, st);
+        repair(repair_rounds, st);
+      }
       smooth(smoothing_sweeps, st);
     }
     st.after = counts();
@@ -204,6 +221,64 @@ public:
     }
   }
 
+  // Region relaxation: one vertex at a time cannot shrink a triangle stretched over several faces
+  // of the other mesh (its neighbours hold it). Around every bad triangle left, the vertices within
+  // k - 1 rings of its corners (k = 1, 2, 3, 4, 6, up to `max_rings`) are placed together with the
+  // next ring fixed: every inner vertex at the weighted mean of its neighbours (Gauss-Seidel
+  // sweeps), the weights the mean-value weights of the connectivity's own geometry, so that the
+  // region takes the shape of its own triangles and the stretch spreads over it (Tutte's
+  // embedding, injective when the fixed ring is convex). The relaxation runs in the other
+  // polycube's space and in the other mesh's (points projected back onto the mesh, on the side of
+  // the vertex, and carried to the polycube), full and half way; the best result is kept when it
+  // has fewer bad triangles than before (then less flip depth) and no good triangle above the
+  // energy cap (or the worst one there before).
+  void relax_regions(std::size_t max_rings, Embedding_repair_stats& st)
+  {
+    if(max_rings == 0)
+      return;
+    std::vector<std::size_t> ring_counts;
+    for(std::size_t k : {1, 2, 3, 4, 6})
+      if(k <= max_rings)
+        ring_counts.push_back(k);
+    std::vector<char> inner(v_.size(), 0), touched(tris_.size(), 0);
+    for(std::size_t t0 = 0; t0 < tris_.size(); ++t0) {
+      if(state(t0, v_) > 0)
+        continue;
+      for(std::size_t k : ring_counts) {
+        // The inner vertices and the triangles around them.
+        std::vector<std::size_t> region(tris_[t0].begin(), tris_[t0].end());
+        for(std::size_t a : region)
+          inner[a] = 1;
+        for(std::size_t r = 1, begin = 0; r < k; ++r) {
+          const std::size_t end = region.size();
+          for(std::size_t i = begin; i < end; ++i)
+            for(std::size_t b : ring_[region[i]])
+              if(!inner[b]) {
+                inner[b] = 1;
+                region.push_back(b);
+              }
+          begin = end;
+        }
+        std::vector<std::size_t> region_tris;
+        for(std::size_t a : region)
+          for(std::size_t t : incident_[a])
+            if(!touched[t]) {
+              touched[t] = 1;
+              region_tris.push_back(t);
+            }
+        for(std::size_t t : region_tris)
+          touched[t] = 0;
+        const bool moved = relax_region(region, inner, region_tris);
+        for(std::size_t a : region)
+          inner[a] = 0;
+        if(moved) {
+          ++st.region_moves;
+          break;
+        }
+      }
+    }
+  }
+
 private:
   // How good the triangles around a vertex are: bad ones first, then how deep the flipped ones
   // are (their signed area against the reference normal, over the source area), then the energy
@@ -224,27 +299,201 @@ private:
     }
   };
 
-  Score score(std::size_t a) const
+  Score score(std::size_t a) const { return score_of(incident_[a]); }
+
+  // The score of a set of triangles (as `score()` for the triangles around one vertex).
+  Score score_of(const std::vector<std::size_t>& triangles) const
   {
     Score s;
+    for(std::size_t t : triangles)
+      add_to_score(t, s);
+    return s;
+  }
+
+  void add_to_score(std::size_t t, Score& s) const
+  {
+    const auto& T = tris_[t];
+    const double area = std::sqrt(CGAL::squared_area(pts_[T[0]], pts_[T[1]], pts_[T[2]]));
+    const int k = state(t, v_);
+    if(k > 0) {
+      const double e = energy(t, v_);
+      s.energy += area * e;
+      s.worst = std::max(s.worst, e);
+      return;
+    }
+    ++s.bad;
+    const Epick_vector n = reference(t, v_);
+    const double ln = std::sqrt(n.squared_length());
+    const Epick_vector c = CGAL::cross_product(v_[T[1]].point - v_[T[0]].point, v_[T[2]].point - v_[T[0]].point);
+    const double d = ln > 0 ? -(c * n) / ln * scale_ * scale_ : 0.0;
+    s.depth += std::max(0.0, d) / (area > 0 ? area : 1.0) + 1e-12;
+  }
+
+  // Mean-value weights of the edges from vertex a in the connectivity's own geometry
+  // (tan(angle / 2) of the two angles at a beside the edge, over its length), neighbour order of `ring_`.
+  std::vector<double> mean_value_weights(std::size_t a) const
+  {
+    std::vector<double> w(ring_[a].size(), 0.0);
+    auto slot = [&](std::size_t b) {
+      return std::size_t(std::find(ring_[a].begin(), ring_[a].end(), b) - ring_[a].begin());
+    };
     for(std::size_t t : incident_[a]) {
       const auto& T = tris_[t];
-      const double area = std::sqrt(CGAL::squared_area(pts_[T[0]], pts_[T[1]], pts_[T[2]]));
-      const int k = state(t, v_);
-      if(k > 0) {
-        const double e = energy(t, v_);
-        s.energy += area * e;
-        s.worst = std::max(s.worst, e);
+      std::size_t i = 0;
+      while(i < 3 && T[i] != a)
+        ++i;
+      if(i == 3)
         continue;
-      }
-      ++s.bad;
-      const Epick_vector n = reference(t, v_);
-      const double ln = std::sqrt(n.squared_length());
-      const Epick_vector c = CGAL::cross_product(v_[T[1]].point - v_[T[0]].point, v_[T[2]].point - v_[T[0]].point);
-      const double d = ln > 0 ? -(c * n) / ln * scale_ * scale_ : 0.0;
-      s.depth += std::max(0.0, d) / (area > 0 ? area : 1.0) + 1e-12;
+      const std::size_t b = T[(i + 1) % 3], c = T[(i + 2) % 3];
+      const Epick_vector u = pts_[b] - pts_[a], v = pts_[c] - pts_[a];
+      const double lu = std::sqrt(u.squared_length()), lv = std::sqrt(v.squared_length());
+      if(!(lu > 0) || !(lv > 0))
+        continue;
+      const double cosine = std::clamp((u * v) / (lu * lv), -1.0, 1.0);
+      const double half = std::tan(0.5 * std::acos(cosine));
+      w[slot(b)] += half / lu;
+      w[slot(c)] += half / lv;
     }
-    return s;
+    // A degenerate corner gives no weight: fall back on uniform weights for that vertex.
+    double sum = 0;
+    for(double x : w)
+      sum += x;
+    if(!(sum > 0) || !std::isfinite(sum))
+      std::fill(w.begin(), w.end(), 1.0);
+    return w;
+  }
+
+  // The point of the other polycube for a point near the other mesh: its closest point on the
+  // mesh, on the side of the vertex's face (normal test against `side_face`), carried to the
+  // polycube through the face's corners; false when there is no tree or the side differs.
+  bool mesh_point_to_polycube(const Epick_point& x, std::size_t side_face, Epick_point& q) const
+  {
+    if(!tree_ || fv_.empty())
+      return false;
+    const auto hit = tree_->closest_point_and_primitive(x);
+    const std::size_t f = std::size_t(hit.second - mesh_triangles_.begin());
+    if(f >= fv_.size() || !(fn_[f] * fn_[side_face] > 0))
+      return false;
+    const auto b = barycentric(fp_[f], hit.first);
+    std::array<double, 3> c{{0, 0, 0}};
+    for(int k = 0; k < 3; ++k) {
+      const Epick_point& p = to_.image_of_original_vertex(fv_[f][std::size_t(k)]).point;
+      for(int i = 0; i < 3; ++i)
+        c[std::size_t(i)] += b[std::size_t(k)] * p[i];
+    }
+    q = Epick_point(c[0], c[1], c[2]);
+    return true;
+  }
+
+  // Relaxes the vertices `region` (flagged in `inner`) with the rest fixed (see
+  // `relax_regions()`), keeps the best placement when it beats the current one on the
+  // triangles `region_tris`; true when it moved them.
+  bool relax_region(const std::vector<std::size_t>& region, const std::vector<char>& inner,
+                    const std::vector<std::size_t>& region_tris)
+  {
+    const Score s0 = score_of(region_tris);
+    if(s0.bad == 0)
+      return false;
+    std::vector<std::vector<double>> weights;
+    weights.reserve(region.size());
+    for(std::size_t a : region)
+      weights.push_back(mean_value_weights(a));
+    std::vector<Embedded_vertex> old;
+    old.reserve(region.size());
+    for(std::size_t a : region)
+      old.push_back(v_[a]);
+    Score best = s0;
+    std::vector<Embedded_vertex> best_v;
+    for(int space = 0; space < 2; ++space) {
+      if(space == 1 && (!tree_ || fv_.empty()))
+        break;
+      // Positions in that space, every vertex of the region and its ring (by index).
+      auto pos = [&](std::size_t b) { return space == 0 ? v_[b].on_polycube : v_[b].point; };
+      std::vector<std::array<double, 3>> x(region.size());
+      std::vector<std::array<double, 3>> fixed_sum(region.size(), {{0, 0, 0}});
+      std::vector<double> wsum(region.size(), 0.0);
+      // Index of inner vertices inside `region`.
+      std::vector<std::pair<std::size_t, std::size_t>> index;
+      index.reserve(region.size());
+      for(std::size_t i = 0; i < region.size(); ++i)
+        index.emplace_back(region[i], i);
+      std::sort(index.begin(), index.end());
+      auto find = [&](std::size_t b) {
+        return std::lower_bound(index.begin(), index.end(), std::make_pair(b, std::size_t(0)))->second;
+      };
+      std::vector<std::vector<std::pair<std::size_t, double>>> inner_nb(region.size());
+      for(std::size_t i = 0; i < region.size(); ++i) {
+        const std::size_t a = region[i];
+        const Epick_point p = pos(a);
+        x[i] = {{p.x(), p.y(), p.z()}};
+        for(std::size_t j = 0; j < ring_[a].size(); ++j) {
+          const std::size_t b = ring_[a][j];
+          const double w = weights[i][j];
+          wsum[i] += w;
+          if(inner[b])
+            inner_nb[i].emplace_back(find(b), w);
+          else {
+            const Epick_point q = pos(b);
+            fixed_sum[i][0] += w * q.x();
+            fixed_sum[i][1] += w * q.y();
+            fixed_sum[i][2] += w * q.z();
+          }
+        }
+      }
+      for(int sweep = 0; sweep < 400; ++sweep) {
+        double change = 0, extent = 0;
+        for(std::size_t i = 0; i < region.size(); ++i) {
+          if(!(wsum[i] > 0))
+            continue;
+          std::array<double, 3> y = fixed_sum[i];
+          for(const auto& nb : inner_nb[i])
+            for(int c = 0; c < 3; ++c)
+              y[std::size_t(c)] += nb.second * x[nb.first][std::size_t(c)];
+          for(int c = 0; c < 3; ++c) {
+            y[std::size_t(c)] /= wsum[i];
+            change = std::max(change, std::abs(y[std::size_t(c)] - x[i][std::size_t(c)]));
+            extent = std::max(extent, std::abs(y[std::size_t(c)]));
+          }
+          x[i] = y;
+        }
+        if(change <= 1e-12 * std::max(extent, 1.0))
+          break;
+      }
+      for(double step : {1.0, 0.5}) {
+        bool ok = true;
+        for(std::size_t i = 0; i < region.size() && ok; ++i) {
+          const std::size_t a = region[i];
+          const Epick_point p = space == 0 ? old[i].on_polycube : old[i].point;
+          const Epick_point y(p.x() + step * (x[i][0] - p.x()), p.y() + step * (x[i][1] - p.y()),
+                              p.z() + step * (x[i][2] - p.z()));
+          Epick_point q = y;
+          if(space == 1 && !mesh_point_to_polycube(y, old[i].face, q))
+            ok = false;
+          Embedded_vertex e;
+          if(ok && place(q, e))
+            v_[a] = e;
+          else
+            ok = false;
+        }
+        if(ok) {
+          const Score s = score_of(region_tris);
+          if(s.worst <= std::max(s0.worst, max_repair_energy) &&
+             (s.bad < best.bad || (s.bad == best.bad && s.bad < s0.bad && s.better_than(best)))) {
+            best = s;
+            best_v.clear();
+            for(std::size_t a : region)
+              best_v.push_back(v_[a]);
+          }
+        }
+        for(std::size_t i = 0; i < region.size(); ++i)
+          v_[region[i]] = old[i];
+      }
+    }
+    if(best_v.empty())
+      return false;
+    for(std::size_t i = 0; i < region.size(); ++i)
+      v_[region[i]] = best_v[i];
+    return true;
   }
 
   // Vertex a tries its candidate positions and keeps the best when it improves its score (in
@@ -342,21 +591,7 @@ private:
   // Barycentric coordinates of the projection of p in triangle t (clamped to the triangle).
   static std::array<double, 3> barycentric(const std::array<Epick_point, 3>& t, const Epick_point& p)
   {
-    const Epick_vector n = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
-    const double nn = n.squared_length();
-    if(!(nn > 0))
-      return {{1.0 / 3, 1.0 / 3, 1.0 / 3}};
-    std::array<double, 3> b{{CGAL::cross_product(t[1] - p, t[2] - p) * n / nn,
-                             CGAL::cross_product(t[2] - p, t[0] - p) * n / nn, 0}};
-    b[2] = 1 - b[0] - b[1];
-    double sum = 0;
-    for(double& x : b) {
-      x = std::max(0.0, x);
-      sum += x;
-    }
-    for(double& x : b)
-      x = sum > 0 ? x / sum : 1.0 / 3;
-    return b;
+    return clamped_barycentric(projected_barycentric(t[0], t[1], t[2], p));
   }
 
   // The reference normal of a triangle: the sum of the unit normals of the faces its vertices lie in.
