@@ -2,8 +2,11 @@
 // labeling (or a shipped one), each mesh in a child process (peak memory per mesh, crashes and
 // time-outs isolated). With --scaling MESH: the mesh remeshed isotropically to about 10k, 40k and
 // 160k faces, time and memory per size and the fitted exponent of time against faces.
-// usage: polycube_map_table [--scaling MESH] [--timeout S] [MESH ...]   (names relative to PCP_MESH_DIR;
-//        a name "mesh.obj=labels.txt" uses that labeling)
+// usage: polycube_map_table [--scaling MESH [--write-remeshed DIR]] [--timeout S] [MESH ...]   (names relative
+//        to PCP_MESH_DIR; a name "mesh.obj=labels.txt" uses that labeling; --write-remeshed writes the
+//        remeshed scaling meshes as DIR/scaling_<target>.off, for profiling them one at a time)
+// Times: wall seconds in the process, and the CPU seconds (user + system) of the child process,
+// which a loaded machine does not inflate.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <CGAL/Polycube_cross_param/Polycube_labeling.h>
 #include <CGAL/Polycube_cross_param/Polycube_map.h>
@@ -23,6 +26,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -34,18 +38,20 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-// One mapping in this process; returns the table cells (without memory).
+// One mapping in this process; returns the table cells (without memory). The stage columns are
+// CPU seconds (std::clock()); seconds_total is the wall time of the whole mapping.
 std::string map_one(const Mesh& mesh, const std::string& labeling_file, double& seconds_total)
 {
   const auto t0 = Clock::now();
+  const std::clock_t c0 = std::clock();
   std::vector<int> labels;
   double s_label = 0;
   if(labeling_file.empty()) {
     const pcp::Labeling_result lr = pcp::compute_polycube_labeling(mesh);
     labels = lr.labels;
-    s_label = std::chrono::duration<double>(Clock::now() - t0).count();
+    s_label = double(std::clock() - c0) / CLOCKS_PER_SEC;
     if(!lr.check.valid()) {
-      seconds_total = s_label;
+      seconds_total = std::chrono::duration<double>(Clock::now() - t0).count();
       return "| - | " + std::to_string(s_label) + " | - | - | - | - | - | - | - | no: labeling " + lr.check.summary();
     }
   } else {
@@ -59,7 +65,7 @@ std::string map_one(const Mesh& mesh, const std::string& labeling_file, double& 
     o.precision(3);
     double s[7] = {0, 0, 0, 0, 0, 0, 0};
     const char* names[7] = {"labeling_check", "polycube", "cuts", "embedding", "relaxation", "certificate", "repair"};
-    for(const auto& st : map.stage_seconds())
+    for(const auto& st : map.stage_cpu_seconds())
       for(int i = 0; i < 7; ++i)
         if(st.first == names[i])
           s[i] = st.second;
@@ -76,7 +82,7 @@ std::string map_one(const Mesh& mesh, const std::string& labeling_file, double& 
 
 // Runs f in a child process; returns its one-line output, peak memory (MiB) and status.
 template <class F>
-std::string in_child(F f, double& mib, int timeout)
+std::string in_child(F f, double& mib, int timeout, double* cpu = nullptr)
 {
   int fd[2];
   if(pipe(fd) != 0)
@@ -101,6 +107,9 @@ std::string in_child(F f, double& mib, int timeout)
   struct rusage ru;
   wait4(pid, &status, 0, &ru);
   mib = double(ru.ru_maxrss) / 1024.0;
+  if(cpu)
+    *cpu = double(ru.ru_utime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec) + double(ru.ru_stime.tv_sec) +
+           1e-6 * double(ru.ru_stime.tv_usec);
   if(WIFSIGNALED(status))
     out += " (killed by signal " + std::to_string(WTERMSIG(status)) + (WTERMSIG(status) == SIGALRM ? ": time-out" : "") + ")";
   return out;
@@ -111,12 +120,13 @@ std::string in_child(F f, double& mib, int timeout)
 int main(int argc, char** argv)
 {
   std::vector<std::string> names;
-  std::string scaling;
+  std::string scaling, write_remeshed;
   int timeout = 300;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--scaling" && i + 1 < argc) scaling = argv[++i];
     else if(a == "--timeout" && i + 1 < argc) timeout = std::atoi(argv[++i]);
+    else if(a == "--write-remeshed" && i + 1 < argc) write_remeshed = argv[++i];
     else names.push_back(a);
   }
   const char* env = std::getenv("PCP_MESH_DIR");
@@ -131,13 +141,14 @@ int main(int argc, char** argv)
              "cube_meshed_cgal.off", "camelhead_libigl.off"};
   if(!names.empty()) {
     std::vector<double> e_angles, e_areas;
-    std::cout << "| mesh | faces | voxels | s labeling | s polycube | s cuts | s embedding+repair | s relaxation | s certificate | "
-                 "s total | MiB peak | E_angle | E_area | L2 | bijective |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    std::cout << "| mesh | faces | voxels | CPU s labeling | CPU s polycube | CPU s cuts | CPU s embedding+repair | CPU s relaxation | "
+                 "CPU s certificate | s total (wall) | CPU s total | MiB peak | E_angle | E_area | L2 | bijective |\n"
+                 "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for(const std::string& spec : names) {
       const std::size_t eq = spec.find('=');
       const std::string name = spec.substr(0, eq);
       const std::string lab = eq == std::string::npos ? "" : dir + "/" + spec.substr(eq + 1);
-      double mib = 0;
+      double mib = 0, cpu = 0;
       const std::string line = in_child(
           [&]() {
             Mesh m;
@@ -149,7 +160,7 @@ int main(int argc, char** argv)
             o << num_faces(m) << " " << cells << " @" << total;
             return o.str();
           },
-          mib, timeout);
+          mib, timeout, &cpu);
       // Move the total time next to the memory column.
       std::string faces = line.substr(0, line.find(' '));
       std::string rest = line.substr(line.find(' ') + 1);
@@ -169,7 +180,7 @@ int main(int argc, char** argv)
       for(std::size_t i = 1; i < cells.size(); ++i) {
         std::cout << " |" << cells[i];
         if(i == 7)
-          std::cout << " | " << total << " | " << int(mib);
+          std::cout << " | " << total << " | " << cpu << " | " << int(mib);
       }
       std::cout << " |" << std::endl;
       // cells: 1 voxels, 2 labeling, 3 polycube, 4 cuts, 5 embedding, 6 relaxation, 7 certificate,
@@ -199,10 +210,12 @@ int main(int argc, char** argv)
     }
     namespace PMP = CGAL::Polygon_mesh_processing;
     const double area = PMP::area(base);
-    std::vector<double> lf, lt;
-    std::cout << "\n| target faces | faces | s total | MiB peak | E_angle | E_area | bijective |\n|---|---|---|---|---|---|---|\n";
+    std::vector<double> lf, lt, lc;
+    std::cout << "\n| target faces | faces | s mapping (wall) | CPU s mapping | MiB peak | voxels | CPU s labeling | CPU s polycube | "
+                 "CPU s cuts | CPU s embedding+repair | CPU s relaxation | CPU s certificate | E_angle | E_area | L2 | bijective |\n"
+                 "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for(double target : {10000.0, 40000.0, 160000.0}) {
-      double mib = 0;
+      double mib = 0, cpu = 0;
       const std::string line = in_child(
           [&]() {
             Mesh m = base;
@@ -210,39 +223,47 @@ int main(int argc, char** argv)
             const double L = std::sqrt(4 * area / (std::sqrt(3.0) * target));
             PMP::isotropic_remeshing(faces(m), L, m, CGAL::parameters::number_of_iterations(3));
             m.collect_garbage();
+            if(!write_remeshed.empty())
+              CGAL::IO::write_polygon_mesh(write_remeshed + "/scaling_" + std::to_string(long(target)) + ".off", m,
+                                           CGAL::parameters::stream_precision(17));
+            const std::clock_t remeshed = std::clock();
             double total = 0;
             const std::string cells = map_one(m, "", total);
             std::ostringstream o;
-            o << num_faces(m) << " " << total << " " << cells;
+            o << num_faces(m) << " " << total << " " << double(std::clock() - remeshed) / CLOCKS_PER_SEC << " " << cells;
             return o.str();
           },
-          mib, timeout);
+          mib, timeout, &cpu);
       std::istringstream in(line);
-      double f = 0, t = 0;
-      in >> f >> t;
+      double f = 0, t = 0, c = 0;
+      in >> f >> t >> c;
       std::string rest;
       std::getline(in, rest);
-      std::cout << "| " << target << " | " << f << " | " << t << " | " << int(mib) << " | " << rest << std::endl;
-      if(f > 0 && t > 0) {
+      std::cout << "| " << target << " | " << f << " | " << t << " | " << c << " | " << int(mib) << " " << rest << std::endl;
+      if(f > 0 && t > 0 && c > 0) {
         lf.push_back(std::log(f));
         lt.push_back(std::log(t));
+        lc.push_back(std::log(c));
       }
     }
-    if(lf.size() >= 2) {
+    auto slope = [&](const std::vector<double>& ly) {
       double mx = 0, my = 0;
       for(std::size_t i = 0; i < lf.size(); ++i) {
         mx += lf[i];
-        my += lt[i];
+        my += ly[i];
       }
       mx /= double(lf.size());
       my /= double(lf.size());
       double sxy = 0, sxx = 0;
       for(std::size_t i = 0; i < lf.size(); ++i) {
-        sxy += (lf[i] - mx) * (lt[i] - my);
+        sxy += (lf[i] - mx) * (ly[i] - my);
         sxx += (lf[i] - mx) * (lf[i] - mx);
       }
-      std::cout << "\nfitted time exponent (log time vs log faces, labeling included): " << sxy / sxx << "\n";
-    }
+      return sxy / sxx;
+    };
+    if(lf.size() >= 2)
+      std::cout << "\nfitted time exponent (log time vs log faces, labeling included, remeshing not): wall " << slope(lt)
+                << ", CPU " << slope(lc) << "\n";
   }
   return 0;
 }

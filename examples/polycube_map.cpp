@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -61,11 +62,19 @@ int main(int argc, char** argv)
                  "Newton iterations of the relaxation of the whole map (0: none)");
   app.add_option("--optimize-planes", options.optimize_plane_coordinates,
                  "plane coordinates as unknowns of the relaxation of the whole map (0/1, default 1)");
+  std::string energy = "symmetric_dirichlet";
+  app.add_option("--energy", energy, "energy of the relaxation of the whole map: symmetric_dirichlet (default) or angle_and_area")
+      ->check(CLI::IsMember({"symmetric_dirichlet", "angle_and_area"}));
+  app.add_option("--area-weight", options.area_weight, "weight of E_area against E_angle in the angle_and_area energy");
+  app.add_option("--min-faces", options.minimum_faces,
+                 "subdivide the mesh (each face into four) until it has at least this many faces (0: never)");
   try {
     app.parse(argc, argv);
   } catch(const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 1;
   }
+  if(energy == "angle_and_area")
+    options.energy = pcp::Polycube_map_energy::angle_and_area;
   const auto t_start = Clock::now();
   nlohmann::json report, seconds;
   auto stage = [&](const std::string& name, Clock::time_point t0) {
@@ -228,6 +237,16 @@ int main(int argc, char** argv)
                           {"cuts", map.number_of_cuts()}, {"patches", map.number_of_patches()},
                           {"split_edges", map.number_of_split_edges()}, {"problem", map.polycube_problem()}};
     report["seconds"] = seconds;
+    {
+      nlohmann::json cpu;
+      for(const auto& st : map.stage_cpu_seconds())
+        cpu[st.first] = st.second;
+      cpu["process"] = double(std::clock()) / CLOCKS_PER_SEC;
+      report["cpu_seconds"] = cpu;
+    }
+    report["options"] = {{"energy", energy}, {"area_weight", options.area_weight},
+                         {"minimum_faces", options.minimum_faces},
+                         {"optimize_plane_coordinates", options.optimize_plane_coordinates}};
     std::ofstream(out_dir + "/report.json") << report.dump(2) << '\n';
     std::cerr << "[polycube_map] bijective " << (c.bijective ? "yes" : "NO") << ", flipped " << c.flipped
               << ", E_angle " << d.e_angle << ", E_area " << d.e_area << ", report " << out_dir << "/report.json\n";

@@ -530,3 +530,171 @@ TEST(PolycubeMap, GeneratedShapesWithAutomaticLabeling)
   }
   std::cout << "generated shapes: " << certified << " of " << total << " certified bijective\n";
 }
+
+namespace {
+
+// A grid of n x n unit squares (two rest triangles each) whose boundary vertices are fixed at
+// their rest positions and whose interior vertices start from a deterministic perturbation that
+// keeps every triangle positive.
+pcp::internal::polycube_map::Map_problem grid_problem(int n, std::vector<double>& x)
+{
+  namespace ipm = pcp::internal::polycube_map;
+  ipm::Map_problem P;
+  std::vector<std::array<std::size_t, 2>> var((n + 1) * (n + 1), {{ipm::Map_problem::none, ipm::Map_problem::none}});
+  std::vector<ipm::Map_problem::Q2> rest((n + 1) * (n + 1)), start(rest.size());
+  x.clear();
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i) {
+      const std::size_t v = std::size_t(j * (n + 1) + i);
+      rest[v] = {{double(i), double(j)}};
+      start[v] = rest[v];
+      if(i > 0 && j > 0 && i < n && j < n) {
+        start[v] = {{i + 0.3 * std::sin(0.7 * i + 1.3 * j), j + 0.3 * std::cos(1.1 * i - 0.4 * j)}};
+        var[v] = {{x.size(), x.size() + 1}};
+        x.push_back(start[v][0]);
+        x.push_back(start[v][1]);
+      }
+    }
+  P.variables = x.size();
+  auto add = [&](std::size_t a, std::size_t b, std::size_t c) {
+    P.add({{{{0, 0}}, {{rest[b][0] - rest[a][0], rest[b][1] - rest[a][1]}}, {{rest[c][0] - rest[a][0], rest[c][1] - rest[a][1]}}}},
+          {{var[a], var[b], var[c]}}, {{start[a], start[b], start[c]}});
+  };
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) {
+      const std::size_t v = std::size_t(j * (n + 1) + i);
+      add(v, v + 1, v + std::size_t(n) + 2);
+      add(v, v + std::size_t(n) + 2, v + std::size_t(n) + 1);
+    }
+  return P;
+}
+
+} // namespace
+
+TEST(PolycubeMapOptimizer, ProjectedHessianIsTheHessianWhereItIsPositive)
+{
+  // Where the energy's Hessian with respect to J is positive definite, the analytic projection
+  // (Smith, de Goes and Kim 2019) must return it unchanged: compare with central differences of
+  // the analytic gradient, for the symmetric Dirichlet energy and for E_angle + 0.5 E_area.
+  namespace ipm = pcp::internal::polycube_map;
+  ipm::Map_energy sd, aa;
+  aa.sd = 0;
+  aa.mips = 1;
+  aa.area = 0.5;
+  const std::array<double, 4> Js[3] = {{{1.6, 0.2, -0.1, 1.5}}, {{1.3, -0.4, 0.5, 1.9}}, {{2.0, 0.0, 0.0, 1.7}}};
+  for(const ipm::Map_energy& en : {sd, aa})
+    for(const auto& J : Js) {
+      Eigen::Matrix4d fd;
+      const double h = 1e-6;
+      for(int k = 0; k < 4; ++k) {
+        std::array<double, 4> Jp = J, Jm = J, Gp{}, Gm{};
+        Jp[std::size_t(k)] += h;
+        Jm[std::size_t(k)] -= h;
+        en.value_and_gradient(Jp, &Gp);
+        en.value_and_gradient(Jm, &Gm);
+        for(int i = 0; i < 4; ++i)
+          fd(i, k) = (Gp[std::size_t(i)] - Gm[std::size_t(i)]) / (2 * h);
+      }
+      const Eigen::Matrix4d sym = 0.5 * (fd + fd.transpose());
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(sym);
+      const Eigen::Matrix4d H = en.projected_hessian(J);
+      if(es.eigenvalues().minCoeff() > 1e-3) {
+        EXPECT_LT((H - sym).norm(), 1e-5 * sym.norm()) << "mips " << en.mips << " J " << J[0] << " " << J[1];
+      } else {
+        // Positive semidefinite, and equal to the Hessian on its positive eigenvectors.
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> ep(H);
+        EXPECT_GE(ep.eigenvalues().minCoeff(), -1e-9);
+      }
+      // The gradient is the derivative of the value.
+      std::array<double, 4> G{};
+      en.value_and_gradient(J, &G);
+      for(int k = 0; k < 4; ++k) {
+        std::array<double, 4> Jp = J, Jm = J;
+        Jp[std::size_t(k)] += h;
+        Jm[std::size_t(k)] -= h;
+        EXPECT_NEAR(G[std::size_t(k)], (en.value_and_gradient(Jp, nullptr) - en.value_and_gradient(Jm, nullptr)) / (2 * h),
+                    1e-5 * (1 + std::abs(G[std::size_t(k)])));
+      }
+    }
+  // The twist of the conformal energy is negative away from conformality: projected to zero.
+  const Eigen::Matrix4d H = aa.projected_hessian({{3.0, 0.0, 0.0, 0.5}});
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> ep(H);
+  EXPECT_GE(ep.eigenvalues().minCoeff(), -1e-9);
+}
+
+TEST(PolycubeMapOptimizer, LaggedConjugateGradientsReachTheDirectSolution)
+{
+  // The same problem minimised with a factorisation per Newton iteration and with conjugate
+  // gradients preconditioned by the last factorisation (forced by a cost ratio of 0): both reach
+  // the rest shape's energy (the identity, 4 per unit area for the symmetric Dirichlet energy),
+  // and the second one with fewer factorisations than iterations.
+  namespace ipm = pcp::internal::polycube_map;
+  std::vector<double> x0;
+  const ipm::Map_problem P = grid_problem(30, x0);
+  std::vector<double> a = x0, b = x0;
+  ipm::Newton_statistics sa, sb;
+  ipm::minimize_projected_newton(P, a, 100, 1e-12, ipm::Map_energy(), &sa, 0.03, 1e30);
+  ipm::minimize_projected_newton(P, b, 100, 1e-12, ipm::Map_energy(), &sb, 0.03, 0);
+  double total = 0;
+  for(double ar : P.area)
+    total += ar;
+  const double Ea = P.symmetric_dirichlet(a, nullptr), Eb = P.symmetric_dirichlet(b, nullptr);
+  std::cout << "direct: " << sa.iterations << " iterations, " << sa.factorizations << " factorisations, E " << Ea
+            << "; lagged CG: " << sb.iterations << " iterations, " << sb.factorizations << " factorisations, "
+            << sb.cg_iterations << " CG iterations, E " << Eb << " (rest " << 4 * total << ")\n";
+  EXPECT_EQ(sa.factorizations, sa.iterations);
+  EXPECT_EQ(sa.cg_iterations, 0);
+  EXPECT_GT(sb.cg_iterations, 0);
+  EXPECT_LT(sb.factorizations, sb.iterations);
+  EXPECT_NEAR(Ea, 4 * total, 1e-6 * total);
+  EXPECT_NEAR(Eb, 4 * total, 1e-6 * total);
+  EXPECT_GT(P.minimum_determinant(b), 0.0);
+}
+
+TEST(PolycubeMap, AngleAndAreaEnergyLowersTheAngleDistortion)
+{
+  // animal_a: the relaxation on E_angle + 0.5 E_area gives a certified map with a lower E_angle
+  // than the symmetric Dirichlet energy (measured: see the output), at some cost in E_area.
+  const std::string file = pcp_test::generated_mesh("animal_a.off");
+  if(!std::filesystem::exists(file))
+    GTEST_SKIP() << "no " << file;
+  Mesh m;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(file, m));
+  const pcp::Labeling_result lr = pcp::compute_polycube_labeling(m);
+  ASSERT_TRUE(lr.check.valid()) << lr.check.summary();
+  pcp::Polycube_map_options aa;
+  aa.energy = pcp::Polycube_map_energy::angle_and_area;
+  const pcp::Polycube_map a(m, lr.labels);
+  const pcp::Polycube_map b(m, lr.labels, aa);
+  expect_certified(a, "animal_a symmetric Dirichlet", 1e9, 1e9);
+  expect_certified(b, "animal_a angle and area", 1e9, 1e9);
+  EXPECT_LT(b.distortion().e_angle, a.distortion().e_angle);
+}
+
+TEST(PolycubeMap, SubdivisionToAMinimumFaceCount)
+{
+  // A coarse cube (48 faces) subdivided until at least 1000 faces (three times, 3072 faces):
+  // the map is certified and undistorted, every input vertex is a refined vertex at its place,
+  // and every refined face lies in an input face whose label is its chart's.
+  const Mesh m = cube_mesh(2, 0.0);
+  pcp::Polycube_map_options o;
+  o.minimum_faces = 1000;
+  const pcp::Polycube_map map(m, normal_labels(m), o);
+  expect_certified(map, "subdivided cube", 1.0 + 1e-6, 1.0 + 1e-6);
+  EXPECT_GE(num_faces(map.refined_mesh()), 1000u);
+  // 48 x 4^3 faces, and two more for every edge split afterwards (chords at the corners).
+  EXPECT_EQ(num_faces(map.refined_mesh()), 48u * 4u * 4u * 4u + 2 * map.number_of_split_edges());
+  EXPECT_EQ(map.number_of_charts(), 6u);
+  std::size_t originals = 0;
+  for(auto v : map.refined_mesh().vertices())
+    if(map.original_vertex(v) != pcp::Polycube_map::npos) {
+      ++originals;
+      EXPECT_EQ(map.refined_mesh().point(v), m.point(Mesh::Vertex_index(static_cast<Mesh::size_type>(map.original_vertex(v)))));
+    }
+  EXPECT_EQ(originals, num_vertices(m));
+  for(auto f : map.refined_mesh().faces()) {
+    const std::size_t of = map.original_face(f);
+    ASSERT_LT(of, num_faces(m));
+    EXPECT_EQ(map.image().charts[map.chart(f)].axis, normal_labels(m)[of] / 2);
+  }
+}

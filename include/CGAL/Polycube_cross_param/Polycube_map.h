@@ -26,6 +26,7 @@
 #include <array>
 #include <chrono>
 #include <cstddef>
+#include <ctime>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,6 +35,22 @@
 
 namespace CGAL {
 namespace Polycube_cross_param {
+
+/*!
+\brief The distortion energy the relaxation of a polycube map minimises (per unit area of the mesh,
+in the singular values \f$\sigma_1 \ge \sigma_2 > 0\f$ of the Jacobian of every triangle).
+*/
+enum class Polycube_map_energy
+{
+  /// The symmetric Dirichlet energy \f$\sigma_1^2 + \sigma_2^2 + \sigma_1^{-2} + \sigma_2^{-2}\f$,
+  /// which weighs angle and area distortion alike.
+  symmetric_dirichlet,
+  /// \f$E_{angle} + w\,E_{area}\f$ per triangle, the two terms of the distortion metrics
+  /// (\f$\frac12(\sigma_1/\sigma_2 + \sigma_2/\sigma_1)\f$, the conformal or MIPS energy, and
+  /// \f$\frac12(\sigma_1\sigma_2 + 1/(\sigma_1\sigma_2))\f$), with
+  /// \f$w\f$ = `Polycube_map_options::area_weight`: less angle distortion for more area distortion.
+  angle_and_area
+};
 
 /*!
 \brief Options of the polycube map, with their defaults.
@@ -70,6 +87,18 @@ struct Polycube_map_options
   /// simple and counterclockwise and the voxel form valid, else the relaxation runs again with
   /// the planes fixed. Needs `slide_boundary`; ignored with `imposed_plane_coordinates`.
   bool optimize_plane_coordinates = true;
+  /// The energy of the relaxation of the whole map (the relaxation of every chart on its own
+  /// keeps the symmetric Dirichlet energy, whose stronger barrier clears nearly flat triangles).
+  Polycube_map_energy energy = Polycube_map_energy::symmetric_dirichlet;
+  /// The weight \f$w\f$ of the area term of `Polycube_map_energy::angle_and_area`.
+  double area_weight = 0.5;
+  /// Before the map is built, subdivide the mesh (every face into four at the midpoints of its
+  /// edges, the new vertices on the input faces, the children in their parent's chart) until it
+  /// has at least this many faces; the map is then defined on the subdivided mesh
+  /// (`Polycube_map::refined_mesh()`). A coarse mesh gains freedom where the labeling's jagged
+  /// chart boundaries are straightened onto polycube edges, the main source of its distortion.
+  /// 0 (the default) keeps the input faces.
+  std::size_t minimum_faces = 0;
   /// Passes of boundary smoothing of the labeling: a face with two or three neighbours of one
   /// other label takes that label, pass after pass; the result is used only if it is still a
   /// valid labeling (else fewer passes are tried, down to the input labeling). Jagged chart
@@ -113,6 +142,7 @@ struct Polycube_map_location
 \brief The polycube map \f$F: M \to P\f$ of a closed triangle mesh with a valid polycube labeling.
 
 Construction (ALGORITHM.md section 3; the choices are explained in `doc/polycube_map.md`):
+0. optionally, the mesh is subdivided first (`Polycube_map_options::minimum_faces`);
 1. the charts of the labeling (checked with `check_polycube_labeling()`), the corners (vertices
    where three or more charts meet) and the arcs between them; one plane coordinate per chart (the
    area-weighted mean of its faces' coordinate along its axis; charts of one axis meeting at a
@@ -142,8 +172,10 @@ Construction (ALGORITHM.md section 3; the choices are explained in `doc/polycube
    (`Polycube_map_options::relaxation_iterations`, `Polycube_map_options::global_relaxation_iterations`,
    `Polycube_map_options::slide_boundary`); in the whole-map pass the plane coordinates are
    unknowns too (`Polycube_map_options::optimize_plane_coordinates`), the result kept only if the
-   polycube is still valid; triangles found not exactly positive afterwards get their vertices
-   back;
+   polycube is still valid, and the energy can be `Polycube_map_energy::angle_and_area`
+   (`Polycube_map_options::energy`); a large system is solved by conjugate gradients
+   preconditioned by the last factorisation while they converge fast; triangles found not exactly
+   positive afterwards get their vertices back;
 6. the result is certified by `certify_polycube_map()`.
 
 The map is defined on `refined_mesh()`, a copy of the input with extra vertices at the midpoints
@@ -189,10 +221,14 @@ public:
     namespace ip = internal::polycube_map;
     using Clock = std::chrono::steady_clock;
     auto t0 = Clock::now();
+    std::clock_t c0 = std::clock();
     auto lap = [&](const char* name) {
       const auto t1 = Clock::now();
+      const std::clock_t c1 = std::clock();
       seconds_.emplace_back(name, std::chrono::duration<double>(t1 - t0).count());
+      cpu_seconds_.emplace_back(name, double(c1 - c0) / CLOCKS_PER_SEC);
       t0 = t1;
+      c0 = c1;
     };
     const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
     const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
@@ -243,6 +279,13 @@ public:
     lap("labeling_check");
 
     ip::Builder b(std::move(points), std::move(faces), check.chart_of_face, check.chart_labels);
+    if(options.energy == Polycube_map_energy::angle_and_area) {
+      // Map_energy's terms are twice E_angle and E_area.
+      b.energy.sd = 0;
+      b.energy.mips = 1;
+      b.energy.area = options.area_weight;
+    }
+    b.subdivide(options.minimum_faces);
     for(const Labeling_edge& e : check.edges)
       b.labeling_edges.emplace_back(e.first_vertex, e.last_vertex, e.axis, e.direction, e.free, e.chart_a, e.chart_b);
     b.imposed_face_coordinates = options.imposed_plane_coordinates;
@@ -382,6 +425,9 @@ public:
   const std::string& polycube_problem() const { return out_.polycube_problem; }
   /// \return the wall-clock seconds of every stage, in order (labeling_check, polycube, cuts, embedding, repair, relaxation, certificate).
   const std::vector<std::pair<std::string, double>>& stage_seconds() const { return seconds_; }
+  /// \return the processor seconds (`std::clock()`, all threads of the process) of every stage, in
+  /// the order of `stage_seconds()`; unlike the wall-clock seconds, not inflated by a loaded machine.
+  const std::vector<std::pair<std::string, double>>& stage_cpu_seconds() const { return cpu_seconds_; }
 
   /*!
   \brief computes the distortion of the map from `refined_mesh()` to the polycube (each triangle
@@ -492,6 +538,7 @@ private:
   Labeling_check labeling_check_;
   std::vector<int> labels_;
   std::vector<std::pair<std::string, double>> seconds_;
+  std::vector<std::pair<std::string, double>> cpu_seconds_;
   mutable std::vector<Triangle> triangles_;
   mutable std::unique_ptr<Tree> tree_;
   std::vector<std::array<Point_3, 3>> input_face_points_;

@@ -225,6 +225,8 @@ public:
   // Imposed plane coordinates, one per input face (empty: the mesh's own coordinates). Read by
   // build_polycube(): every chart takes the value carried by the largest area of its faces.
   std::vector<double> imposed_face_coordinates;
+  // The energies of the relaxation: of every chart on its own, and of the whole map.
+  Map_energy chart_energy, energy;
 
   Builder(std::vector<P3> points, std::vector<std::array<std::size_t, 3>> faces, std::vector<std::size_t> chart_of_face,
           std::vector<int> chart_labels)
@@ -274,6 +276,57 @@ public:
         hi[a] = (std::max)(hi[a], p[a]);
       }
     diagonal_ = dist(lo, hi);
+  }
+
+  // Step 0 (optional): midpoint subdivision, every face into four (the new vertices at the
+  // midpoints of the edges, located on the input faces; the children keep their parent's chart),
+  // repeated until the mesh has at least `minimum_faces` faces.
+  void subdivide(std::size_t minimum_faces)
+  {
+    while(!m.faces.empty() && m.faces.size() < minimum_faces) {
+      std::unordered_map<std::uint64_t, std::size_t> midpoint;
+      midpoint.reserve(m.faces.size() * 2);
+      const std::size_t nf = m.faces.size();
+      std::vector<std::array<std::size_t, 3>> faces;
+      std::vector<std::size_t> chart, parent;
+      faces.reserve(4 * nf);
+      chart.reserve(4 * nf);
+      parent.reserve(4 * nf);
+      for(std::size_t f = 0; f < nf; ++f) {
+        const auto t = m.faces[f];
+        std::array<std::size_t, 3> mid;
+        for(int k = 0; k < 3; ++k) {
+          const std::size_t a = t[std::size_t(k)], b = t[std::size_t((k + 1) % 3)];
+          const std::uint64_t key = edge_key((std::min)(a, b), (std::max)(a, b));
+          auto it = midpoint.find(key);
+          if(it == midpoint.end()) {
+            P3 p;
+            for(std::size_t i = 0; i < 3; ++i)
+              p[i] = 0.5 * (m.points[a][i] + m.points[b][i]);
+            it = midpoint.emplace(key, m.points.size()).first;
+            m.points.push_back(p);
+            m.vertex_original.push_back(npos);
+            m.vertex_location.emplace_back(m.face_parent[f], m.barycentric(m.face_parent[f], p));
+          }
+          mid[std::size_t(k)] = it->second;
+        }
+        faces.push_back({{t[0], mid[0], mid[2]}});
+        faces.push_back({{mid[0], t[1], mid[1]}});
+        faces.push_back({{mid[2], mid[1], t[2]}});
+        faces.push_back({{mid[0], mid[1], mid[2]}});
+        for(int k = 0; k < 4; ++k) {
+          chart.push_back(m.face_chart[f]);
+          parent.push_back(m.face_parent[f]);
+        }
+      }
+      m.faces = std::move(faces);
+      m.face_chart = std::move(chart);
+      m.face_parent = std::move(parent);
+      m.halfedge_face.clear();
+      m.halfedge_face.reserve(3 * m.faces.size() * 2);
+      for(std::size_t f = 0; f < m.faces.size(); ++f)
+        m.link(f);
+    }
   }
 
   // Step 1: charts, corners, arcs, plane coordinates, polygons, voxel form.
@@ -475,6 +528,24 @@ public:
     std::set<std::size_t> turn_reversed; // arcs reversed for the turning of a chart
     std::string conflict;                // the first cycle whose breaking broke a chart
     std::size_t reversals = 0;
+    // Backtracking over the separations of chart sides: the first attempt takes, at every
+    // separation, the order with the largest margin on the mesh; when an attempt fails, the last
+    // separation that has another order left takes its next one (by margin) and the later ones
+    // start again from their best, depth first, up to `max_attempts` attempts.
+    const std::vector<Constraint> cons0 = cons;
+    const std::size_t max_attempts = 64;
+    std::vector<std::size_t> choice;     // rank of the order taken at every separation
+    std::string first_failure;
+    std::size_t attempts = 0;
+    for(;;) {
+      ++attempts;
+      cons = cons0;
+      added.clear();
+      turn_reversed.clear();
+      conflict.clear();
+      reversals = 0;
+      std::vector<std::size_t> orders_at; // the orders there were at every separation of this attempt
+      try {
     for(int round = 0;; ++round) {
       // A cycle of constraints cannot be satisfied: reverse the arc of the cycle with the
       // smallest displacement on the mesh (an edge the labeling got backwards), and check the
@@ -554,9 +625,7 @@ public:
           conflict += " of axis " + std::to_string(axis) +
                       " order the planes in a cycle, and reversing any of the arcs makes one of its charts turn by"
                       " another angle than 360 degrees";
-          conflict += separations > 0 ? " (the separations are chosen one at a time, by the mesh's margin, with no"
-                                        " backtracking)"
-                                      : " (the labeling has no polycube)";
+          conflict += separations > 0 ? " (with the separations of this attempt)" : " (the labeling has no polycube)";
         }
         if(weakest == npos)
           throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
@@ -667,30 +736,64 @@ public:
         return std::array<std::size_t, 2>{{corner_group(chart_arcs_[c][i].first, fa[std::size_t(k)]),
                                             corner_group(chart_arcs_[c][(i + 1) % n].first, fa[std::size_t(k)])}};
       };
-      double best_margin = -std::numeric_limits<double>::infinity();
-      Constraint best{npos, npos};
+      // The orders that separate them (side p entirely below side q along frame axis k: max over
+      // p's ends < min over q's ends), by decreasing margin on the mesh.
+      std::vector<std::pair<double, Constraint>> orders;
       for(int k = 0; k < 2; ++k)
         for(int order = 0; order < 2; ++order) {
-          // side p entirely below side q along k: max over p's ends < min over q's ends.
           const std::size_t p = order == 0 ? meet->at(1) : meet->at(2), q = order == 0 ? meet->at(2) : meet->at(1);
           const auto gp = side_groups(p, k), gq = side_groups(q, k);
           const std::size_t hi_p = X0[gp[0]] >= X0[gp[1]] ? gp[0] : gp[1];
           const std::size_t lo_q = X0[gq[0]] <= X0[gq[1]] ? gq[0] : gq[1];
-          const double margin = X0[lo_q] - X0[hi_p];
-          if(hi_p != lo_q && margin > best_margin && !added.count({hi_p, lo_q})) {
-            best_margin = margin;
-            best = Constraint{hi_p, lo_q};
-          }
+          if(hi_p != lo_q && !added.count({hi_p, lo_q}))
+            orders.emplace_back(X0[lo_q] - X0[hi_p], Constraint{hi_p, lo_q});
         }
-      if(best.lo == npos || round > 200)
+      std::stable_sort(orders.begin(), orders.end(),
+                       [](const auto& a, const auto& b) { return a.first > b.first; });
+      const std::size_t rank = orders_at.size() < choice.size() ? choice[orders_at.size()] : 0;
+      if(orders.empty() || rank >= orders.size() || round > 200)
         throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
                                  "the polygon of chart " + std::to_string(c) + " is not simple (sides " +
                                      std::to_string(meet->at(1)) + " and " + std::to_string(meet->at(2)) +
                                      " meet) and no order constraint separates them" + conflict);
+      orders_at.push_back(orders.size());
+      Constraint best = orders[rank].second;
       added.insert({best.lo, best.hi});
-      best.weight = best_margin;
+      best.weight = orders[rank].first;
       cons.push_back(best);
+      if(std::getenv("PCP_MAP_DEBUG"))
+        std::cerr << "separation " << orders_at.size() << " (chart " << c << ", sides " << meet->at(1) << " and "
+                  << meet->at(2) << "): order " << rank + 1 << " of " << orders.size() << ", g" << best.lo << " < g"
+                  << best.hi << " (margin " << best.weight << ")\n";
     }
+        break;
+      } catch(const Polycube_map_error& e) {
+        if(e.code() != Polycube_map_error_code::unrealizable_polycube)
+          throw;
+        const std::string prefix = polycube_map_error_message(e.code()) + ": ";
+        std::string detail = e.what();
+        if(detail.compare(0, prefix.size(), prefix) == 0)
+          detail = detail.substr(prefix.size());
+        if(first_failure.empty())
+          first_failure = detail;
+        if(std::getenv("PCP_MAP_DEBUG"))
+          std::cerr << "attempt " << attempts << " with " << orders_at.size() << " separation(s) failed: " << detail << "\n";
+        // The next order: the deepest separation with an order left.
+        choice.resize(orders_at.size(), 0);
+        std::size_t k = choice.size();
+        while(k > 0 && choice[k - 1] + 1 >= orders_at[k - 1])
+          --k;
+        if(k == 0 || attempts >= max_attempts)
+          throw Polycube_map_error(Polycube_map_error_code::unrealizable_polycube,
+                                   first_failure + (attempts > 1 ? " (the first of " + std::to_string(attempts) +
+                                                                       " attempts with other orders of the separations, all failed)"
+                                                                 : ""));
+        ++choice[k - 1];
+        choice.resize(k);
+      }
+    }
+    if(std::getenv("PCP_MAP_DEBUG") && attempts > 1)
+      std::cerr << "plane coordinates realised at attempt " << attempts << " of the separation orders\n";
     if(std::getenv("PCP_MAP_DEBUG")) {
       std::cerr << "plane coordinates (" << reversals << " reversals, " << added.size() << " separations):";
       for(std::size_t g = 0; g < ng; ++g)
@@ -939,7 +1042,7 @@ public:
     const double E0 = P.symmetric_dirichlet(x, nullptr);
     if(const char* dump = std::getenv("PCP_MAP_DUMP"))
       P.save(dump, x);
-    const int done = minimize_projected_newton(P, x, iterations, 1e-4);
+    const int done = minimize_projected_newton(P, x, iterations, 1e-4, energy);
     for(std::size_t v = 0; v < m.points.size(); ++v)
       for(std::size_t a = 0; a < 3; ++a)
         if(var[v][a] != none_)
@@ -1825,7 +1928,7 @@ private:
       x[i] = image[coords[i].first][std::size_t(coords[i].second)];
     const std::vector<double> x0 = x;
     const double E0 = P.symmetric_dirichlet(x, nullptr);
-    const int done = minimize_projected_newton(P, x, iterations, 1e-4);
+    const int done = minimize_projected_newton(P, x, iterations, 1e-4, chart_energy);
     for(std::size_t i = 0; i < coords.size(); ++i)
       image[coords[i].first][std::size_t(coords[i].second)] = x[i];
     const bool reverted = non_positive(faces) > 0;

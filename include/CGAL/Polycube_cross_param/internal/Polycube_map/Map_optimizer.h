@@ -9,7 +9,9 @@
 // the largest step before a triangle's area reaches zero (Smith and Schaefer 2015); an L-BFGS
 // minimiser with a backtracking line search limited by that step; and a projected-Newton
 // minimiser of the symmetric Dirichlet energy (per-triangle Hessians made positive semidefinite,
-// Teran et al. 2005, a sparse Cholesky factorisation per iteration, the same line search).
+// Teran et al. 2005, a sparse Cholesky factorisation per iteration or conjugate gradients
+// preconditioned by the last one, the same line search), for the symmetric Dirichlet energy or a
+// weighted sum of it and the conformal (MIPS) and area energies.
 #ifndef CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_POLYCUBE_MAP_MAP_OPTIMIZER_H
 #define CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_POLYCUBE_MAP_MAP_OPTIMIZER_H
 
@@ -366,33 +368,193 @@ int minimize_lbfgs(std::vector<double>& x, const F& f, const Step& max_step, int
   return it;
 }
 
-// Projected-Newton minimisation of the symmetric Dirichlet energy of P from x (every triangle
-// positive): per iteration, the Hessian of every triangle's energy with respect to its Jacobian
-// (4 x 4) is made positive semidefinite by raising its one possibly negative eigenvalue to zero
-// (the analytic eigensystem of Smith, de Goes and Kim 2019; Teran et al. 2005),
-// pulled back to the triangle's variables and assembled; the Newton system is solved by a sparse
-// LDLT factorisation (the pattern analysed once); the step starts at min(1, 0.9 x the largest step
-// before a triangle's area reaches zero) and is halved until the Armijo condition holds. Stops
-// after `iterations` iterations, or when an iteration lowers the energy by less than `tolerance`
-// relative. Returns the number of iterations done.
-inline int minimize_projected_newton(const Map_problem& P, std::vector<double>& x, int iterations, double tolerance)
+// An isotropic distortion energy per unit rest area, a weighted sum of three in the singular
+// values s1 >= s2 > 0 of the Jacobian: the symmetric Dirichlet energy s1^2 + s2^2 + s1^-2 + s2^-2
+// (`sd`), the conformal (MIPS) energy s1/s2 + s2/s1 = 2 E_angle (`mips`) and the area energy
+// s1 s2 + 1/(s1 s2) = 2 E_area (`area`); infinite on a triangle that is not positive.
+struct Map_energy
+{
+  double sd = 1, mips = 0, area = 0;
+
+  // The energy and its gradient with respect to J (row-major 2 x 2).
+  double value_and_gradient(const std::array<double, 4>& J, std::array<double, 4>* G) const
+  {
+    const double D = J[0] * J[3] - J[1] * J[2];
+    if(!(D > 0))
+      return std::numeric_limits<double>::infinity();
+    const double F = J[0] * J[0] + J[1] * J[1] + J[2] * J[2] + J[3] * J[3];
+    const double iD = 1 / D;
+    if(G) {
+      // d|J|^2/dJ = 2J, dD/dJ = cof(J) = (J3, -J2, -J1, J0).
+      const double sJ = mips * 2 * iD + sd * 2 * (1 + iD * iD);
+      const double sc = -mips * F * iD * iD + area * (1 - iD * iD) - sd * 2 * F * iD * iD * iD;
+      *G = {{sJ * J[0] + sc * J[3], sJ * J[1] - sc * J[2], sJ * J[2] - sc * J[1], sJ * J[3] + sc * J[0]}};
+    }
+    return mips * F * iD + area * (D + iD) + sd * F * (1 + iD * iD);
+  }
+
+  // First and second derivatives in the singular values a = s1, b = s2.
+  void derivatives(double a, double b, double& pa, double& pb, double& paa, double& pbb, double& pab) const
+  {
+    const double d = a * b;
+    pa = mips * (1 / b - b / (a * a)) + area * (b - 1 / (a * a * b)) + sd * (2 * a - 2 / (a * a * a));
+    pb = mips * (1 / a - a / (b * b)) + area * (a - 1 / (a * b * b)) + sd * (2 * b - 2 / (b * b * b));
+    paa = mips * 2 * b / (a * a * a) + area * 2 / (a * a * a * b) + sd * (2 + 6 / (a * a * a * a));
+    pbb = mips * 2 * a / (b * b * b) + area * 2 / (a * b * b * b) + sd * (2 + 6 / (b * b * b * b));
+    pab = -mips * (1 / (a * a) + 1 / (b * b)) + area * (1 + 1 / (d * d));
+  }
+
+  // The Hessian with respect to J (row-major) made positive semidefinite, from the analytic
+  // eigensystem of an isotropic energy (Smith, de Goes and Kim 2019): with J = U diag(s1, s2) V^T,
+  // the twist U R90 V^T / sqrt(2) has the eigenvalue (pa + pb) / (s1 + s2), the flip
+  // U [[0, 1], [1, 0]] V^T / sqrt(2) the eigenvalue (pa - pb) / (s1 - s2), and the two scalings
+  // U diag(1, 0) V^T, U diag(0, 1) V^T span the 2 x 2 block of the second derivatives in the
+  // singular values; negative eigenvalues are raised to zero.
+  Eigen::Matrix4d projected_hessian(const std::array<double, 4>& J) const
+  {
+    // Closed-form SVD of a 2 x 2 matrix: J = R(phi) diag(s1, s2) R(theta).
+    const double E = 0.5 * (J[0] + J[3]), F = 0.5 * (J[0] - J[3]), Gg = 0.5 * (J[2] + J[1]), H = 0.5 * (J[2] - J[1]);
+    const double Q = std::sqrt(E * E + H * H), R = std::sqrt(F * F + Gg * Gg);
+    const double a1 = std::atan2(Gg, F), a2 = std::atan2(H, E);
+    const double th = 0.5 * (a2 - a1), ph = 0.5 * (a2 + a1);
+    const double s1 = Q + R, s2 = Q - R;
+    const double cp = std::cos(ph), sp = std::sin(ph), ct = std::cos(th), st = std::sin(th);
+    const double u1[2] = {cp, sp}, u2[2] = {-sp, cp}, v1[2] = {ct, -st}, v2[2] = {st, ct};
+    auto outer = [](const double* u, const double* v) {
+      return Eigen::Vector4d(u[0] * v[0], u[0] * v[1], u[1] * v[0], u[1] * v[1]);
+    };
+    double pa, pb, paa, pbb, pab;
+    derivatives(s1, s2, pa, pb, paa, pbb, pab);
+    const double twist = (pa + pb) / (s1 + s2);
+    const double flip = std::abs(s1 - s2) > 1e-6 * (s1 + s2) ? (pa - pb) / (s1 - s2) : paa - pab;
+    const Eigen::Vector4d D1 = outer(u1, v1), D2 = outer(u2, v2);
+    const Eigen::Vector4d T = (outer(u2, v1) - outer(u1, v2)) * std::sqrt(0.5);
+    const Eigen::Vector4d L = (outer(u2, v1) + outer(u1, v2)) * std::sqrt(0.5);
+    Eigen::Matrix4d Hm = Eigen::Matrix4d::Zero();
+    if(flip > 0)
+      Hm += flip * L * L.transpose();
+    if(twist > 0)
+      Hm += twist * T * T.transpose();
+    const double tr = paa + pbb, det = paa * pbb - pab * pab;
+    const double disc = std::sqrt((std::max)(0.0, 0.25 * tr * tr - det));
+    const double l1 = 0.5 * tr + disc, l2 = 0.5 * tr - disc;
+    double ex = 1, ey = 0;
+    if(std::abs(pab) > 0) {
+      ex = l1 - pbb;
+      ey = pab;
+    } else if(pbb > paa) {
+      ex = 0;
+      ey = 1;
+    }
+    const double nn = std::sqrt(ex * ex + ey * ey);
+    ex /= nn;
+    ey /= nn;
+    const Eigen::Vector4d q1 = ex * D1 + ey * D2, q2 = -ey * D1 + ex * D2;
+    if(l1 > 0)
+      Hm += l1 * q1 * q1.transpose();
+    if(l2 > 0)
+      Hm += l2 * q2 * q2.transpose();
+    return Hm;
+  }
+};
+
+// Sum over the triangles of P of area * energy, the gradient in g when given.
+inline double map_energy(const Map_problem& P, const Map_energy& en, const std::vector<double>& x,
+                         std::vector<double>* g)
+{
+  return P.evaluate(x, g, [&en, g](const std::array<double, 4>& J, std::array<double, 4>& G) {
+    return en.value_and_gradient(J, g ? &G : nullptr);
+  });
+}
+
+// Counters of a projected-Newton run.
+struct Newton_statistics
+{
+  int iterations = 0;      // Newton iterations done
+  int factorizations = 0;  // sparse LDLT factorizations
+  int cg_iterations = 0;   // preconditioned conjugate-gradient iterations (lagged factorization)
+  int cg_failures = 0;     // CG runs that did not reach the tolerance (a factorization followed)
+  int evaluations = 0;     // energy evaluations of the line search
+};
+
+// Projected-Newton minimisation of an isotropic energy (`Map_energy`, by default the symmetric
+// Dirichlet energy) of P from x (every triangle positive): per iteration, the Hessian of every
+// triangle's energy with respect to its Jacobian (4 x 4) is made positive semidefinite
+// analytically (`Map_energy::projected_hessian`; Teran et al. 2005, Smith, de Goes and Kim 2019),
+// pulled back to the triangle's variables and added into a sparsity pattern built once (the lower
+// triangle, every triangle's slots precomputed). The Newton system is solved by a sparse LDLT
+// factorisation (the pattern analysed once) or, when a factorisation costs more than `cg_cost_ratio` (60)
+// triangular solves (estimated from the factor's column counts, so the choice does not depend on
+// the machine), first by conjugate gradients preconditioned by the last factorisation, to a
+// relative residual of `cg_tolerance` within the iterations a factorisation would cost (an
+// inexact Newton step; a CG run that does not get there is replaced by a new factorisation).
+// The step starts at min(1, 0.9 x the largest step before a triangle's area reaches zero) and is
+// halved until the Armijo condition holds. Stops after `iterations` iterations, or when an
+// iteration lowers the energy by less than `tolerance` relative. Returns the number of
+// iterations done.
+inline int minimize_projected_newton(const Map_problem& P, std::vector<double>& x, int iterations, double tolerance,
+                                     const Map_energy& energy = Map_energy(), Newton_statistics* statistics = nullptr,
+                                     double cg_tolerance = 0.03, double cg_cost_ratio = 60)
 {
   const std::size_t n = P.variables;
+  Newton_statistics local;
+  Newton_statistics& st = statistics ? *statistics : local;
+  st = Newton_statistics();
   if(n == 0 || iterations <= 0)
     return 0;
   std::vector<double> g;
-  double E = P.symmetric_dirichlet(x, &g);
+  double E = map_energy(P, energy, x, &g);
   if(!std::isfinite(E))
     return 0;
   using SpMat = Eigen::SparseMatrix<double>;
+  const Eigen::Index dim = static_cast<Eigen::Index>(n);
+  // The pattern (lower triangle and the diagonal) and the slot of every triangle's entries.
+  SpMat A(dim, dim);
+  std::vector<int> slots(P.var.size() * 36, -1), diagonal_slot(n, -1);
+  {
+    std::vector<Eigen::Triplet<double>> trip;
+    trip.reserve(P.var.size() * 21 + n);
+    for(std::size_t t = 0; t < P.var.size(); ++t) {
+      if(!(P.area[t] > 0))
+        continue;
+      for(int a = 0; a < 6; ++a)
+        for(int b = 0; b < 6; ++b) {
+          const std::size_t r = P.var[t][std::size_t(a / 2)][std::size_t(a % 2)], c = P.var[t][std::size_t(b / 2)][std::size_t(b % 2)];
+          if(r != Map_problem::none && c != Map_problem::none && r >= c)
+            trip.emplace_back(int(r), int(c), 0.0);
+        }
+    }
+    for(std::size_t i = 0; i < n; ++i)
+      trip.emplace_back(int(i), int(i), 0.0);
+    A.setFromTriplets(trip.begin(), trip.end());
+    A.makeCompressed();
+    auto slot = [&A](std::size_t r, std::size_t c) {
+      const int* begin = A.innerIndexPtr() + A.outerIndexPtr()[c];
+      const int* end = A.innerIndexPtr() + A.outerIndexPtr()[c + 1];
+      return int(std::lower_bound(begin, end, int(r)) - A.innerIndexPtr());
+    };
+    for(std::size_t t = 0; t < P.var.size(); ++t) {
+      if(!(P.area[t] > 0))
+        continue;
+      for(int a = 0; a < 6; ++a)
+        for(int b = 0; b < 6; ++b) {
+          const std::size_t r = P.var[t][std::size_t(a / 2)][std::size_t(a % 2)], c = P.var[t][std::size_t(b / 2)][std::size_t(b % 2)];
+          if(r != Map_problem::none && c != Map_problem::none && r >= c)
+            slots[36 * t + std::size_t(6 * a + b)] = slot(r, c);
+        }
+    }
+    for(std::size_t i = 0; i < n; ++i)
+      diagonal_slot[i] = slot(i, i);
+  }
   Eigen::SimplicialLDLT<SpMat> solver;
-  bool analysed = false;
-  std::vector<Eigen::Triplet<double>> trip;
+  bool analysed = false, have_factor = false, use_cg = false;
+  int max_cg = 0;
   std::vector<double> xn(n), d(n), gn, diag(n);
+  Eigen::VectorXd rhs(dim), sol(dim);
   int it = 0;
   for(; it < iterations; ++it) {
-    trip.clear();
-    trip.reserve(P.var.size() * 36 + n);
+    double* values = A.valuePtr();
+    std::fill(values, values + A.nonZeros(), 0.0);
     diag.assign(n, 0.0);
     for(std::size_t t = 0; t < P.var.size(); ++t) {
       if(!(P.area[t] > 0))
@@ -400,31 +562,9 @@ inline int minimize_projected_newton(const Map_problem& P, std::vector<double>& 
       const Map_problem::Q2 q0 = P.at(t, 0, x), q1 = P.at(t, 1, x), q2 = P.at(t, 2, x);
       const auto& R = P.rinv[t];
       const double x1 = q1[0] - q0[0], x2 = q2[0] - q0[0], y1 = q1[1] - q0[1], y2 = q2[1] - q0[1];
-      const Eigen::Vector4d J(x1 * R[0] + x2 * R[2], x1 * R[1] + x2 * R[3], y1 * R[0] + y2 * R[2],
-                              y1 * R[1] + y2 * R[3]);
-      const double D = J[0] * J[3] - J[1] * J[2];
-      const double F = J.squaredNorm();
-      const Eigen::Vector4d c(J[3], -J[2], -J[1], J[0]); // d det / d J
-      const double iD = 1 / D, iD2 = iD * iD, iD3 = iD2 * iD, iD4 = iD2 * iD2;
-      Eigen::Matrix4d H = 2 * (1 + iD2) * Eigen::Matrix4d::Identity() - 4 * iD3 * (J * c.transpose() + c * J.transpose()) +
-                          6 * F * iD4 * c * c.transpose();
-      // - 2 F det^-3 times the Hessian of det.
-      H(0, 3) -= 2 * F * iD3;
-      H(3, 0) -= 2 * F * iD3;
-      H(1, 2) += 2 * F * iD3;
-      H(2, 1) += 2 * F * iD3;
-      // Projection to PSD, analytically (the eigensystem of an isotropic energy, Smith, de Goes
-      // and Kim 2019): with singular values s1 >= s2 > 0 the eigenvalues are 2 + 6 s_i^-4 (the two
-      // scalings), (P1 - P2) / (s1 - s2) > 0 (the flip) and, for the twist R90 U V^T / sqrt(2),
-      // (P1 + P2) / (s1 + s2) = 2 - 2 (|J|^2 - det) / det^3 (P_i = 2 s_i - 2 s_i^-3), the only one
-      // that can be negative: it is raised to zero.
-      const double twist = 2 - 2 * (F - D) * iD3;
-      if(twist < 0) {
-        const double psi = std::atan2(J[2] - J[1], J[0] + J[3]); // angle of the polar rotation U V^T
-        const double cs = std::cos(psi), sn = std::sin(psi);
-        const Eigen::Vector4d t(-sn / std::sqrt(2.0), -cs / std::sqrt(2.0), cs / std::sqrt(2.0), -sn / std::sqrt(2.0));
-        H -= twist * t * t.transpose();
-      }
+      const std::array<double, 4> J{{x1 * R[0] + x2 * R[2], x1 * R[1] + x2 * R[3], y1 * R[0] + y2 * R[2],
+                                     y1 * R[1] + y2 * R[3]}};
+      const Eigen::Matrix4d H = energy.projected_hessian(J);
       // J = B q with q = (x0, y0, x1, y1, x2, y2).
       const double gk[3][2] = {{-(R[0] + R[2]), -(R[1] + R[3])}, {R[0], R[1]}, {R[2], R[3]}};
       Eigen::Matrix<double, 4, 6> B = Eigen::Matrix<double, 4, 6>::Zero();
@@ -435,17 +575,16 @@ inline int minimize_projected_newton(const Map_problem& P, std::vector<double>& 
         B(3, 2 * k + 1) = gk[k][1];
       }
       const Eigen::Matrix<double, 6, 6> K = P.area[t] * (B.transpose() * H * B);
-      std::size_t id[6];
-      for(int k = 0; k < 3; ++k)
-        for(int j = 0; j < 2; ++j)
-          id[2 * k + j] = P.var[t][std::size_t(k)][std::size_t(j)];
       for(int a = 0; a < 6; ++a) {
-        if(id[a] == Map_problem::none)
+        const std::size_t r = P.var[t][std::size_t(a / 2)][std::size_t(a % 2)];
+        if(r == Map_problem::none)
           continue;
-        diag[id[a]] += K(a, a);
-        for(int b = 0; b < 6; ++b)
-          if(id[b] != Map_problem::none)
-            trip.emplace_back(int(id[a]), int(id[b]), K(a, b));
+        diag[r] += K(a, a);
+        for(int b = 0; b < 6; ++b) {
+          const int s = slots[36 * t + std::size_t(6 * a + b)];
+          if(s >= 0)
+            values[s] += K(a, b);
+        }
       }
     }
     // A tiny regularisation, relative to every variable's own diagonal (the entries span many
@@ -453,23 +592,71 @@ inline int minimize_projected_newton(const Map_problem& P, std::vector<double>& 
     // floor (the entries of a well-shaped triangle are of order 1) covers variables of degenerate
     // rest triangles only.
     for(std::size_t i = 0; i < n; ++i)
-      trip.emplace_back(int(i), int(i), 1e-9 * diag[i] + 1e-10);
-    const Eigen::Index dim = static_cast<Eigen::Index>(n);
-    SpMat A(dim, dim);
-    A.setFromTriplets(trip.begin(), trip.end());
-    if(!analysed) {
-      solver.analyzePattern(A);
-      analysed = true;
-    }
-    solver.factorize(A);
-    if(solver.info() != Eigen::Success)
-      break;
-    Eigen::VectorXd rhs(dim);
+      values[diagonal_slot[i]] += 1e-9 * diag[i] + 1e-10;
     for(std::size_t i = 0; i < n; ++i)
       rhs[Eigen::Index(i)] = -g[i];
-    const Eigen::VectorXd sol = solver.solve(rhs);
-    if(solver.info() != Eigen::Success)
-      break;
+    bool solved = false;
+    if(use_cg && have_factor) {
+      // Conjugate gradients preconditioned by the last factorisation, from 0 (every iterate is
+      // then a descent direction).
+      Eigen::VectorXd r = rhs, z = solver.solve(r), p = z, Ap(dim);
+      sol.setZero();
+      double rz = r.dot(z);
+      const double bound = cg_tolerance * rhs.norm();
+      int k = 0;
+      for(; k < max_cg && rz > 0; ++k) {
+        Ap.noalias() = A.selfadjointView<Eigen::Lower>() * p;
+        const double pAp = p.dot(Ap);
+        if(!(pAp > 0))
+          break;
+        const double alpha = rz / pAp;
+        sol += alpha * p;
+        r -= alpha * Ap;
+        if(r.norm() <= bound) {
+          ++k;
+          solved = true;
+          break;
+        }
+        z = solver.solve(r);
+        const double rz2 = r.dot(z);
+        p = z + (rz2 / rz) * p;
+        rz = rz2;
+      }
+      st.cg_iterations += k;
+      if(!solved)
+        ++st.cg_failures;
+    }
+    if(!solved) {
+      if(!analysed) {
+        solver.analyzePattern(A);
+        analysed = true;
+      }
+      solver.factorize(A);
+      if(solver.info() != Eigen::Success)
+        break;
+      ++st.factorizations;
+      sol = solver.solve(rhs);
+      if(solver.info() != Eigen::Success)
+        break;
+      if(!have_factor) {
+        // Cost model: a factorisation takes about the sum of the squared column counts of L in
+        // flops, a preconditioned CG iteration 4 nnz(L) + 2 nnz(A).
+        const auto& Lm = solver.matrixL().nestedExpression();
+        double factor_flops = 0;
+        for(Eigen::Index j = 0; j < Lm.outerSize(); ++j) {
+          const double c = double(Lm.outerIndexPtr()[j + 1] - Lm.outerIndexPtr()[j]);
+          factor_flops += c * c;
+        }
+        const double cg_flops = 4.0 * double(Lm.nonZeros()) + 4.0 * double(A.nonZeros());
+        const double ratio = factor_flops / cg_flops;
+        use_cg = ratio >= cg_cost_ratio;
+        if(std::getenv("PCP_MAP_DEBUG_NEWTON"))
+          std::cerr << "  newton: " << n << " unknowns, nnz(L) " << Lm.nonZeros() << ", factorisation / CG iteration cost "
+                    << ratio << (use_cg ? ": lagged CG" : ": a factorisation per iteration") << "\n";
+        max_cg = int((std::min)(60.0, (std::max)(4.0, 0.5 * ratio)));
+      }
+      have_factor = true;
+    }
     double slope = 0;
     for(std::size_t i = 0; i < n; ++i) {
       d[i] = sol[Eigen::Index(i)];
@@ -492,7 +679,8 @@ inline int minimize_projected_newton(const Map_problem& P, std::vector<double>& 
     for(int ls = 0; ls < 50 && step > 0; ++ls, step *= 0.5) {
       for(std::size_t i = 0; i < n; ++i)
         xn[i] = x[i] + step * d[i];
-      En = P.symmetric_dirichlet(xn, &gn);
+      En = map_energy(P, energy, xn, &gn);
+      ++st.evaluations;
       if(std::isfinite(En) && En <= E + 1e-4 * step * slope) {
         accepted = true;
         break;
@@ -506,7 +694,8 @@ inline int minimize_projected_newton(const Map_problem& P, std::vector<double>& 
       for(double s = 2; s <= limit; s *= 2) {
         for(std::size_t i = 0; i < n; ++i)
           xn[i] = x[i] + s * d[i];
-        const double Es = P.symmetric_dirichlet(xn, nullptr);
+        const double Es = map_energy(P, energy, xn, nullptr);
+        ++st.evaluations;
         if(!(Es < best))
           break;
         best = Es;
@@ -516,7 +705,7 @@ inline int minimize_projected_newton(const Map_problem& P, std::vector<double>& 
         step = best_step;
         for(std::size_t i = 0; i < n; ++i)
           xn[i] = x[i] + step * d[i];
-        En = P.symmetric_dirichlet(xn, &gn);
+        En = map_energy(P, energy, xn, &gn);
       } else {
         for(std::size_t i = 0; i < n; ++i)
           xn[i] = x[i] + d[i];
@@ -524,7 +713,7 @@ inline int minimize_projected_newton(const Map_problem& P, std::vector<double>& 
     }
     if(std::getenv("PCP_MAP_DEBUG_NEWTON"))
       std::cerr << "  newton " << it << ": E " << E << " -> " << En << " step " << step << (accepted ? "" : " (rejected)")
-                << "\n";
+                << " (" << st.factorizations << " factorizations, " << st.cg_iterations << " CG iterations)\n";
     if(!accepted)
       break;
     const double gain = E - En;
@@ -536,6 +725,7 @@ inline int minimize_projected_newton(const Map_problem& P, std::vector<double>& 
       break;
     }
   }
+  st.iterations = it;
   return it;
 }
 
