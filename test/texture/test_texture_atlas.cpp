@@ -21,7 +21,7 @@ using pcp_test::Atlas;
 using pcp_test::face_descriptor;
 using pcp_test::Point_3;
 using pcp_test::Surface;
-using Code = pcp::Texture_error_code;
+using Texture_code = pcp::Texture_error_code;
 
 namespace {
 
@@ -90,13 +90,13 @@ void check_seamless(const std::string& name, const pcp::Polycube& p, const pcp::
 TEST(TextureAtlas, ErrorCodesHaveDistinctMessages)
 {
   std::set<std::string> seen;
-  for(int c = 1; c <= static_cast<int>(Code::invalid_location); ++c) {
-    const std::string m = pcp::message(static_cast<Code>(c));
+  for(int c = 1; c <= static_cast<int>(Texture_code::invalid_location); ++c) {
+    const std::string m = pcp::message(static_cast<Texture_code>(c));
     EXPECT_NE(m, "unknown texture error");
     EXPECT_TRUE(seen.insert(m).second) << m;
   }
-  EXPECT_EQ(pcp::Texture_error(Code::not_unfoldable, "").kind(), pcp::Failure_kind::method_failed);
-  EXPECT_EQ(pcp::Texture_error(Code::invalid_point, "x").kind(), pcp::Failure_kind::bad_input);
+  EXPECT_EQ(pcp::Texture_error(Texture_code::not_unfoldable, "").kind(), pcp::Failure_kind::method_failed);
+  EXPECT_EQ(pcp::Texture_error(Texture_code::invalid_point, "x").kind(), pcp::Failure_kind::bad_input);
 }
 
 TEST(TextureAtlas, LayoutDefaultsAndOptions)
@@ -132,12 +132,12 @@ TEST(TextureAtlas, LayoutDefaultsAndOptions)
   EXPECT_EQ(small.width(), 54);
   for(int bad : {3, 12, -1})
     EXPECT_EQ(code_of([&] { pcp::Texture_atlas_options b; b.tile_size = bad; Atlas a(cube, b); }),
-              Code::invalid_atlas_options) << bad;
-  EXPECT_EQ(code_of([&] { pcp::Texture_atlas_options b; b.gutter = 0; Atlas a(cube, b); }), Code::invalid_atlas_options);
+              Texture_code::invalid_atlas_options) << bad;
+  EXPECT_EQ(code_of([&] { pcp::Texture_atlas_options b; b.gutter = 0; Atlas a(cube, b); }), Texture_code::invalid_atlas_options);
   EXPECT_EQ(code_of([&] { pcp::Texture_atlas_options b; b.tile_size = 2; b.gutter = 4; Atlas a(cube, b); }),
-            Code::invalid_atlas_options);
+            Texture_code::invalid_atlas_options);
   EXPECT_EQ(code_of([&] { pcp::Texture_atlas_options b; b.target_size = 0; Atlas a(cube, b); }),
-            Code::invalid_atlas_options);
+            Texture_code::invalid_atlas_options);
   // Many squarelets: the smallest tile that keeps a gutter, even if it does not fit.
   pcp::Texture_atlas_options tiny;
   tiny.target_size = 8;
@@ -182,8 +182,8 @@ TEST(TextureAtlas, UvRoundTripsAndTilesAreDisjoint)
   }
   const Surface cube(pcp::Polycube::unit({{{0, 0, 0}}}));
   const Atlas at(cube);
-  EXPECT_EQ(code_of([&] { at.uv({face_descriptor(6), 0.5, 0.5}); }), Code::invalid_point);
-  EXPECT_EQ(code_of([&] { at.uv({face_descriptor(0), 1.5, 0.5}); }), Code::invalid_point);
+  EXPECT_EQ(code_of([&] { at.uv({face_descriptor(6), 0.5, 0.5}); }), Texture_code::invalid_point);
+  EXPECT_EQ(code_of([&] { at.uv({face_descriptor(0), 1.5, 0.5}); }), Texture_code::invalid_point);
   EXPECT_FALSE(at.point_at_uv({{1.5, 0.5}}).has_value());
   // Unused tiles: 10 squarelets in a 4 x 3 grid; the last tile (column 3, row 2) is empty.
   const Surface bar(pcp::Polycube::unit({{{0, 0, 0}}, {{1, 0, 0}}}));
@@ -303,10 +303,10 @@ TEST(TextureAtlas, PngWriteAndReadBack)
   EXPECT_EQ(rgba.channels, 4);
   EXPECT_EQ(rgba(5, 7, 3), 255);
   EXPECT_EQ(rgba(5, 7, 1), at.image()(5, 7, 1));
-  EXPECT_EQ(code_of([] { pcp::read_image("/nonexistent/file.png"); }), Code::cannot_read_image);
-  EXPECT_EQ(code_of([&] { pcp::write_png("/nonexistent/dir/file.png", at.image()); }), Code::cannot_write_image);
-  EXPECT_EQ(code_of([] { pcp::write_png("x.png", pcp::Image()); }), Code::invalid_image);
-  EXPECT_EQ(code_of([] { pcp::Image(2, 2, 5); }), Code::invalid_image);
+  EXPECT_EQ(code_of([] { pcp::read_image("/nonexistent/file.png"); }), Texture_code::cannot_read_image);
+  EXPECT_EQ(code_of([&] { pcp::write_png("/nonexistent/dir/file.png", at.image()); }), Texture_code::cannot_write_image);
+  EXPECT_EQ(code_of([] { pcp::write_png("x.png", pcp::Image()); }), Texture_code::invalid_image);
+  EXPECT_EQ(code_of([] { pcp::Image(2, 2, 5); }), Texture_code::invalid_image);
   // Bilinear sampling convention: pixel centres at half-integers, clamped borders.
   pcp::Image two(2, 1, 1);
   two(0, 0, 0) = 0;

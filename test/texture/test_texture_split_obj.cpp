@@ -20,7 +20,7 @@ using pcp_test::Atlas;
 using pcp_test::face_descriptor;
 using pcp_test::Point_3;
 using pcp_test::Surface;
-using Code = pcp::Texture_error_code;
+using Texture_code = pcp::Texture_error_code;
 
 namespace {
 
@@ -283,7 +283,7 @@ TEST(SquareletSplit, RandomTrianglesFailExactlyAroundPolycubeCorners)
           area += std::fabs(area2d(st.corners));
         EXPECT_NEAR(area, std::fabs(A), 1e-9);
       } catch(const pcp::Texture_error& e) {
-        EXPECT_EQ(e.code(), Code::not_unfoldable);
+        EXPECT_EQ(e.code(), Texture_code::not_unfoldable);
         EXPECT_TRUE(contains_cone) << e.what();
         ++refused;
       }
@@ -345,16 +345,16 @@ TEST(SquareletSplit, UnfoldPointAndTriangle)
     if(s.normal_axis_map()[f] == 2 && s.normal_sign_map()[f] < 0 && s.voxel_map()[f] == pcp::Cell{{0, 1, 0}})
       far = f;
   EXPECT_EQ(code_of([&] { pcp::unfold_triangle(s, {{0, 1, 2}}, {{{f1, 0.5, 0.5}, {far, 0.5, 0.5}, {f1, 0.2, 0.2}}}); }),
-            Code::not_unfoldable);
+            Texture_code::not_unfoldable);
   // Invalid input.
   pcp::Unfolded_triangle bad = t;
   bad.reference = face_descriptor(1000);
   EXPECT_EQ(code_of([&] { pcp::split_along_squarelets(s, std::vector<pcp::Unfolded_triangle>{bad}); }),
-            Code::invalid_triangle);
+            Texture_code::invalid_triangle);
   bad = t;
   bad.corners[1][0] = std::nan("");
   EXPECT_EQ(code_of([&] { pcp::split_along_squarelets(s, std::vector<pcp::Unfolded_triangle>{bad}); }),
-            Code::invalid_triangle);
+            Texture_code::invalid_triangle);
 }
 
 TEST(TexturedObj, WriteAndReadBackTwoByOne)
@@ -428,14 +428,14 @@ TEST(TexturedObj, ReadErrorsAndSharedTexturedMesh)
     std::ofstream((dir / name).string()) << text;
     return (dir / name).string();
   };
-  EXPECT_EQ(code_of([] { pcp::read_textured_obj("/nonexistent.obj"); }), Code::cannot_read_mesh);
+  EXPECT_EQ(code_of([] { pcp::read_textured_obj("/nonexistent.obj"); }), Texture_code::cannot_read_mesh);
   EXPECT_EQ(code_of([&] { pcp::read_textured_obj(write("bad1.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n")); }),
-            Code::cannot_read_mesh);
+            Texture_code::cannot_read_mesh);
   EXPECT_EQ(code_of([&] { pcp::read_textured_obj(write("bad2.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/1 3/1\n")); }),
-            Code::cannot_read_mesh);
-  EXPECT_EQ(code_of([&] { pcp::read_textured_obj(write("bad3.obj", "v 0 0\n")); }), Code::cannot_read_mesh);
+            Texture_code::cannot_read_mesh);
+  EXPECT_EQ(code_of([&] { pcp::read_textured_obj(write("bad3.obj", "v 0 0\n")); }), Texture_code::cannot_read_mesh);
   EXPECT_EQ(code_of([&] { pcp::read_textured_obj(write("bad4.obj", "mtllib missing.mtl\nv 0 0 0\n")); }),
-            Code::cannot_read_mesh);
+            Texture_code::cannot_read_mesh);
   // Quads, negative indices, v//vn corners without UVs.
   const pcp::Textured_mesh q = pcp::read_textured_obj(
     write("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf -4/-4 -3/-3 -2/-2 -1/-1\nf 1//1 2//1 3//1\n"));
@@ -447,13 +447,13 @@ TEST(TexturedObj, ReadErrorsAndSharedTexturedMesh)
   broken.positions = {{{0, 0, 0}}};
   broken.triangles = {{{0, 0, 1}}};
   broken.uv_triangles = {{{0, 0, 0}}};
-  EXPECT_EQ(code_of([&] { pcp::write_textured_obj((dir / "broken.obj").string(), broken); }), Code::invalid_triangle);
+  EXPECT_EQ(code_of([&] { pcp::write_textured_obj((dir / "broken.obj").string(), broken); }), Texture_code::invalid_triangle);
   pcp::Textured_mesh one;
   one.positions = {{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}};
   one.uvs = {{{0, 0}}};
   one.triangles = {{{0, 1, 2}}};
   one.uv_triangles = {{{0, 0, 0}}};
-  EXPECT_EQ(code_of([&] { pcp::write_textured_obj("/nonexistent/dir/x.obj", one); }), Code::cannot_write_mesh);
+  EXPECT_EQ(code_of([&] { pcp::write_textured_obj("/nonexistent/dir/x.obj", one); }), Texture_code::cannot_write_mesh);
 }
 
 TEST(TexturedObj, ReadsTheSharedTexturedSpot)
