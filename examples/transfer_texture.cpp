@@ -285,12 +285,10 @@ int main(int argc, char** argv)
     report["target_layout"] = {{"triangles", num_faces(target)},
                                {"pieces", target_layout.split.triangles.size()},
                                {"far_triangles", target_layout.far.size()},
-                               {"corner_split_triangles", target_layout.corner_split.size()},
                                {"clamped_triangles", target_layout.clamped.size()}};
     report["source_layout"] = {{"triangles", num_faces(source)},
                                {"pieces", source_layout.split.triangles.size()},
                                {"far_triangles", source_layout.far.size()},
-                               {"corner_split_triangles", source_layout.corner_split.size()},
                                {"clamped_triangles", source_layout.clamped.size()}};
     report["seconds"]["bake"] = t_bake;
     report["seconds"]["apply"] = t_apply;
@@ -302,8 +300,7 @@ int main(int argc, char** argv)
               << pre.located << " located), baked in " << t_bake << " s from "
               << (image_texture ? image_file : std::string(procedural == "position" ? "the colour by position" : "a procedural checkerboard")) << "\n"
               << "target: " << num_faces(target) << " triangles -> " << target_layout.split.triangles.size()
-              << " pieces, " << target_layout.far.size() << " unfolded far, " << target_layout.corner_split.size()
-              << " split at a polycube corner, " << target_layout.clamped.size() << " clamped; source: " << num_faces(source)
+              << " pieces, " << target_layout.far.size() << " unfolded far, " << target_layout.clamped.size() << " clamped; source: " << num_faces(source)
               << " -> " << source_layout.split.triangles.size() << " pieces, " << source_layout.clamped.size()
               << " clamped; applied in " << t_apply << " s, written in " << t_write << " s\n"
               << "wrote " << (dir / "target.obj").string() << ", target.mtl, source.obj, source.mtl, " << png

@@ -371,10 +371,6 @@ struct Polycube_uv_layout
   /// the squarelet of one of its corners, the other corners unfolded into it where possible and
   /// clamped onto it, so its texture there is only approximate.
   std::vector<std::size_t> clamped;
-  /// Mesh triangles over a polycube corner, split at a point inside them mapped onto the corner
-  /// (a new split vertex, `Split_vertex::source_vertex` none): three triangles, each with the
-  /// corner as a vertex, unfolded and split as the others (exact at the mesh vertices).
-  std::vector<std::size_t> corner_split;
 };
 
 /*!
@@ -922,9 +918,8 @@ std::optional<std::array<Vec2, 3>> unfold_far(const Squarelet_frames<GeomTraits>
 \brief lays out a triangle mesh on the polycube atlas: every triangle between the points of its
 vertices, unfolded (`Squarelet_unfolder::unfold_triangle()`, or breadth-first through up to
 `Polycube_uv_layout_far_steps` squarelet edges when the points are farther apart, e.g. across
-thin squarelets) and split along the squarelet edges; a triangle over a polycube corner is split
-at a point mapped onto the corner (`Polycube_uv_layout::corner_split`); triangles for which all
-that fails are clamped into one squarelet (`Polycube_uv_layout::clamped`).
+thin squarelets) and split along the squarelet edges; triangles for which that fails are clamped
+into one squarelet (`Polycube_uv_layout::clamped`).
 \tparam GeomTraits the kernel of the polycube surface
 \param unfolder the unfolder of the polycube surface
 \param triangles the mesh triangles (vertex indices, counterclockwise seen from outside)
@@ -968,84 +963,6 @@ Polycube_uv_layout layout_on_polycube(const Squarelet_unfolder<GeomTraits>& unfo
   };
   std::vector<std::size_t> good;
   std::vector<Unfolded_triangle> good_soup;
-  // Per soup triangle, the barycentric coordinates of its corners in its mesh triangle (the
-  // identity, except for the three parts of a triangle split at a polycube corner).
-  using Basis = std::array<std::array<double, 3>, 3>;
-  const Basis identity{{{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}}};
-  std::vector<Basis> basis;
-  // Ids of the points put on polycube corners, after the mesh's vertex ids.
-  std::size_t next_corner_id = points.size();
-  const double corner_tolerance = 1e-9;
-  auto signed_area = [](const Unfolded_triangle& ut) {
-    const std::array<std::array<double, 2>, 3>& c = ut.corners;
-    return (c[1][0] - c[0][0]) * (c[2][1] - c[0][1]) - (c[2][0] - c[0][0]) * (c[1][1] - c[0][1]);
-  };
-  // A triangle over a polycube corner: the three triangles between its edges and a point on the
-  // corner, each unfolded and checked as a whole triangle, all three turning the same way (the
-  // corner inside the triangle). The corners tried: those of the squarelets of its three points,
-  // nearest to their mean first.
-  auto split_at_corner = [&](std::size_t t, const std::array<Polycube_point, 3>& q,
-                             std::array<Unfolded_triangle, 3>& parts, std::array<double, 3>& weights) {
-    std::array<std::array<double, 3>, 3> x;
-    std::array<double, 3> mean{{0, 0, 0}};
-    for(std::size_t k = 0; k < 3; ++k) {
-      x[k] = frames.position(q[k].squarelet, q[k].s, q[k].t);
-      for(int a = 0; a < 3; ++a)
-        mean[std::size_t(a)] += x[k][std::size_t(a)] / 3;
-    }
-    std::vector<std::pair<double, Polycube_point>> candidates;
-    for(std::size_t k = 0; k < 3; ++k)
-      for(int c = 0; c < 4; ++c) {
-        const Polycube_point corner{q[k].squarelet, double(c % 2), double(c / 2)};
-        const std::array<double, 3> y = frames.position(corner.squarelet, corner.s, corner.t);
-        double d = 0;
-        for(int a = 0; a < 3; ++a)
-          d += CGAL::square(y[std::size_t(a)] - mean[std::size_t(a)]);
-        bool seen = false;
-        for(const auto& e : candidates) {
-          const std::array<double, 3> z = frames.position(e.second.squarelet, e.second.s, e.second.t);
-          seen = seen || std::fabs(z[0] - y[0]) + std::fabs(z[1] - y[1]) + std::fabs(z[2] - y[2]) <= corner_tolerance * extent;
-        }
-        if(!seen)
-          candidates.emplace_back(d, corner);
-      }
-    std::sort(candidates.begin(), candidates.end(),
-              [](const auto& a, const auto& b) { return a.first < b.first; });
-    for(const auto& cand : candidates) {
-      const Polycube_point& corner = cand.second;
-      const std::array<double, 3> y = frames.position(corner.squarelet, corner.s, corner.t);
-      bool all = true;
-      int sign = 0;
-      for(std::size_t k = 0; k < 3 && all; ++k) {
-        const std::size_t a = k, b = (k + 1) % 3;
-        const std::array<Polycube_point, 3> qs{{q[a], q[b], corner}};
-        try {
-          const Unfolded_triangle ut = unfolder.unfold_triangle({{triangles[t][a], triangles[t][b], next_corner_id}}, qs);
-          // The squarelets' (s, t) frames turn with their normal's sign: the turn seen from outside.
-          const double area = signed_area(ut) * unfolder.surface().normal_sign_map()[ut.reference];
-          const int sg = area > 0 ? 1 : (area < 0 ? -1 : 0);
-          all = sg != 0 && (sign == 0 || sg == sign) && splits_true(ut, qs);
-          sign = sg;
-          parts[k] = ut;
-        } catch(const Texture_error&) {
-          all = false;
-        }
-      }
-      if(!all)
-        continue;
-      // The point's barycentric coordinates: the nearer a vertex is to the corner, the more weight.
-      double sum = 0;
-      for(std::size_t k = 0; k < 3; ++k) {
-        const double d = std::sqrt(CGAL::square(x[k][0] - y[0]) + CGAL::square(x[k][1] - y[1]) + CGAL::square(x[k][2] - y[2]));
-        weights[k] = 1 / (d + 1e-12 * extent);
-        sum += weights[k];
-      }
-      for(double& w : weights)
-        w /= sum;
-      return true;
-    }
-    return false;
-  };
   out.triangles.resize(triangles.size());
   for(std::size_t t = 0; t < triangles.size(); ++t) {
     std::array<Polycube_point, 3> q;
@@ -1091,28 +1008,9 @@ Polycube_uv_layout layout_on_polycube(const Squarelet_unfolder<GeomTraits>& unfo
       if(ok)
         out.far.push_back(t);
     }
-    std::array<Unfolded_triangle, 3> parts;
-    std::array<double, 3> weights{{0, 0, 0}};
     if(ok) {
       good.push_back(t);
       good_soup.push_back(out.triangles[t]);
-      basis.push_back(identity);
-    } else if(split_at_corner(t, q, parts, weights)) {
-      out.triangles[t].vertices = triangles[t];
-      out.triangles[t].reference = q[0].squarelet;
-      for(std::size_t k = 0; k < 3; ++k)
-        out.triangles[t].corners[k] = {{q[k].s, q[k].t}};
-      for(std::size_t k = 0; k < 3; ++k) {
-        Basis b;
-        b[0] = identity[k];
-        b[1] = identity[(k + 1) % 3];
-        b[2] = weights;
-        good.push_back(t);
-        good_soup.push_back(parts[k]);
-        basis.push_back(b);
-      }
-      ++next_corner_id;
-      out.corner_split.push_back(t);
     } else {
       // Clamped into the squarelet of the corner from which most others unfold.
       std::size_t ref = 0;
@@ -1145,17 +1043,8 @@ Polycube_uv_layout layout_on_polycube(const Squarelet_unfolder<GeomTraits>& unfo
     }
   }
   out.split = unfolder.split(good_soup);
-  for(Split_vertex& v : out.split.vertices) {
-    const Basis& b = basis[v.triangle];
-    std::array<double, 3> w{{0, 0, 0}};
-    for(std::size_t k = 0; k < 3; ++k)
-      for(std::size_t j = 0; j < 3; ++j)
-        w[j] += v.barycentric[k] * b[k][j];
-    v.barycentric = w;
+  for(Split_vertex& v : out.split.vertices)
     v.triangle = good[v.triangle];
-    if(v.source_vertex != (std::numeric_limits<std::size_t>::max)() && v.source_vertex >= points.size())
-      v.source_vertex = (std::numeric_limits<std::size_t>::max)(); // the point on a polycube corner
-  }
   for(Split_triangle& st : out.split.triangles)
     st.source = good[st.source];
   // The clamped triangles, whole, with their original vertices.
