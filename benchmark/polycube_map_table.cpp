@@ -58,7 +58,12 @@ std::string map_one(const Mesh& mesh, const std::string& labeling_file, double& 
     labels = pcp::read_labeling(labeling_file, num_faces(mesh));
   }
   try {
-    const pcp::Polycube_map map(mesh, labels);
+    // The options of the polycube_map program: the angle-and-area energy, coarse meshes
+    // subdivided to 10000 faces.
+    pcp::Polycube_map_options options;
+    options.energy = pcp::Polycube_map_energy::angle_and_area;
+    options.minimum_faces = 10000;
+    const pcp::Polycube_map map(mesh, labels, options);
     const pcp::Distortion_result d = map.distortion();
     seconds_total = std::chrono::duration<double>(Clock::now() - t0).count();
     std::ostringstream o;

@@ -62,12 +62,16 @@ int main(int argc, char** argv)
                  "Newton iterations of the relaxation of the whole map (0: none)");
   app.add_option("--optimize-planes", options.optimize_plane_coordinates,
                  "plane coordinates as unknowns of the relaxation of the whole map (0/1, default 1)");
-  std::string energy = "symmetric_dirichlet";
-  app.add_option("--energy", energy, "energy of the relaxation of the whole map: symmetric_dirichlet (default) or angle_and_area")
+  // The program's defaults differ from the library's: the angle-and-area energy and a subdivision
+  // of coarse meshes to 10000 faces (median E_angle over the certified shared meshes 1.222 instead
+  // of 1.326 with the library's symmetric Dirichlet energy on the input faces).
+  std::string energy = "angle_and_area";
+  options.minimum_faces = 10000;
+  app.add_option("--energy", energy, "energy of the relaxation of the whole map: angle_and_area (default) or symmetric_dirichlet")
       ->check(CLI::IsMember({"symmetric_dirichlet", "angle_and_area"}));
   app.add_option("--area-weight", options.area_weight, "weight of E_area against E_angle in the angle_and_area energy");
   app.add_option("--min-faces", options.minimum_faces,
-                 "subdivide the mesh (each face into four) until it has at least this many faces (0: never)");
+                 "subdivide the mesh (each face into four) until it has at least this many faces (default 10000; 0: never)");
   try {
     app.parse(argc, argv);
   } catch(const CLI::ParseError& e) {
