@@ -4,7 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 # The benchmarks are not run by ctest; they are left out of this build. Build them with
 # `cmake -B build -DPCP_BUILD_BENCHMARKS=ON && cmake --build build`.
-# Build time: a fresh clone at 2237d25 (both test groups, quiet machine, load 0.6-1.9) took
+# Build time: a fresh clone at ba13ded (both test groups, quiet machine, load 0.6-1.9) took
 # 18 min 59 s wall, 30.1 min user + 2.5 min sys, ctest 202 s wall for 297 tests; one core is idle
 # while test_group_pipeline, the last and largest unit, compiles (about 8 min).
 # Before: a clean CI run (build + tests, 2 cores) took 22 min on the CI (1321 s at da0308f)
