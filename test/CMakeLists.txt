@@ -16,11 +16,14 @@ include(GoogleTest)
 # Not grouped: test_user_polycube.cpp and test_labeling.cpp both define read_mesh().
 option(PCP_GROUPED_TESTS "Compile the stage test binaries of a group as one unity binary (CI)" OFF)
 set(PCP_TEST_GROUP_test_group_maps test_map test_polycube_map test_pair)
-# The stages after the cross map (cross-parameterization tools, layouts, texture, the entry point
-# and its programs): a front-end compile of the eleven files as one unit is clean (87 s CPU,
-# 3.4 GB, no warning) after the renames in cross_tools/ (Morph_pair, morph_temp_dir, Cp_code).
-set(PCP_TEST_GROUP_test_group_pipeline test_cross_tools test_layout test_texture test_cross_param)
-set(PCP_TEST_GROUPS test_group_maps test_group_pipeline)
+# The stages after the cross map, in two groups so that the two cores share the end of the build:
+# the cross-parameterization tools and the layouts (no program needed), and the texture and the
+# entry point with its programs (it waits for polycube_morph and transfer_texture). The eleven
+# files as one unit compiled cleanly (a fresh clone at ba13ded: the whole CI 18 min 59 s, but one
+# core idle for the last ~8 min while that unit compiled).
+set(PCP_TEST_GROUP_test_group_tools test_cross_tools test_layout)
+set(PCP_TEST_GROUP_test_group_entry test_texture test_cross_param)
+set(PCP_TEST_GROUPS test_group_maps test_group_tools test_group_entry)
 
 # pcp_gtest_target(out name): the target that builds the stage binary `name` (its group with
 # PCP_GROUPED_TESTS and unity builds on, else `name`). Use it for any setting added after
