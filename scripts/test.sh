@@ -4,9 +4,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 # The benchmarks are not run by ctest; they are left out of this build. Build them with
 # `cmake -B build -DPCP_BUILD_BENCHMARKS=ON && cmake --build build`.
-# Build time: a fresh clone at ba13ded (both test groups, quiet machine, load 0.6-1.9) took
-# 18 min 59 s wall, 30.1 min user + 2.5 min sys, ctest 202 s wall for 297 tests; one core is idle
-# while test_group_pipeline, the last and largest unit, compiles (about 8 min).
+# Build time: fresh clones on a quiet machine (load 0.4-2): at ba13ded (one group for the four
+# post-cross-map stages) 18 min 59 s wall, 30.1 min user + 2.5 sys, ctest 202 s; at e1dda12 (that
+# group split in two) 18 min 38 s wall, 30.9 min user + 2.5 sys, ctest 183 s; 297 tests pass,
+# 0 warnings. The last unit to compile (test_group_entry) still waits for the programs.
 # Before: a clean CI run (build + tests, 2 cores) took 22 min on the CI (1321 s at da0308f)
 # and 45 min wall, 46 min of CPU (42.7 user + 3.4 sys) in a fresh clone on the shared machine
 # under load; about 36 min of that CPU is the build, 10 min the tests (620 s summed, 316 s wall
