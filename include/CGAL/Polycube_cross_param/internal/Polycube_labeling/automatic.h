@@ -369,15 +369,25 @@ inline std::vector<int> orthogonal_labels(const Face_graph& g, const std::vector
   return out;
 }
 
-// Cut a chart with several boundary loops by a strip of faces joining two loops (shortest path in
-// the chart's face adjacency), relabelled with the direction orthogonal to the chart and to the
-// neighbour where the strip starts. One candidate per run of neighbours along the first loop,
-// starting at the middle of the run, so that the strip ends away from corners.
-inline void strip_edits(const Face_graph& g, const Chart_structure& s, std::size_t c, std::vector<Edit>& out)
+// A path a cut of a chart with several boundary loops follows (strip_edits, ridge_edits): its
+// faces, and the neighbour chart where it starts (`wall`).
+struct Chart_cut_path
 {
+  std::size_t wall;
+  std::vector<std::size_t> faces;
+};
+
+// The cut paths of chart c: for each of the `max_runs` longest runs of equal neighbour chart along
+// the chart's first boundary loop, the shortest path of faces inside the chart (breadth first in the
+// face adjacency) from the run's middle face to a face of another loop; runs whose middle face
+// reaches no other loop give none. Empty when the chart has a single loop.
+inline std::vector<Chart_cut_path> chart_cut_paths(const Face_graph& g, const Chart_structure& s, std::size_t c,
+                                                   std::size_t max_runs)
+{
+  std::vector<Chart_cut_path> paths;
   const Chart& chart = s.charts[c];
   if(chart.loops.size() < 2)
-    return;
+    return paths;
   std::vector<char> target(g.num_faces(), 0);
   for(std::size_t k = 1; k < chart.loops.size(); ++k)
     for(const Half& h : chart.loops[k])
@@ -394,12 +404,11 @@ inline void strip_edits(const Face_graph& g, const Chart_structure& s, std::size
     ++runs.back().second;
   }
   std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
-  if(runs.size() > 6)
-    runs.resize(6);
+  if(runs.size() > max_runs)
+    runs.resize(max_runs);
   std::vector<std::size_t> parent(g.num_faces());
   for(const auto& run : runs) {
     const Half& mid = loop[(run.first + run.second / 2) % loop.size()];
-    const std::size_t wall = nb(mid);
     std::fill(parent.begin(), parent.end(), no_index);
     std::deque<std::size_t> queue(1, mid.f);
     parent[mid.f] = mid.f;
@@ -421,12 +430,27 @@ inline void strip_edits(const Face_graph& g, const Chart_structure& s, std::size
     }
     if(hit == no_index)
       continue;
-    std::vector<std::size_t> path;
+    Chart_cut_path p{nb(mid), {}};
     for(std::size_t f = hit;; f = parent[f]) {
-      path.push_back(f);
+      p.faces.push_back(f);
       if(parent[f] == f)
         break;
     }
+    paths.push_back(std::move(p));
+  }
+  return paths;
+}
+
+// Cut a chart with several boundary loops by a strip of faces joining two loops (shortest path in
+// the chart's face adjacency), relabelled with the direction orthogonal to the chart and to the
+// neighbour where the strip starts. One candidate per run of neighbours along the first loop,
+// starting at the middle of the run, so that the strip ends away from corners.
+inline void strip_edits(const Face_graph& g, const Chart_structure& s, std::size_t c, std::vector<Edit>& out)
+{
+  const Chart& chart = s.charts[c];
+  for(const Chart_cut_path& cut : chart_cut_paths(g, s, c, 6)) {
+    const std::size_t wall = cut.wall;
+    const std::vector<std::size_t>& path = cut.faces;
     for(int rings : {1, 2, 0}) {
       const std::vector<std::size_t> strip = grow(g, s, c, path, rings);
       std::vector<int> labels = orthogonal_labels(g, strip, chart.label);
@@ -455,62 +479,18 @@ inline void strip_edits(const Face_graph& g, const Chart_structure& s, std::size
 inline void ridge_edits(const Face_graph& g, const Chart_structure& s, std::size_t c, std::vector<Edit>& out)
 {
   const Chart& chart = s.charts[c];
-  if(chart.loops.size() < 2)
+  const std::vector<Chart_cut_path> cuts = chart_cut_paths(g, s, c, 4);
+  if(cuts.empty())
     return;
-  std::vector<char> target(g.num_faces(), 0);
-  for(std::size_t k = 1; k < chart.loops.size(); ++k)
-    for(const Half& h : chart.loops[k])
-      target[h.f] = 1;
-  const std::vector<Half>& loop = chart.loops[0];
-  auto nb = [&](const Half& h) { return loop_neighbour(g, s, h); };
-  std::vector<std::pair<std::size_t, std::size_t>> runs;
-  const std::size_t start = loop_run_start(g, s, loop);
-  for(std::size_t k = 0; k < loop.size(); ++k) {
-    const std::size_t idx = (start + k) % loop.size();
-    if(runs.empty() || nb(loop[idx]) != nb(loop[(idx + loop.size() - 1) % loop.size()]))
-      runs.emplace_back(idx, 0);
-    ++runs.back().second;
-  }
-  std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
-  if(runs.size() > 4)
-    runs.resize(4);
   auto centroid = [&](std::size_t f, int ax) {
     return (g.points[g.vertices[f][0]][std::size_t(ax)] + g.points[g.vertices[f][1]][std::size_t(ax)] +
             g.points[g.vertices[f][2]][std::size_t(ax)]) /
            3.0;
   };
-  std::vector<std::size_t> parent(g.num_faces());
   std::vector<char> in_core(g.num_faces(), 0);
-  for(const auto& run : runs) {
-    const Half& mid = loop[(run.first + run.second / 2) % loop.size()];
-    const std::size_t wall = nb(mid);
-    std::fill(parent.begin(), parent.end(), no_index);
-    std::deque<std::size_t> queue(1, mid.f);
-    parent[mid.f] = mid.f;
-    std::size_t hit = no_index;
-    while(!queue.empty()) {
-      const std::size_t f = queue.front();
-      queue.pop_front();
-      if(target[f]) {
-        hit = f;
-        break;
-      }
-      for(int i = 0; i < 3; ++i) {
-        const std::size_t n = g.neighbor[f][std::size_t(i)];
-        if(n != no_index && s.chart_of_face[n] == c && parent[n] == no_index) {
-          parent[n] = f;
-          queue.push_back(n);
-        }
-      }
-    }
-    if(hit == no_index)
-      continue;
-    std::vector<std::size_t> path;
-    for(std::size_t f = hit;; f = parent[f]) {
-      path.push_back(f);
-      if(parent[f] == f)
-        break;
-    }
+  for(const Chart_cut_path& cut : cuts) {
+    const std::size_t wall = cut.wall;
+    const std::vector<std::size_t>& path = cut.faces;
     std::vector<int> axes;
     if(wall != no_index && axis_of(s.charts[wall].label) != axis_of(chart.label))
       axes.push_back(third_axis(axis_of(chart.label), axis_of(s.charts[wall].label)));
