@@ -280,6 +280,18 @@ inline bool flipped(const Point_3& a, const Point_3& b, const Point_3& c, const 
   return CGAL::orientation(a, b, c, d) != CGAL::POSITIVE;
 }
 
+// The order of the remesh repair's candidate moves over their flipped counts {on the polycube,
+// on the source, on the target}: fewest on the polycube, then on the two sides together, then on
+// side `key` (1 source, 2 target).
+inline bool fewer_flips(const std::array<std::size_t, 3>& a, const std::array<std::size_t, 3>& b, std::size_t key)
+{
+  if(a[0] != b[0])
+    return a[0] < b[0];
+  if(a[1] + a[2] != b[1] + b[2])
+    return a[1] + a[2] < b[1] + b[2];
+  return a[key] < b[key];
+}
+
 // Barycentric coordinates of a point (in the triangle's plane) in a triangle.
 inline std::array<double, 3> barycentric(const Point_3& a, const Point_3& b, const Point_3& c, const Point_3& p)
 {
@@ -695,11 +707,7 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
         // Kept when it flips nothing more on the polycube and fewer triangles on the two sides
         // together (so the total decreases from move to move); among those the best.
         auto better = [&](const std::array<std::size_t, 3>& a, const std::array<std::size_t, 3>& b) {
-          if(a[0] != b[0])
-            return a[0] < b[0];
-          if(a[1] + a[2] != b[1] + b[2])
-            return a[1] + a[2] < b[1] + b[2];
-          return a[key] < b[key];
+          return icr::fewer_flips(a, b, key);
         };
         std::array<std::size_t, 3> best = before;
         Sample best_sample = old;
@@ -812,13 +820,8 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
               if(change <= 1e-12 * diag)
                 break;
             }
-            // Fewest flipped on the polycube, then on both sides together, then on this side.
             auto better = [&](const std::array<std::size_t, 3>& a, const std::array<std::size_t, 3>& b) {
-              if(a[0] != b[0])
-                return a[0] < b[0];
-              if(a[1] + a[2] != b[1] + b[2])
-                return a[1] + a[2] < b[1] + b[2];
-              return a[key] < b[key];
+              return icr::fewer_flips(a, b, key);
             };
             std::array<std::size_t, 3> best = before;
             std::vector<Sample> best_samples;
