@@ -25,6 +25,32 @@ set(PCP_TEST_GROUP_test_group_tools test_cross_tools test_layout)
 set(PCP_TEST_GROUP_test_group_entry test_texture test_cross_param)
 set(PCP_TEST_GROUPS test_group_maps test_group_tools test_group_entry)
 
+# What the tests read or run but do not link: the generated meshes (every test binary) and the
+# programs that some tests run. They are not target-level dependencies of the test binaries, so
+# that the test binaries compile while the programs do (the CI builds everything before ctest).
+# Instead two ctest fixtures build them (a no-op after a full build; never both at once) before
+# the tests that need them, so that `cmake --build build --target test_map && ctest --test-dir build -R Labeling`
+# still works.
+set(PCP_TESTS_RUNNING_PROGRAMS test_cross_param)   # stage binaries whose tests run the programs
+if(TARGET generated_meshes)
+  add_test(NAME pcp_build_generated_meshes
+    COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --config $<CONFIG> --target generated_meshes)
+  set_tests_properties(pcp_build_generated_meshes PROPERTIES FIXTURES_SETUP pcp_generated_meshes
+    RESOURCE_LOCK pcp_build_dir)
+endif()
+set(_pcp_programs)
+foreach(_r generated_meshes polycube_morph transfer_texture check_mesh)
+  if(TARGET ${_r})
+    list(APPEND _pcp_programs ${_r})
+  endif()
+endforeach()
+if(_pcp_programs)   # the programs and the generated meshes
+  add_test(NAME pcp_build_programs
+    COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --config $<CONFIG> --target ${_pcp_programs})
+  set_tests_properties(pcp_build_programs PROPERTIES FIXTURES_SETUP pcp_programs
+    RESOURCE_LOCK pcp_build_dir)
+endif()
+
 # pcp_gtest_target(out name): the target that builds the stage binary `name` (its group with
 # PCP_GROUPED_TESTS and unity builds on, else `name`). Use it for any setting added after
 # pcp_add_gtest(name ...).
@@ -68,12 +94,16 @@ function(pcp_add_gtest name)
     PCP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     PCP_GENERATED_DIR="${PCP_GENERATED_DIR}"
     PCP_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  if(TARGET generated_meshes)
-    add_dependencies(${name} generated_meshes)
-  endif()
+  set(_fixture pcp_generated_meshes)
+  foreach(_s IN LISTS PCP_TESTS_RUNNING_PROGRAMS)
+    pcp_gtest_target(_st ${_s})
+    if(_st STREQUAL name)
+      set(_fixture pcp_programs)   # builds the generated meshes too
+    endif()
+  endforeach()
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" TIMEOUT 900)
+    PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" TIMEOUT 900 FIXTURES_REQUIRED ${_fixture})
 endfunction()
 
 # Each suite's sources are listed in its own file so that stages can grow independently.

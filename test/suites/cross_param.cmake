@@ -5,12 +5,12 @@ pcp_add_gtest(test_cross_param
   ${CMAKE_CURRENT_SOURCE_DIR}/cross_param/test_entry.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cross_param/test_program.cpp)
 pcp_gtest_target(_t test_cross_param)
+# The programs are built by the ctest fixture pcp_programs (test/CMakeLists.txt), not as
+# target-level dependencies.
 if(TARGET polycube_morph)
-  add_dependencies(${_t} polycube_morph)
   target_compile_definitions(${_t} PRIVATE PCP_POLYCUBE_MORPH="$<TARGET_FILE:polycube_morph>")
 endif()
 if(TARGET transfer_texture)
-  add_dependencies(${_t} transfer_texture)
   target_compile_definitions(${_t} PRIVATE PCP_TRANSFER_TEXTURE="$<TARGET_FILE:transfer_texture>")
 endif()
 if(TARGET TinyGLTF::TinyGLTF)

@@ -13,4 +13,5 @@ if(TARGET check_mesh)
     COMMAND ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:check_mesh> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
             -DMESHES=${PCP_MESH_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/check_mesh_cli
             -P ${CMAKE_CURRENT_SOURCE_DIR}/input/check_mesh_cli.cmake)
+  set_tests_properties(check_mesh_cli PROPERTIES FIXTURES_REQUIRED pcp_programs)
 endif()
