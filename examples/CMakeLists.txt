@@ -1,8 +1,16 @@
 # Every examples/*.cpp is one program of the same name (small: typedefs, read input, one call,
 # write output). Optional libraries are linked where found.
-file(GLOB _pcp_examples CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
-foreach(_src IN LISTS _pcp_examples)
-  get_filename_component(_name ${_src} NAME_WE)
+# The longest to compile are defined first (Ninja starts the units it may build in the order they
+# are defined; these four use the whole pipeline), the others follow in name order.
+# PCP_EXAMPLE_PROGRAMS: every examples/*.cpp (top-level CMakeLists.txt).
+set(_pcp_examples)
+foreach(_name polycube_morph transfer_texture polycube_map generate_meshes ${PCP_EXAMPLE_PROGRAMS})
+  if(_name IN_LIST PCP_EXAMPLE_PROGRAMS AND NOT _name IN_LIST _pcp_examples)
+    list(APPEND _pcp_examples ${_name})
+  endif()
+endforeach()
+foreach(_name IN LISTS _pcp_examples)
+  set(_src "${CMAKE_CURRENT_SOURCE_DIR}/${_name}.cpp")
   pcp_add_program(${_name} ${_src})
   if(TARGET TinyGLTF::TinyGLTF)
     target_link_libraries(${_name} PRIVATE TinyGLTF::TinyGLTF)

@@ -32,18 +32,21 @@ set(PCP_TEST_GROUPS test_group_maps test_group_tools test_group_entry)
 # the tests that need them, so that `cmake --build build --target test_map && ctest --test-dir build -R Labeling`
 # still works.
 set(PCP_TESTS_RUNNING_PROGRAMS test_cross_param)   # stage binaries whose tests run the programs
-if(TARGET generated_meshes)
+if(generate_meshes IN_LIST PCP_EXAMPLE_PROGRAMS)   # the target generated_meshes
   add_test(NAME pcp_build_generated_meshes
     COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --config $<CONFIG> --target generated_meshes)
   set_tests_properties(pcp_build_generated_meshes PROPERTIES FIXTURES_SETUP pcp_generated_meshes
     RESOURCE_LOCK pcp_build_dir)
 endif()
 set(_pcp_programs)
-foreach(_r generated_meshes polycube_morph transfer_texture check_mesh)
-  if(TARGET ${_r})
+foreach(_r generate_meshes polycube_morph transfer_texture check_mesh)
+  if(_r IN_LIST PCP_EXAMPLE_PROGRAMS)
     list(APPEND _pcp_programs ${_r})
   endif()
 endforeach()
+if(generate_meshes IN_LIST _pcp_programs)
+  list(TRANSFORM _pcp_programs REPLACE "^generate_meshes$" generated_meshes)   # the meshes too
+endif()
 if(_pcp_programs)   # the programs and the generated meshes
   add_test(NAME pcp_build_programs
     COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --config $<CONFIG> --target ${_pcp_programs})
@@ -66,17 +69,11 @@ function(pcp_gtest_target out name)
   set(${out} ${_t} PARENT_SCOPE)
 endfunction()
 
-# pcp_add_gtest(name source...): one GoogleTest binary, every TEST registered with ctest.
-# A test that calls GTEST_SKIP (e.g. PCP_MESH_DIR absent outside CI) is reported as skipped.
-# With PCP_GROUPED_TESTS the sources go into the group's binary (created by its first stage).
-function(pcp_add_gtest name)
-  pcp_gtest_target(_t ${name})
-  if(TARGET ${_t})
-    target_sources(${_t} PRIVATE ${ARGN})
-    return()
-  endif()
-  set(name ${_t})
-  add_executable(${name} ${ARGN})
+# pcp_add_gtest_binary(name): the GoogleTest binary `name` without sources, every TEST of it
+# registered with ctest. A test that calls GTEST_SKIP (e.g. PCP_MESH_DIR absent outside CI) is
+# reported as skipped.
+function(pcp_add_gtest_binary name)
+  add_executable(${name})
   target_link_libraries(${name} PRIVATE Polycube_cross_param pcp_build_flags GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   pcp_use_pch(${name})
@@ -105,6 +102,24 @@ function(pcp_add_gtest name)
     DISCOVERY_TIMEOUT 60
     PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" TIMEOUT 900 FIXTURES_REQUIRED ${_fixture})
 endfunction()
+
+# pcp_add_gtest(name source...): the sources of the stage binary `name` (with PCP_GROUPED_TESTS,
+# of its group's binary).
+function(pcp_add_gtest name)
+  pcp_gtest_target(_t ${name})
+  if(NOT TARGET ${_t})
+    pcp_add_gtest_binary(${_t})
+  endif()
+  target_sources(${_t} PRIVATE ${ARGN})
+endfunction()
+
+# The group binaries first, in the order of PCP_TEST_GROUPS: the build tool starts the units it
+# may build in the order they are defined, and these are the longest.
+if(PCP_GROUPED_TESTS AND PCP_UNITY_BUILD)
+  foreach(_g IN LISTS PCP_TEST_GROUPS)
+    pcp_add_gtest_binary(${_g})
+  endforeach()
+endif()
 
 # Each suite's sources are listed in its own file so that stages can grow independently.
 file(GLOB _pcp_suite_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/suites/*.cmake")

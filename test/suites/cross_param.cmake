@@ -7,10 +7,10 @@ pcp_add_gtest(test_cross_param
 pcp_gtest_target(_t test_cross_param)
 # The programs are built by the ctest fixture pcp_programs (test/CMakeLists.txt), not as
 # target-level dependencies.
-if(TARGET polycube_morph)
+if(polycube_morph IN_LIST PCP_EXAMPLE_PROGRAMS)
   target_compile_definitions(${_t} PRIVATE PCP_POLYCUBE_MORPH="$<TARGET_FILE:polycube_morph>")
 endif()
-if(TARGET transfer_texture)
+if(transfer_texture IN_LIST PCP_EXAMPLE_PROGRAMS)
   target_compile_definitions(${_t} PRIVATE PCP_TRANSFER_TEXTURE="$<TARGET_FILE:transfer_texture>")
 endif()
 if(TARGET TinyGLTF::TinyGLTF)

@@ -8,7 +8,7 @@ if(TARGET nlohmann_json::nlohmann_json)
   target_link_libraries(${_t} PRIVATE nlohmann_json::nlohmann_json)
 endif()
 # The check_mesh program: exit statuses, JSON, --repair, --output never overwriting a file.
-if(TARGET check_mesh)
+if(check_mesh IN_LIST PCP_EXAMPLE_PROGRAMS)
   add_test(NAME check_mesh_cli
     COMMAND ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:check_mesh> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
             -DMESHES=${PCP_MESH_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/check_mesh_cli
