@@ -131,13 +131,18 @@ endfunction()
 set(PCP_GENERATED_DIR "${PROJECT_BINARY_DIR}/generated_meshes")
 
 # The example programs (one per examples/*.cpp), named before test/ is added (test/ refers to the
-# programs its tests run or whose output they read).
+# programs its tests run or whose output they read). With PCP_EXAMPLES_FOR_TESTS_ONLY only those
+# are built (the others compile in any build without it, e.g. scripts/example.sh).
+option(PCP_EXAMPLES_FOR_TESTS_ONLY "Build only the example programs that the tests run or read" OFF)
+set(PCP_TEST_PROGRAMS generate_meshes polycube_morph transfer_texture check_mesh)
 set(PCP_EXAMPLE_PROGRAMS)
 if(PCP_BUILD_EXAMPLES)
   file(GLOB _pcp_example_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/*.cpp")
   foreach(_src IN LISTS _pcp_example_sources)
     get_filename_component(_name ${_src} NAME_WE)
-    list(APPEND PCP_EXAMPLE_PROGRAMS ${_name})
+    if(NOT PCP_EXAMPLES_FOR_TESTS_ONLY OR _name IN_LIST PCP_TEST_PROGRAMS)
+      list(APPEND PCP_EXAMPLE_PROGRAMS ${_name})
+    endif()
   endforeach()
 endif()
 

@@ -2,7 +2,7 @@
 # write output). Optional libraries are linked where found.
 # The longest to compile are defined first (Ninja starts the units it may build in the order they
 # are defined; these four use the whole pipeline), the others follow in name order.
-# PCP_EXAMPLE_PROGRAMS: every examples/*.cpp (top-level CMakeLists.txt).
+# PCP_EXAMPLE_PROGRAMS: the examples/*.cpp to build (top-level CMakeLists.txt).
 set(_pcp_examples)
 foreach(_name polycube_morph transfer_texture polycube_map generate_meshes ${PCP_EXAMPLE_PROGRAMS})
   if(_name IN_LIST PCP_EXAMPLE_PROGRAMS AND NOT _name IN_LIST _pcp_examples)

@@ -39,7 +39,7 @@ if(generate_meshes IN_LIST PCP_EXAMPLE_PROGRAMS)   # the target generated_meshes
     RESOURCE_LOCK pcp_build_dir)
 endif()
 set(_pcp_programs)
-foreach(_r generate_meshes polycube_morph transfer_texture check_mesh)
+foreach(_r IN LISTS PCP_TEST_PROGRAMS)
   if(_r IN_LIST PCP_EXAMPLE_PROGRAMS)
     list(APPEND _pcp_programs ${_r})
   endif()
