@@ -512,18 +512,23 @@ inline int minimize_projected_newton(const Map_problem& P, std::vector<double>& 
   SpMat A(dim, dim);
   std::vector<int> slots(P.var.size() * 36, -1), diagonal_slot(n, -1);
   {
+    // Calls visit(r, c, k) for every lower-triangle entry (r >= c) of the Newton matrix that a
+    // triangle's variable pair (a, b) adds to, k = 36 t + 6 a + b its index among the slots.
+    auto for_each_entry = [&P](auto&& visit) {
+      for(std::size_t t = 0; t < P.var.size(); ++t) {
+        if(!(P.area[t] > 0))
+          continue;
+        for(int a = 0; a < 6; ++a)
+          for(int b = 0; b < 6; ++b) {
+            const std::size_t r = P.var[t][std::size_t(a / 2)][std::size_t(a % 2)], c = P.var[t][std::size_t(b / 2)][std::size_t(b % 2)];
+            if(r != Map_problem::none && c != Map_problem::none && r >= c)
+              visit(r, c, 36 * t + std::size_t(6 * a + b));
+          }
+      }
+    };
     std::vector<Eigen::Triplet<double>> trip;
     trip.reserve(P.var.size() * 21 + n);
-    for(std::size_t t = 0; t < P.var.size(); ++t) {
-      if(!(P.area[t] > 0))
-        continue;
-      for(int a = 0; a < 6; ++a)
-        for(int b = 0; b < 6; ++b) {
-          const std::size_t r = P.var[t][std::size_t(a / 2)][std::size_t(a % 2)], c = P.var[t][std::size_t(b / 2)][std::size_t(b % 2)];
-          if(r != Map_problem::none && c != Map_problem::none && r >= c)
-            trip.emplace_back(int(r), int(c), 0.0);
-        }
-    }
+    for_each_entry([&trip](std::size_t r, std::size_t c, std::size_t) { trip.emplace_back(int(r), int(c), 0.0); });
     for(std::size_t i = 0; i < n; ++i)
       trip.emplace_back(int(i), int(i), 0.0);
     A.setFromTriplets(trip.begin(), trip.end());
@@ -533,16 +538,7 @@ inline int minimize_projected_newton(const Map_problem& P, std::vector<double>& 
       const int* end = A.innerIndexPtr() + A.outerIndexPtr()[c + 1];
       return int(std::lower_bound(begin, end, int(r)) - A.innerIndexPtr());
     };
-    for(std::size_t t = 0; t < P.var.size(); ++t) {
-      if(!(P.area[t] > 0))
-        continue;
-      for(int a = 0; a < 6; ++a)
-        for(int b = 0; b < 6; ++b) {
-          const std::size_t r = P.var[t][std::size_t(a / 2)][std::size_t(a % 2)], c = P.var[t][std::size_t(b / 2)][std::size_t(b % 2)];
-          if(r != Map_problem::none && c != Map_problem::none && r >= c)
-            slots[36 * t + std::size_t(6 * a + b)] = slot(r, c);
-        }
-    }
+    for_each_entry([&slots, &slot](std::size_t r, std::size_t c, std::size_t k) { slots[k] = slot(r, c); });
     for(std::size_t i = 0; i < n; ++i)
       diagonal_slot[i] = slot(i, i);
   }
