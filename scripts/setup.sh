@@ -28,12 +28,5 @@ if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
   GEN="${PCP_GENERATOR:-Ninja}"
   if [ "$GEN" != "Ninja" ] || command -v ninja >/dev/null; then GENERATOR_ARGS=(-G "$GEN"); fi
 fi
-# scripts/test.sh builds only the programs that the tests run (PCP_EXAMPLES_FOR_TESTS_ONLY=ON in
-# its PCP_CMAKE_ARGS); any other caller (scripts/example.sh) gets every program, also in a build
-# directory that scripts/test.sh configured before.
-case "${PCP_CMAKE_ARGS:-}" in
-  *PCP_EXAMPLES_FOR_TESTS_ONLY*) ;;
-  *) PCP_CMAKE_ARGS="${PCP_CMAKE_ARGS:-} -DPCP_EXAMPLES_FOR_TESTS_ONLY=OFF" ;;
-esac
 cmake -S . -B "$BUILD_DIR" "${GENERATOR_ARGS[@]}" -DCMAKE_BUILD_TYPE=Release ${PCP_CMAKE_ARGS:-} >&2
 cmake --build "$BUILD_DIR" -j "$JOBS" >&2
