@@ -275,7 +275,8 @@ TEST(LabelingCheck, DegenerateEdgeOfARingCutOnce)
   EXPECT_EQ(free_edges, 8u); // the strips' ends: the mesh gives them no height
 
   // The back strips facing -X instead: the front steps say the left half is taller, the back
-  // steps the right half: the plane order has a cycle, so some edge has no length.
+  // steps the right half: the plane order has a cycle, so some edge has no length (a violation of
+  // its own kind since the seventh session; it was reported as a degenerate edge before).
   std::vector<int> crossed = once;
   relabel_squarelet(m, crossed, 2, 2, true, 1);
   relabel_squarelet(m, crossed, 2, 2, false, 1);
@@ -284,7 +285,17 @@ TEST(LabelingCheck, DegenerateEdgeOfARingCutOnce)
   for(const pcp::Labeling_violation& v : cy.violations)
     std::cout << "  " << v.message << "\n";
   EXPECT_FALSE(cy.valid());
-  EXPECT_TRUE(has(cy, pcp::Labeling_violation_code::degenerate_edge)) << cy.summary();
+  EXPECT_EQ(cy.count[std::size_t(pcp::Labeling_violation_code::plane_order_cycle)], 1u) << cy.summary();
+  EXPECT_EQ(pcp::labeling_violation_name(pcp::Labeling_violation_code::plane_order_cycle), "plane_order_cycle");
+  for(const pcp::Labeling_violation& v : cy.violations)
+    if(v.code == pcp::Labeling_violation_code::plane_order_cycle) {
+      EXPECT_NE(v.message.find("order their planes in a cycle"), std::string::npos) << v.message;
+      EXPECT_NE(v.vertex, pcp::Labeling_violation::npos);
+    }
+  // No edge of these labelings is decided by the mesh against its displacement.
+  for(const pcp::Labeling_check* c : {&ok, &cy})
+    for(const pcp::Labeling_edge& e : c->edges)
+      EXPECT_FALSE(e.reversed);
 }
 
 TEST(LabelingCheck, OpenAndNonTriangleMeshes)

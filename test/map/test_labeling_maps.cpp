@@ -73,7 +73,9 @@ TEST(LabelingMaps, GeneratedGenus2HasACertifiedMap) { expect_labeling_and_map("g
 // can cut) and degenerate edges (measured 15:48 UTC 2026-12-13). With ridge cuts (22:39 UTC):
 // 1 degenerate_edge after 16 attempts and the whole trial budget (40058 trials, 33 s CPU);
 // without the rule that the mesh's own directions must not order the planes in a cycle, the
-// ridge attempts end check-valid but the map stage finds a 2-cycle no reversal breaks.
+// ridge attempts end check-valid but the map stage finds a 2-cycle no reversal breaks. Seventh
+// session (01:40 UTC): the same labels and 1 degenerate_edge (39.6 s CPU); the directions its mesh
+// decides also order two planes in a cycle (6 contested edges, the bounded search incomplete).
 TEST(LabelingMaps, DISABLED_GeneratedTanglecubeHasACertifiedMap) { expect_labeling_and_map("tanglecube.off"); }
 
 // The shared bunny: its repair ended with a three-face chart whose boundary turned once the wrong
@@ -82,4 +84,41 @@ TEST(LabelingMaps, SharedBunnyHasACertifiedMap)
 {
   PCP_REQUIRE_MESH_DIR();
   expect_labeling_and_map_of(pcp_test::shared_mesh("bunny_libigl.off"), "bunny_libigl.off", 0);
+}
+
+// eight_766v_cfwen.off: until the seventh session its automatic labeling passed the check, but the
+// map stage refused it (a 2-cycle of plane orders that no reversal breaks). The check now searches
+// the directions the mesh decides on a cycle of their own too (Labeling_edge::reversed) and
+// reports a cycle no choice breaks as a violation of its own kind
+// (Labeling_violation_code::plane_order_cycle): the check's verdict is the map's. Measured
+// 2026-12-14 01:40 UTC: INVALID, 18 charts, 39 corners, 1 plane_order_cycle (the repair does not
+// break it yet).
+TEST(LabelingMaps, SharedEight766vCheckAgreesWithTheMap)
+{
+  PCP_REQUIRE_MESH_DIR();
+  const std::string file = pcp_test::shared_mesh("eight_766v_cfwen.off");
+  ASSERT_TRUE(std::filesystem::exists(file)) << file;
+  Mesh m;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(file, m)) << file;
+  const pcp::Labeling_result r = pcp::compute_polycube_labeling(m);
+  std::cout << "eight_766v_cfwen.off: " << r.check.summary() << "\n";
+  for(const pcp::Labeling_violation& v : r.check.violations)
+    std::cout << "  " << v.message << "\n";
+  if(r.check.valid()) {
+    try {
+      const pcp::Polycube_map map(m, r.labels);
+      EXPECT_TRUE(map.certificate().bijective) << map.certificate().message;
+    } catch(const pcp::Error& e) {
+      ADD_FAILURE() << "the map of a valid labeling failed: " << e.what();
+    }
+  } else {
+    EXPECT_GT(r.check.count[std::size_t(pcp::Labeling_violation_code::plane_order_cycle)], 0u) << r.check.summary();
+    bool named = false;
+    for(const pcp::Labeling_violation& v : r.check.violations)
+      named = named || (v.code == pcp::Labeling_violation_code::plane_order_cycle &&
+                        v.message.find("order their planes in a cycle") != std::string::npos);
+    EXPECT_TRUE(named);
+    // The map stage refuses the labeling with the check's verdict.
+    EXPECT_THROW(pcp::Polycube_map(m, r.labels), pcp::Error);
+  }
 }

@@ -220,7 +220,12 @@ enum class Labeling_violation_code : int {
   impossible_corner = 3,      ///< at a vertex where three or more charts meet, the directions cannot form a polycube vertex
   wrong_turning_number = 4,   ///< the boundary of a disk chart does not turn by one full turn (too few corners, or turning back)
   mesh_border = 5,            ///< a face has no neighbour across an edge (the mesh is not closed)
-  degenerate_edge = 6         ///< a chart boundary arc, along axis c, has end corners on one plane of axis c (a polycube edge of length zero)
+  degenerate_edge = 6,        ///< a chart boundary arc, along axis c, has end corners on one plane of axis c (a polycube edge of length zero)
+  /// the directions of the polycube edges order the planes of an axis in a cycle, for every choice
+  /// of the directions the mesh leaves free (and of the reversals of the mesh's own directions on
+  /// a cycle) that lets every chart turn by four quarter turns: no plane coordinates give every
+  /// edge a positive length
+  plane_order_cycle = 7
 };
 
 /*!
@@ -243,6 +248,8 @@ inline std::string labeling_violation_name(Labeling_violation_code code)
     return "mesh_border";
   case Labeling_violation_code::degenerate_edge:
     return "degenerate_edge";
+  case Labeling_violation_code::plane_order_cycle:
+    return "plane_order_cycle";
   }
   return "unknown";
 }
@@ -278,6 +285,10 @@ struct Labeling_edge
   /// axis is below 0.2 times the arc's length): the direction is then the one chosen so that
   /// both charts and all others turn by four quarter turns.
   bool free;
+  /// Whether the direction is against the one the mesh decides (not `free`): the directions the
+  /// mesh decides order the planes of the axis in a cycle, and the check reverses this edge to
+  /// break it while every chart still turns by four quarter turns.
+  bool reversed;
 };
 
 /*!
@@ -297,7 +308,7 @@ struct Labeling_check
   /// charts of every edge (see `check_polycube_labeling()`).
   std::vector<Labeling_edge> edges;
   /// Number of violations per code (index: the code's integer value; 0 unused).
-  std::array<std::size_t, 7> count{{0, 0, 0, 0, 0, 0, 0}};
+  std::array<std::size_t, 8> count{{0, 0, 0, 0, 0, 0, 0, 0}};
 
   /// \return whether the labeling has no violation.
   bool valid() const { return violations.empty(); }
@@ -307,7 +318,7 @@ struct Labeling_check
   {
     std::string s = (valid() ? "valid, " : "INVALID, ") + std::to_string(charts) + " charts, " +
                      std::to_string(corners) + " corners";
-    for(int c = 1; c <= 6; ++c)
+    for(int c = 1; c <= 7; ++c)
       if(count[std::size_t(c)] > 0)
         s += ", " + std::to_string(count[std::size_t(c)]) + " " +
              labeling_violation_name(static_cast<Labeling_violation_code>(c));
@@ -396,13 +407,21 @@ inline Labeling_check check(const Face_graph& g, const std::vector<int>& labels)
   {
     const Edge_directions dirs = edge_directions(s);
     for(const Edge_direction& e : dirs.edges)
-      r.edges.push_back(Labeling_edge{e.chart_a, e.chart_b, e.first, e.last, e.axis, e.direction, e.free});
+      r.edges.push_back(
+          Labeling_edge{e.chart_a, e.chart_b, e.first, e.last, e.axis, e.direction, e.free, e.reversed});
     if(dirs.cycle_edge != no_index) {
       static const char* names[3] = {"X", "Y", "Z"};
       const Edge_direction& e = dirs.edges[dirs.cycle_edge];
-      add(Labeling_violation_code::degenerate_edge, e.chart_a, s.charts[e.chart_a].faces.front(), e.first,
-          "the directions of " + std::to_string(dirs.cycle.size()) + " polycube edges along " + names[e.axis] +
-              " order their planes in a cycle, so one of them has no positive length, e.g. the edge between " +
+      std::size_t decided = 0;
+      for(std::size_t k : dirs.cycle)
+        decided += !dirs.edges[k].free;
+      add(Labeling_violation_code::plane_order_cycle, e.chart_a, s.charts[e.chart_a].faces.front(), e.first,
+          "the directions of " + std::to_string(dirs.cycle.size()) + " polycube edges along " + names[e.axis] + " (" +
+              std::to_string(decided) + " of them decided by the mesh" +
+              (dirs.mesh_cycle.empty() ? std::string()
+                                       : ", whose own directions have a cycle of " + std::to_string(dirs.mesh_cycle.size()) +
+                                             " edges that no reversal keeping every chart's four quarter turns breaks") +
+              ") order their planes in a cycle, so one of them has no positive length, e.g. the edge between " +
               chart_text(e.chart_a) + " and " + chart_text(e.chart_b) + " from vertex " + std::to_string(e.first) +
               " to vertex " + std::to_string(e.last));
     }
@@ -454,15 +473,19 @@ when
 - every polycube edge has a length: the charts of one axis meeting at a corner lie on one plane,
   and so do, transitively, all charts joined by such corners; the two end corners of an arc
   (between charts of axes a and b, running along the third axis c) must touch charts of axis c on
-  two different planes, and the directions of the edges must order the planes of each axis
-  without a cycle (`Labeling_violation_code::degenerate_edge`; the order cycle is checked when
-  the directions the mesh decides have none on their own, otherwise the map stage reverses the
-  weakest of them).
+  two different planes (`Labeling_violation_code::degenerate_edge`);
+- the directions of the edges order the planes of each axis without a cycle
+  (`Labeling_violation_code::plane_order_cycle`). The free directions are searched for an order
+  without a cycle with every chart turning by four quarter turns; when the directions the mesh
+  decides have a cycle on their own, the decided edges whose two planes lie in one strongly
+  connected component of that order are searched too (an edge reversed that way has
+  `Labeling_edge::reversed` set, and the map stage takes that direction). A cycle is reported
+  when no choice breaks it (for the mesh's own cycles: when the bounded search was complete).
 
 The first three conditions and the last one are combinatorial; the turning number uses the
 positions of the arc end points, and is a necessary condition (the free directions are made
-consistent between the two charts of an arc, but the acyclicity of the plane order they imply is
-not checked).
+consistent between the two charts of an arc). The separations the map stage adds between sides
+of one chart polygon that would meet are not part of the check.
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam NamedParameters a sequence of named parameters
 \param tm a closed triangle mesh

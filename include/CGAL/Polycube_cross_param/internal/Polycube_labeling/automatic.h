@@ -146,7 +146,11 @@ inline Scored score_structure(const Face_graph& g, Chart_structure&& s, double m
     if(!corner_is_possible(cv))
       ++bad_corner;
   {
-    const Edge_directions dirs = edge_directions(r.s);
+    // The objective keeps the mesh's own cyclic orders of the planes out of the plain attempts
+    // (edge_directions without resolve_mesh_cycles: the labelings they find valid stay those of
+    // the sixth session); the ridge attempts count every such cycle (strict_order), and the check
+    // of each attempt's result reports the cycles that no reversal breaks.
+    const Edge_directions dirs = edge_directions(r.s, 0.2, 20000, false);
     r.inconsistent = dirs.inconsistent_charts;
     bad_turn += r.inconsistent.size();
     for(std::size_t e : dirs.cycle) {

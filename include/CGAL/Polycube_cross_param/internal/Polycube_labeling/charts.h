@@ -758,6 +758,7 @@ struct Edge_direction
   int axis = 0;
   int direction = 0;            // +1: from first to last along +axis; -1: along -axis
   bool free = false;            // the mesh leaves the direction open
+  bool reversed = false;        // decided by the mesh, but reversed to break a cycle of the mesh's plane order
 };
 
 struct Edge_directions
@@ -767,17 +768,26 @@ struct Edge_directions
   // their own free directions would be right (the choices of two charts disagree on an edge).
   std::vector<std::size_t> inconsistent_charts;
   bool complete = true; // false when the search ran out of budget (then no chart is blamed)
-  // An edge on a cycle of the plane order the directions imply (no plane coordinates can give
-  // every edge a positive length), or no_index. Only searched and reported when the directions
-  // the mesh decides have no cycle on their own (the map stage reverses the weakest then).
+  // An edge on a cycle of the plane order the chosen directions imply (no plane coordinates can
+  // give every edge a positive length), or no_index. When the directions the mesh decides have a
+  // cycle on their own, the decided edges of that cycle's strongly connected component are
+  // searched too (the map stage would have to reverse some of them); the cycle is then reported
+  // only when that search was complete.
   std::size_t cycle_edge = no_index;
   std::vector<std::size_t> cycle; // the edges of that cycle
-  // A cycle of the plane order among the directions the mesh decides on its own (then the map
-  // stage reverses the weakest of them, which may make a chart turn wrongly), or empty.
+  // A cycle of the plane order among the directions the mesh decides on its own, or empty.
   std::vector<std::size_t> mesh_cycle;
+  // The decided edges the search may reverse (both end groups in one strongly connected
+  // component of the plane order the mesh decides).
+  std::vector<std::size_t> contested;
 };
 
-inline Edge_directions edge_directions(const Chart_structure& s, double free_ratio = 0.2, std::size_t budget = 20000)
+// `resolve_mesh_cycles`: when the directions the mesh decides have a cycle, search the decided
+// edges of its strongly connected component too and report a cycle no choice breaks (the check);
+// false: keep the mesh's directions and report no cycle then (the plain repair's objective, as
+// before the seventh session, so that the labelings it finds valid stay the same).
+inline Edge_directions edge_directions(const Chart_structure& s, double free_ratio = 0.2, std::size_t budget = 20000,
+                                       bool resolve_mesh_cycles = true)
 {
   Edge_directions r;
   const std::size_t nc = s.charts.size();
@@ -901,6 +911,51 @@ inline Edge_directions edge_directions(const Chart_structure& s, double free_rat
     decided[e] = !r.edges[e].free;
   r.mesh_cycle = find_cycle(decided);
   const bool mesh_order_cyclic = !r.mesh_cycle.empty();
+  // The edges the search chooses: the free ones and, when the mesh's own order has a cycle, the
+  // decided edges inside a strongly connected component of that order (Tarjan's algorithm).
+  std::vector<char> searchable(r.edges.size());
+  for(std::size_t e = 0; e < r.edges.size(); ++e)
+    searchable[e] = r.edges[e].free;
+  if(mesh_order_cyclic && resolve_mesh_cycles) {
+    std::vector<std::vector<std::size_t>> succ(nc);
+    for(std::size_t e = 0; e < r.edges.size(); ++e)
+      if(decided[e] && group_first[e] != no_index && group_last[e] != no_index && group_first[e] != group_last[e])
+        succ[value[e] > 0 ? group_first[e] : group_last[e]].push_back(value[e] > 0 ? group_last[e] : group_first[e]);
+    std::vector<std::size_t> index_of(nc, no_index), low(nc, 0), component(nc, no_index), stack;
+    std::vector<char> on_stack(nc, 0);
+    std::size_t counter = 0, components_found = 0;
+    std::function<void(std::size_t)> strongconnect = [&](std::size_t x) {
+      index_of[x] = low[x] = counter++;
+      stack.push_back(x);
+      on_stack[x] = 1;
+      for(std::size_t y : succ[x]) {
+        if(index_of[y] == no_index) {
+          strongconnect(y);
+          low[x] = (std::min)(low[x], low[y]);
+        } else if(on_stack[y])
+          low[x] = (std::min)(low[x], index_of[y]);
+      }
+      if(low[x] == index_of[x]) {
+        std::size_t y;
+        do {
+          y = stack.back();
+          stack.pop_back();
+          on_stack[y] = 0;
+          component[y] = components_found;
+        } while(y != x);
+        ++components_found;
+      }
+    };
+    for(std::size_t x = 0; x < nc; ++x)
+      if(index_of[x] == no_index && !succ[x].empty())
+        strongconnect(x);
+    for(std::size_t e = 0; e < r.edges.size(); ++e)
+      if(decided[e] && group_first[e] != no_index && group_last[e] != no_index && group_first[e] != group_last[e] &&
+         component[group_first[e]] != no_index && component[group_first[e]] == component[group_last[e]]) {
+        searchable[e] = 1;
+        r.contested.push_back(e);
+      }
+  }
   // Charts that can turn right on their own (the others are reported by the turning check).
   std::vector<char> solvable(nc, 0);
   std::vector<std::vector<std::size_t>> free_of(nc);
@@ -908,7 +963,7 @@ inline Edge_directions edge_directions(const Chart_structure& s, double free_rat
     if(walk[c].empty())
       continue;
     for(const auto& we : walk[c])
-      if(r.edges[we.first].free && free_of[c].size() < 12)
+      if(searchable[we.first] && free_of[c].size() < 12)
         free_of[c].push_back(we.first);
     std::vector<int> v = value;
     for(std::size_t mask = 0; mask < (std::size_t(1) << free_of[c].size()) && !solvable[c]; ++mask) {
@@ -942,7 +997,7 @@ inline Edge_directions edge_directions(const Chart_structure& s, double free_rat
   }
   std::vector<char> assigned(r.edges.size(), 0);
   for(std::size_t e = 0; e < r.edges.size(); ++e)
-    assigned[e] = !r.edges[e].free;
+    assigned[e] = !searchable[e];
   auto sign_for = [&](std::size_t e, std::size_t mask, std::size_t bit) {
     return (mask >> bit) & 1 ? -r.edges[e].direction : r.edges[e].direction;
   };
@@ -950,7 +1005,7 @@ inline Edge_directions edge_directions(const Chart_structure& s, double free_rat
     std::size_t nodes = 0;
     std::function<bool(std::size_t)> search = [&](std::size_t k) -> bool {
       if(k == order.size())
-        return mesh_order_cyclic || find_cycle(assigned).empty();
+        return (mesh_order_cyclic && !resolve_mesh_cycles) || find_cycle(assigned).empty();
       if(++nodes > budget)
         return false;
       const std::size_t c = order[k];
@@ -982,7 +1037,7 @@ inline Edge_directions edge_directions(const Chart_structure& s, double free_rat
     // made; the charts that then turn wrongly are the inconsistent ones.
     for(std::size_t c : order)
       for(std::size_t e : free_of[c])
-        if(r.edges[e].free) {
+        if(searchable[e]) {
           assigned[e] = 0;
           value[e] = r.edges[e].direction;
         }
@@ -1007,14 +1062,16 @@ inline Edge_directions edge_directions(const Chart_structure& s, double free_rat
         assigned[e] = 1;
     }
   }
-  if(!mesh_order_cyclic) {
+  if(!mesh_order_cyclic || (resolve_mesh_cycles && r.complete)) {
     std::vector<char> all(r.edges.size(), 1);
     r.cycle = find_cycle(all);
     if(!r.cycle.empty())
       r.cycle_edge = r.cycle.front();
   }
-  for(std::size_t e = 0; e < r.edges.size(); ++e)
+  for(std::size_t e = 0; e < r.edges.size(); ++e) {
+    r.edges[e].reversed = !r.edges[e].free && value[e] != r.edges[e].direction;
     r.edges[e].direction = value[e];
+  }
   return r;
 }
 
