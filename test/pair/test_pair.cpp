@@ -427,3 +427,100 @@ TEST(PairPolycube, CamelHorseShareOneStructure)
               r.target_certified ? "certified" : "not certified", r.charts_not_one_to_one, int(r.bijective),
               r.pairing.work, r.pairing.structure_evaluations);
 }
+
+namespace {
+
+namespace il = CGAL::Polycube_cross_param::internal::labeling;
+namespace ipp = CGAL::Polycube_cross_param::internal::pair_polycube;
+
+// The generated animal, its labeling and its face graph, for the tests of the pairing machinery
+// on a mesh paired with itself (no deformation: the samples are the mesh's own face centroids).
+struct Self_pairing
+{
+  Mesh mesh;
+  pcp::Labeling_result labeling;
+  il::Face_graph graph;
+  il::Chart_structure structure;
+};
+
+Self_pairing self_pairing()
+{
+  Self_pairing s;
+  s.mesh = load(pcp_test::generated_mesh("animal_a.off"));
+  s.labeling = pcp::compute_polycube_labeling(s.mesh);
+  s.graph = il::make_face_graph(s.mesh, CGAL::parameters::default_values());
+  s.structure = il::analyse_charts(s.graph, s.labeling.labels);
+  return s;
+}
+
+} // namespace
+
+// A source chart missing on the target: the local structure repair grows it again (before, it
+// returned at once when a chart was missing, e.g. spot/blub, 34 of 37 charts).
+TEST(PairPolycube, StructureRepairGrowsAMissingChart)
+{
+  const Self_pairing s = self_pairing();
+  ASSERT_GT(num_faces(s.mesh), 0u);
+  ASSERT_TRUE(s.labeling.check.valid());
+  ASSERT_GT(s.structure.charts.size(), 2u);
+  ipp::Pairing_parameters p;
+  p.normal_fit_rounds = 0;
+  const ipp::Pairing pairing(s.graph, s.structure, s.graph, p);
+  std::vector<std::size_t> id = s.structure.chart_of_face;
+  ASSERT_EQ(pairing.distance(id), 0u);
+  // The faces of chart 0 are given to its first neighbour: chart 0 is missing.
+  const std::size_t lost = 0;
+  ASSERT_FALSE(s.structure.charts[lost].neighbors.empty());
+  const std::size_t into = *s.structure.charts[lost].neighbors.begin();
+  for(std::size_t& c : id)
+    if(c == lost)
+      c = into;
+  const std::size_t before = pairing.distance(id);
+  EXPECT_GT(before, 0u);
+  const std::size_t after = pairing.refine(id);
+  EXPECT_LT(after, before);
+  EXPECT_EQ(after, pairing.distance(id));
+  EXPECT_NE(std::find(id.begin(), id.end(), lost), id.end()) << "chart " << lost << " is still missing";
+  std::printf("missing chart %zu (given to %zu): structure distance %zu -> %zu\n", lost, into, before, after);
+}
+
+// The normal fit: a mesh paired with itself is left as it is; a target whose chart boundaries
+// were pushed two rings into the neighbouring charts (same structure, worse fit to the normals)
+// gets a lower misfit and keeps the structure.
+TEST(PairPolycube, NormalFitLowersTheMisfitAndKeepsTheStructure)
+{
+  const Self_pairing s = self_pairing();
+  ASSERT_GT(num_faces(s.mesh), 0u);
+  ASSERT_TRUE(s.labeling.check.valid());
+  ipp::Pairing_parameters p;
+  p.normal_fit_rounds = 8;
+  const ipp::Pairing pairing(s.graph, s.structure, s.graph, p);
+  std::vector<std::size_t> id = s.structure.chart_of_face;
+  EXPECT_EQ(pairing.fit_normals(id), 0u);
+  EXPECT_EQ(id, s.structure.chart_of_face);
+  // Every face next to a chart of higher index takes that chart, two rings deep (one ring when
+  // two rings change the structure).
+  bool same = false;
+  for(int rings = 2; rings > 0 && !same; --rings) {
+    id = s.structure.chart_of_face;
+    for(int ring = 0; ring < rings; ++ring) {
+      std::vector<std::size_t> next = id;
+      for(std::size_t f = 0; f < id.size(); ++f)
+        for(std::size_t n : s.graph.neighbor[f])
+          if(n != il::no_index && id[n] > next[f] && id[n] > id[f])
+            next[f] = id[n];
+      id = next;
+    }
+    pairing.repair(id);
+    same = pairing.distance(id) == 0;
+  }
+  ASSERT_TRUE(same) << "the pushed boundaries changed the structure";
+  const double pushed = pairing.misfit(id, true), source = pairing.misfit(id, false);
+  ASSERT_GT(pushed, source);
+  const std::size_t rounds = pairing.fit_normals(id);
+  EXPECT_GT(rounds, 0u);
+  EXPECT_EQ(pairing.distance(id), 0u);
+  const double fitted = pairing.misfit(id, true);
+  EXPECT_LT(fitted, pushed);
+  std::printf("normal fit: misfit %.4f (source %.4f) -> %.4f in %zu rounds\n", pushed, source, fitted, rounds);
+}

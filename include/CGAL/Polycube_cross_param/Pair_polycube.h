@@ -166,12 +166,22 @@ struct Pair_polycube_options
   /// are relabelled, 1 to 8 rings deep on either side, to the chart, to the arc's neighbour or to
   /// the neighbours before and after it; the candidate that brings the structure closest to the
   /// source's (charts, neighbour sequences, corners, violations) is kept while it gets closer.
-  /// 0 disables it. It is not tried when a source chart is missing on the target.
+  /// 0 disables it. A source chart missing on the target is first grown as one region (from the
+  /// face of least cost for it, over faces whose normal fits its direction, to its share of the
+  /// source's area), kept when the structure gets closer; the other edits are not tried while a
+  /// chart is still missing.
   std::size_t structure_repair_rounds = 12;
   /// Budget of the local structure repair of one attempt: at most this many candidate edits are
   /// scored (each followed by the chart-aware repair and a structure check). A count, not a time,
   /// so the result does not depend on the machine or its load.
   std::size_t structure_repair_evaluations = 400;
+  /// Rounds of the normal fit that follows once the target has the source's structure but fits
+  /// its normals worse than the source fits its own (mean of area times \f$1 - n\cdot d\f$ over the
+  /// area): the boundary faces whose normal fits a neighbouring chart better by more than 0.3 in
+  /// \f$n\cdot d\f$ are given to it (all at once, else the best half, quarter, eighth), kept only
+  /// when the structure stays the same and the misfit falls. 0 disables it. A mesh paired with
+  /// itself is not changed (equal misfits).
+  std::size_t normal_fit_rounds = 8;
   /// Hard limit of the work of one `pair_target_labeling()` call, in work units (about one face
   /// visit of the repair loops each; every step is charged before it runs, so the count is
   /// deterministic). When it is passed the pairing stops with a `Pair_polycube_error` of code
@@ -270,6 +280,7 @@ Pair_labelings pair_target_labeling(const TriangleMesh& source, const std::vecto
   pp.nearest = options.nearest_first;
   pp.structure_rounds = options.structure_repair_rounds;
   pp.structure_evaluations = options.structure_repair_evaluations;
+  pp.normal_fit_rounds = options.normal_fit_rounds;
   pp.max_work = options.max_work;
   pp.deformation.iterations = options.deformation_iterations;
   pp.deformation.stiffness_start = options.deformation_stiffness_start;

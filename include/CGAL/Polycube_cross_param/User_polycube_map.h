@@ -138,6 +138,9 @@ inline Pair_polycube_options default_pairing()
   o.distance_scale = 0.05;
   o.normal_weight = 1.0;
   o.neighbours = 64;
+  // The triangulated polycube fits its normals exactly: the normal fit of the pairing would run
+  // on every mesh; the shipped polycubes are measured without it.
+  o.normal_fit_rounds = 0;
   return o;
 }
 } // namespace user_polycube

@@ -191,6 +191,7 @@ struct Pairing_parameters
   bool nearest = true;
   std::size_t structure_rounds = 12;
   std::size_t structure_evaluations = 400; // candidate edits scored per attempt
+  std::size_t normal_fit_rounds = 0;       // rounds of fit_normals() once the structure is reached
   std::size_t max_work = 0;                // work units of the whole pairing; 0: no limit
   Deformation_parameters deformation;
 };
@@ -326,18 +327,29 @@ public:
   // candidate is followed by the chart-aware repair and scored by `structure_distance()`; the first
   // candidate that lowers the distance is kept, and the search starts again. The arcs of a chart
   // with a violation of the direction labeling (e.g. a wrong turning number) are candidates too.
-  // Nothing is tried when a source chart is missing on the target (the edits cannot create one);
-  // the search stops after `structure_evaluations` candidates scored (per call). Returns the final
+  // A source chart missing on the target is first grown (create_missing_charts()), kept when the
+  // distance falls; while one is still missing nothing else is tried (the edits cannot create
+  // one); the search stops after `structure_evaluations` candidates scored (per call). Returns the final
   // distance.
   std::size_t refine(std::vector<std::size_t>& id) const
   {
     std::size_t d = distance(id);
-    // The candidates move boundaries; they cannot create a chart the target lacks.
-    std::vector<bool> present(nc_, false);
-    for(std::size_t c : id)
-      present[c] = true;
-    if(std::find(present.begin(), present.end(), false) != present.end())
-      return d;
+    // The candidates move boundaries; they cannot create a chart the target lacks: the missing
+    // charts are grown first (kept when the distance falls), and nothing else is tried when one
+    // is still missing.
+    if(!all_present(id)) {
+      std::vector<std::size_t> trial = id;
+      if(create_missing_charts(trial)) {
+        repair_after_edit(trial);
+        const std::size_t t = distance(trial);
+        if(t < d) {
+          id = std::move(trial);
+          d = t;
+        }
+      }
+      if(!all_present(id))
+        return d;
+    }
     std::size_t scored = 0;
     auto exhausted = [&] { return scored >= p_.structure_evaluations; };
     for(std::size_t round = 0; round < p_.structure_rounds && d > 0 && !exhausted(); ++round) {
@@ -366,6 +378,79 @@ public:
       d = best_d;
     }
     return d;
+  }
+
+  // Mean misfit to the normals, sum of area (1 - n . d) over the total area, of chart ids `id` on
+  // the target (`target` true) or of the source's own charts.
+  double misfit(const std::vector<std::size_t>& id, bool target) const
+  {
+    const il::Face_graph& g = target ? gt_ : gs_;
+    charge(g.num_faces(), "normal misfit");
+    double m = 0;
+    for(std::size_t f = 0; f < g.num_faces(); ++f) {
+      const int l = ss_.charts[target ? id[f] : ss_.chart_of_face[f]].label;
+      m += g.areas[f] * (1.0 - g.normals[f][std::size_t(il::axis_of(l))] * il::sign_of(l));
+    }
+    return g.total_area > 0 ? m / g.total_area : 0.0;
+  }
+
+  // Once the target has the source's structure (distance 0) but fits its normals worse than the
+  // source fits its own (mean misfit()), the boundary faces whose normal fits a neighbouring
+  // chart (a source neighbour) clearly better, by more than 0.3 in n . d, are given to it: all
+  // such faces at once, then the better half, quarter, eighth (by gain) when the structure is
+  // lost; each trial is followed by the chart-aware repair and kept only when the structure stays
+  // the same and the misfit falls. At most `normal_fit_rounds` rounds; stops when the target fits
+  // as well as the source. A mesh paired with itself is left as it is (equal misfits). Returns
+  // the number of rounds kept.
+  std::size_t fit_normals(std::vector<std::size_t>& id) const
+  {
+    if(p_.normal_fit_rounds == 0)
+      return 0;
+    const double source_misfit = misfit(id, false);
+    std::size_t kept = 0;
+    auto fit = [&](std::size_t f, std::size_t c) {
+      const int l = ss_.charts[c].label;
+      return gt_.normals[f][std::size_t(il::axis_of(l))] * il::sign_of(l);
+    };
+    for(std::size_t round = 0; round < p_.normal_fit_rounds; ++round) {
+      const double m = misfit(id, true);
+      if(m <= source_misfit)
+        break;
+      charge(4 * id.size(), "normal fit moves");
+      std::vector<std::pair<double, std::pair<std::size_t, std::size_t>>> moves; // gain, face, chart
+      for(std::size_t f = 0; f < id.size(); ++f) {
+        const std::size_t a = id[f];
+        const double fa = fit(f, a);
+        double gain = 0.3;
+        std::size_t to = none;
+        for(std::size_t n : gt_.neighbor[f])
+          if(n != none && id[n] != a && adjacent_[a][id[n]] && fit(f, id[n]) - fa > gain) {
+            gain = fit(f, id[n]) - fa;
+            to = id[n];
+          }
+        if(to != none)
+          moves.push_back({gain, {f, to}});
+      }
+      if(moves.empty())
+        break;
+      std::stable_sort(moves.begin(), moves.end(),
+                       [](const auto& x, const auto& y) { return x.first > y.first; });
+      bool accepted = false;
+      for(std::size_t size = moves.size(), tries = 0; size > 0 && tries < 4 && !accepted; size /= 2, ++tries) {
+        std::vector<std::size_t> trial = id;
+        for(std::size_t i = 0; i < size; ++i)
+          trial[moves[i].second.first] = moves[i].second.second;
+        repair_after_edit(trial);
+        if(distance(trial) == 0 && misfit(trial, true) < m) {
+          id = std::move(trial);
+          accepted = true;
+        }
+      }
+      if(!accepted)
+        break;
+      ++kept;
+    }
+    return kept;
   }
 
   // structure_distance() of the direction labeling of the chart ids `id`.
@@ -432,21 +517,28 @@ private:
     const unsigned k = unsigned(std::max<std::size_t>(1, std::min(p_.neighbours, pts.size())));
     for(std::size_t f = 0; f < gt_.num_faces(); ++f) {
       const auto c = centroid(gt_, f);
-      Search search(tree, P(c[0], c[1], c[2]), k, 0, true, dist);
+      // The k nearest samples, unsorted (last argument) (sorting all k costs more than the rest of the loop);
+      // the least distance per chart, then the charts by that distance (nearest first).
+      Search search(tree, P(c[0], c[1], c[2]), k, 0, true, dist, false);
       double dmax = 0;
+      std::vector<std::pair<std::size_t, double>>& list = cand_[f];
       for(const auto& it : search) {
         const std::size_t ch = ss_.chart_of_face[it.first];
         const double d = std::sqrt(it.second);
         dmax = std::max(dmax, d);
         bool found = false;
-        for(auto& cd : cand_[f])
+        for(auto& cd : list)
           if(cd.first == ch) {
+            cd.second = std::min(cd.second, d);
             found = true;
             break;
           }
         if(!found)
-          cand_[f].emplace_back(ch, d);
+          list.emplace_back(ch, d);
       }
+      std::sort(list.begin(), list.end(), [](const std::pair<std::size_t, double>& a, const std::pair<std::size_t, double>& b) {
+        return a.second < b.second || (a.second == b.second && a.first < b.first);
+      });
       far_[f] = dmax + 2 * p_.distance_scale * diag_;
     }
   }
@@ -594,6 +686,80 @@ private:
       }
     }
     return out;
+  }
+
+  bool all_present(const std::vector<std::size_t>& id) const
+  {
+    std::vector<bool> present(nc_, false);
+    for(std::size_t c : id)
+      present[c] = true;
+    return std::find(present.begin(), present.end(), false) == present.end();
+  }
+
+  // Every chart id the target lacks is grown as one region: from the face of least cost for it,
+  // the neighbouring faces of least cost whose normal lies within about 66 degrees of the chart's
+  // direction, until the region has the chart's share of the source's area; faces are taken only
+  // from charts that keep at least half of their own faces. Returns true when a chart was grown.
+  bool create_missing_charts(std::vector<std::size_t>& id) const
+  {
+    const std::size_t nf = id.size();
+    std::vector<std::size_t> count(nc_, 0);
+    std::vector<double> share(nc_, 0);
+    for(std::size_t c : id)
+      ++count[c];
+    for(std::size_t f = 0; f < gs_.num_faces() && f < ss_.chart_of_face.size(); ++f)
+      if(ss_.chart_of_face[f] < nc_ && gs_.total_area > 0)
+        share[ss_.chart_of_face[f]] += gs_.areas[f] / gs_.total_area;
+    const std::vector<std::size_t> initial = count;
+    bool grown = false;
+    for(std::size_t c = 0; c < nc_; ++c) {
+      if(count[c] > 0)
+        continue;
+      charge(8 * nf, "growing a missing chart");
+      const int l = ss_.charts[c].label;
+      const std::size_t axis = std::size_t(il::axis_of(l));
+      const double sign = il::sign_of(l);
+      auto fits = [&](std::size_t f) { return gt_.normals[f][axis] * sign >= 0.4; };
+      auto can_take = [&](std::size_t f) {
+        return id[f] != c && count[id[f]] > 1 && 2 * (count[id[f]] - 1) >= initial[id[f]];
+      };
+      std::size_t seed = none;
+      double best = std::numeric_limits<double>::infinity();
+      for(std::size_t f = 0; f < nf; ++f)
+        if(fits(f) && can_take(f)) {
+          const double v = cost(f, c);
+          if(v < best) {
+            best = v;
+            seed = f;
+          }
+        }
+      if(seed == none)
+        continue;
+      const double want = share[c] * gt_.total_area;
+      double area = 0;
+      using Item = std::pair<double, std::size_t>;
+      std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+      std::vector<bool> queued(nf, false);
+      q.push({best, seed});
+      queued[seed] = true;
+      while(!q.empty() && area < want) {
+        const std::size_t f = q.top().second;
+        q.pop();
+        if(!can_take(f))
+          continue;
+        --count[id[f]];
+        id[f] = c;
+        ++count[c];
+        area += gt_.areas[f];
+        for(std::size_t n : gt_.neighbor[f])
+          if(n != none && !queued[n] && fits(n)) {
+            queued[n] = true;
+            q.push({cost(n, c), n});
+          }
+      }
+      grown = true;
+    }
+    return grown;
   }
 
   // Every chart id gets at least one face: the face of least cost for it.
@@ -851,7 +1017,8 @@ inline Pairing_result pair_labeling(const il::Face_graph& gs, const il::Chart_st
   auto attempt = [&](std::vector<std::size_t> id, const std::string& route) {
     ++best.attempts;
     pairing.repair(id);
-    pairing.refine(id);
+    if(pairing.refine(id) == 0)
+      pairing.fit_normals(id);
     std::vector<int> labels = pairing.directions(id);
     const Labeling_check chk = il::check(gt, labels);
     const il::Chart_structure st = il::analyse_charts(gt, labels);

@@ -100,18 +100,24 @@ public:
   }
 
   // The nearest of the k nearest points whose normal makes a dot product of at least `min_dot`
-  // with `n`, or no_index.
+  // with `n`, or no_index (the k points are searched unsorted; ties go to the lower index).
   std::size_t find(const Point3& q, const Point3& n, std::size_t k, double min_dot) const
   {
     Search::Distance dist(pmap_);
     Search search(*tree_, P(q[0], q[1], q[2]), unsigned(std::max<std::size_t>(1, std::min(k, pts_.size()))), 0, true,
-                  dist);
+                  dist, false);
+    std::size_t best = il::no_index;
+    double best_d = 0;
     for(const auto& it : search) {
       const Point3& m = normals_[it.first];
-      if(m[0] * n[0] + m[1] * n[1] + m[2] * n[2] >= min_dot)
-        return it.first;
+      if(m[0] * n[0] + m[1] * n[1] + m[2] * n[2] < min_dot)
+        continue;
+      if(best == il::no_index || it.second < best_d || (it.second == best_d && it.first < best)) {
+        best = it.first;
+        best_d = it.second;
+      }
     }
-    return il::no_index;
+    return best;
   }
 
 private:
@@ -149,6 +155,7 @@ inline std::vector<Point3> deform_onto(const il::Face_graph& gs, std::vector<Poi
   const Normal_compatible_search target_search(gt.points, tn);
   // Each direction of the correspondence carries the same total weight.
   const double back_weight = double(n) / double(gt.num_vertices());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   for(std::size_t it = 0; it < p.iterations; ++it) {
     const double t = p.iterations > 1 ? double(it) / double(p.iterations - 1) : 1.0;
     const double alpha = p.stiffness_start * std::pow(p.stiffness_end / p.stiffness_start, t);
@@ -186,7 +193,12 @@ inline std::vector<Point3> deform_onto(const il::Face_graph& gs, std::vector<Poi
     const int dim = static_cast<int>(n);
     Eigen::SparseMatrix<double> A(dim, dim);
     A.setFromTriplets(trip.begin(), trip.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+    // The matrix keeps its pattern (the diagonal and the source's edges) over the iterations:
+    // its symbolic analysis (ordering, elimination tree) is done once, only the numeric
+    // factorisation every iteration (the weights and alpha change).
+    if(it == 0)
+      solver.analyzePattern(A);
+    solver.factorize(A);
     if(solver.info() != Eigen::Success)
       break;
     Eigen::MatrixXd b(dim, 3);
