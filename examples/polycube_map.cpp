@@ -60,13 +60,20 @@ int main(int argc, char** argv)
   app.add_option("--relax", options.relaxation_iterations, "Newton iterations of the relaxation per chart (0: none)");
   app.add_option("--global-relax", options.global_relaxation_iterations,
                  "Newton iterations of the relaxation of the whole map (0: none)");
+  app.add_option("--relax-tolerance", options.relaxation_tolerance,
+                 "relative energy gain below which the relaxation of a chart stops");
+  app.add_option("--global-relax-tolerance", options.global_relaxation_tolerance,
+                 "relative energy gain below which the relaxation of the whole map stops (default 1e-3)");
   app.add_option("--optimize-planes", options.optimize_plane_coordinates,
                  "plane coordinates as unknowns of the relaxation of the whole map (0/1, default 1)");
   // The program's defaults differ from the library's: the angle-and-area energy and a subdivision
   // of coarse meshes to 10000 faces (median E_angle over the certified shared meshes 1.222 instead
-  // of 1.326 with the library's symmetric Dirichlet energy on the input faces).
+  // of 1.326 with the library's symmetric Dirichlet energy on the input faces), and the whole-map
+  // relaxation stopped below 1e-3 relative gain instead of 1e-4 (spot remeshed to 181k faces:
+  // its whole-map solve 27.1 -> 19.0 s CPU, E_angle 1.1416 -> 1.1427).
   std::string energy = "angle_and_area";
   options.minimum_faces = 10000;
+  options.global_relaxation_tolerance = 1e-3;
   app.add_option("--energy", energy, "energy of the relaxation of the whole map: angle_and_area (default) or symmetric_dirichlet")
       ->check(CLI::IsMember({"symmetric_dirichlet", "angle_and_area"}));
   app.add_option("--area-weight", options.area_weight, "weight of E_area against E_angle in the angle_and_area energy");
@@ -250,6 +257,8 @@ int main(int argc, char** argv)
     }
     report["options"] = {{"energy", energy}, {"area_weight", options.area_weight},
                          {"minimum_faces", options.minimum_faces},
+                         {"relaxation_tolerance", options.relaxation_tolerance},
+                         {"global_relaxation_tolerance", options.global_relaxation_tolerance},
                          {"optimize_plane_coordinates", options.optimize_plane_coordinates}};
     std::ofstream(out_dir + "/report.json") << report.dump(2) << '\n';
     std::cerr << "[polycube_map] bijective " << (c.bijective ? "yes" : "NO") << ", flipped " << c.flipped

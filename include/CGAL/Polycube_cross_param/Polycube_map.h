@@ -13,6 +13,7 @@
 #include <CGAL/Polycube_cross_param/Polycube_labeling.h>
 #include <CGAL/Polycube_cross_param/Polycube_map_certificate.h>
 #include <CGAL/Polycube_cross_param/Polycube_map_error.h>
+#include <CGAL/Polycube_cross_param/internal/Compatible_remeshing/projected_barycentric.h>
 #include <CGAL/Polycube_cross_param/internal/Polycube_map/Map_builder.h>
 
 #include <CGAL/AABB_traits.h>
@@ -71,12 +72,19 @@ struct Polycube_map_options
   /// Maximum number of projected-Newton iterations of the relaxation of every chart on its own
   /// (the symmetric Dirichlet energy with the polycube edges fixed, per-triangle Hessians made
   /// positive semidefinite, a line search that no triangle flips in; a chart stops when an
-  /// iteration lowers its energy by less than 1e-4 relative); 0 skips it.
+  /// iteration lowers its energy by less than `relaxation_tolerance` relative); 0 skips it.
   int relaxation_iterations = 100;
   /// Maximum number of projected-Newton iterations of the relaxation of the whole map that
   /// follows (the same energy, the vertices on polycube edges sliding along them when
-  /// `slide_boundary` is set; stops below 1e-4 relative gain); 0 skips it.
+  /// `slide_boundary` is set; stops below `global_relaxation_tolerance` relative gain); 0 skips it.
   int global_relaxation_iterations = 60;
+  /// The relaxation of a chart stops after the first Newton iteration that lowers its energy by
+  /// less than this fraction.
+  double relaxation_tolerance = 1e-4;
+  /// The relaxation of the whole map stops after the first Newton iteration that lowers its
+  /// energy by less than this fraction (its iterations cost a factorisation or conjugate-gradient
+  /// solves of the whole system, the most expensive part of a large map).
+  double global_relaxation_tolerance = 1e-4;
   /// Let the vertices on polycube edges slide along them in the relaxation (each between its
   /// neighbours on the edge); false keeps their arc-length positions.
   bool slide_boundary = true;
@@ -285,6 +293,8 @@ public:
       b.energy.mips = 1;
       b.energy.area = options.area_weight;
     }
+    b.chart_tolerance = options.relaxation_tolerance;
+    b.tolerance = options.global_relaxation_tolerance;
     b.subdivide(options.minimum_faces);
     for(const Labeling_edge& e : check.edges)
       b.labeling_edges.emplace_back(e.first_vertex, e.last_vertex, e.axis, e.direction, e.free, e.chart_a, e.chart_b);
@@ -513,15 +523,7 @@ private:
       return vertex_location_[v].second;
     // The vertex is on the border of `of` too: project it.
     const auto& t = input_face_points_[of];
-    const Point_3 p = refined_.point(vi(v));
-    const auto n = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
-    const double nn = n.squared_length();
-    if(!(nn > 0))
-      return {{1.0 / 3, 1.0 / 3, 1.0 / 3}};
-    std::array<double, 3> b{{CGAL::cross_product(t[1] - p, t[2] - p) * n / nn,
-                             CGAL::cross_product(t[2] - p, t[0] - p) * n / nn, 0}};
-    b[2] = 1 - b[0] - b[1];
-    return b;
+    return internal::projected_barycentric(t[0], t[1], t[2], refined_.point(vi(v)));
   }
 
   Polycube_map_options options_;

@@ -227,6 +227,8 @@ public:
   std::vector<double> imposed_face_coordinates;
   // The energies of the relaxation: of every chart on its own, and of the whole map.
   Map_energy chart_energy, energy;
+  // The relative energy gains below which the relaxation of a chart and of the whole map stop.
+  double chart_tolerance = 1e-4, tolerance = 1e-4;
 
   Builder(std::vector<P3> points, std::vector<std::array<std::size_t, 3>> faces, std::vector<std::size_t> chart_of_face,
           std::vector<int> chart_labels)
@@ -1042,7 +1044,7 @@ public:
     const double E0 = P.symmetric_dirichlet(x, nullptr);
     if(const char* dump = std::getenv("PCP_MAP_DUMP"))
       P.save(dump, x);
-    const int done = minimize_projected_newton(P, x, iterations, 1e-4, energy);
+    const int done = minimize_projected_newton(P, x, iterations, tolerance, energy);
     for(std::size_t v = 0; v < m.points.size(); ++v)
       for(std::size_t a = 0; a < 3; ++a)
         if(var[v][a] != none_)
@@ -1928,7 +1930,7 @@ private:
       x[i] = image[coords[i].first][std::size_t(coords[i].second)];
     const std::vector<double> x0 = x;
     const double E0 = P.symmetric_dirichlet(x, nullptr);
-    const int done = minimize_projected_newton(P, x, iterations, 1e-4, chart_energy);
+    const int done = minimize_projected_newton(P, x, iterations, chart_tolerance, chart_energy);
     for(std::size_t i = 0; i < coords.size(); ++i)
       image[coords[i].first][std::size_t(coords[i].second)] = x[i];
     const bool reverted = non_positive(faces) > 0;
