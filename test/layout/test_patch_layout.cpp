@@ -2,14 +2,19 @@
 // and mapping, the specific error codes, and a stress test of random configurations.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "layout_test_util.h"
+#include "test_support.h"
+
+#include <CGAL/Polycube_cross_param/Polycube_io.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <random>
 #include <set>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -34,6 +39,28 @@ PCP::Polycube box(int a, int b, int c, double sx, double sy, double sz)
   return PCP::Polycube(L, v);
 }
 
+// L.map(k, q), or a test failure naming the point, the patch located and its region when the
+// image is not on the other polycube (false then).
+bool map_checked(const Layout& L, int k, const PCP::Polycube_point& q, PCP::Polycube_point& image)
+{
+  try {
+    image = L.map(k, q);
+    return true;
+  } catch(const PCP::Error& e) {
+    const PCP::Layout_location l = L.locate(k, q);
+    const PCP::Layout_patch& t = L.patches()[l.patch];
+    std::string region = std::to_string(t.plane);
+    for(std::size_t x : t.developed_planes)
+      region += " + " + std::to_string(x);
+    ADD_FAILURE() << "map(" << k << ") of squarelet " << static_cast<std::size_t>(q.squarelet)
+                  << " (" << q.s << ", " << q.t << ") in plane "
+                  << L.surface(k).plane_map()[q.squarelet] << ": patch " << l.patch
+                  << " of region " << region << ", barycentric (" << l.barycentric[0] << ", "
+                  << l.barycentric[1] << ", " << l.barycentric[2] << "): " << e.what();
+    return false;
+  }
+}
+
 // Checks that do not use the layout's own checker: every plane (or group of planes developed
 // together) is covered exactly by its patches on both polycubes (sum of positive areas equals
 // the planes' area), features sit at
@@ -52,7 +79,16 @@ void independent_checks(const Layout& L, const Features& f, std::mt19937& rng)
         plane_area[p] += (Lu[g[u] + 1] - Lu[g[u]]) * (Lv[g[v] + 1] - Lv[g[v]]);
       }
     const PCP::internal::Patch_layout_impl::Plane_geometry<Surface> geometry(s);
-    std::vector<std::size_t> partner(s.planes().size(), static_cast<std::size_t>(-1));
+    // Planes developed together (a patch's plane with its developed planes) form one group; a
+    // plane split between two regions joins their groups.
+    std::vector<std::size_t> group(s.planes().size());
+    for(std::size_t p = 0; p < group.size(); ++p)
+      group[p] = p;
+    auto root = [&group](std::size_t p) {
+      while(group[p] != p)
+        p = group[p] = group[group[p]];
+      return p;
+    };
     std::vector<std::pair<std::size_t, double>> own_area;
     for(const PCP::Layout_patch& t : L.patches()) {
       // Developed coordinates (the plane's own raw (u, v) for a single-plane patch).
@@ -67,21 +103,16 @@ void independent_checks(const Layout& L, const Features& f, std::mt19937& rng)
       EXPECT_GT(det, 0.0);
       own_area.push_back({t.plane, 0.5 * det});
       for(std::size_t q : t.developed_planes)
-        partner[q] = t.plane;
+        group[root(q)] = root(t.plane);
     }
-    // A patch of the rest of a locally developed plane counts for the region of its centre.
     for(const auto& pa : own_area)
-      patch_area[partner[pa.first] != static_cast<std::size_t>(-1) ? partner[pa.first]
-                                                                   : pa.first] += pa.second;
-    for(std::size_t p = 0; p < s.planes().size(); ++p) {
-      if(partner[p] != static_cast<std::size_t>(-1)) { // a developed region: all its planes' area
-        plane_area[partner[p]] += plane_area[p];
-        plane_area[p] = 0;
-      }
-    }
+      patch_area[root(pa.first)] += pa.second;
+    std::vector<double> group_area(s.planes().size(), 0.0);
     for(std::size_t p = 0; p < s.planes().size(); ++p)
-      EXPECT_NEAR(patch_area[p], plane_area[p], 1e-9 * (plane_area[p] + 1))
-          << "plane " << p << " polycube " << k;
+      group_area[root(p)] += plane_area[p];
+    for(std::size_t p = 0; p < s.planes().size(); ++p)
+      EXPECT_NEAR(patch_area[p], group_area[p], 1e-9 * (group_area[p] + 1))
+          << "plane group " << p << " polycube " << k;
   }
   for(std::size_t i = 0; i < f.pairs.size(); ++i) {
     const PCP::Layout_vertex& v = L.vertices()[L.feature_vertex(i)];
@@ -91,9 +122,11 @@ void independent_checks(const Layout& L, const Features& f, std::mt19937& rng)
     EXPECT_EQ(v.position[0][2], p0.z());
     EXPECT_EQ(v.position[1][1], p1.y());
     // The feature maps onto its partner.
-    const PCP::Polycube_point m = L.map(0, f.p0[f.pairs[i].first]);
+    PCP::Polycube_point m;
+    if(!map_checked(L, 0, f.p0[f.pairs[i].first], m))
+      continue;
     const auto q = L.surface(1).point(m);
-    EXPECT_LT(std::sqrt(CGAL::squared_distance(q, p1)), 1e-9);
+    EXPECT_LT(std::sqrt(CGAL::squared_distance(q, p1)), 1e-9) << "feature " << i;
   }
   std::uniform_int_distribution<std::size_t> sq(0, L.surface(0).number_of_squarelets() - 1);
   std::uniform_real_distribution<double> st(0, 1);
@@ -102,7 +135,9 @@ void independent_checks(const Layout& L, const Features& f, std::mt19937& rng)
     q.squarelet = Surface::face_descriptor(static_cast<Surface::Mesh::size_type>(sq(rng)));
     q.s = st(rng);
     q.t = st(rng);
-    const PCP::Polycube_point back = L.map(1, L.map(0, q));
+    PCP::Polycube_point there, back;
+    if(!map_checked(L, 0, q, there) || !map_checked(L, 1, there, back))
+      continue;
     EXPECT_LT(std::sqrt(CGAL::squared_distance(L.surface(0).point(back), L.surface(0).point(q))),
               1e-8);
   }
@@ -555,6 +590,7 @@ TEST(PatchLayout, OptimizationLowersEnergy)
 struct Stress_result
 {
   std::size_t valid = 0, specific = 0, invalid = 0, soft = 0, local = 0;
+  std::size_t unexpected = 0; // errors other than Patch_layout_error (test failures)
   std::size_t on_edges = 0; // feature points on a polycube edge or corner in the valid layouts
   std::map<int, std::size_t> codes;
   std::map<std::size_t, std::size_t> strategies;
@@ -573,6 +609,7 @@ Stress_result stress(const PCP::Patch_layout_options& base, bool independent,
       add_cross_plane_features(rng, pair.s0, pair.s1, 1 + c % cross_plane, f);
     if(edges)
       add_edge_features(rng, pair.s0, pair.s1, 1 + c % 2, c % 4, f);
+    SCOPED_TRACE("configuration " + std::to_string(c));
     try {
       PCP::Patch_layout_options o = base;
       o.check_result = false; // the test checks
@@ -606,6 +643,9 @@ Stress_result stress(const PCP::Patch_layout_options& base, bool independent,
       if(r.codes[static_cast<int>(e.code())]++ < 3 && cross_plane > 0)
         std::cout << "[ layout  ]   configuration " << c << ": " << e.what() << '\n';
       EXPECT_NE(e.code(), PCP::Patch_layout_error_code::invalid_result);
+    } catch(const PCP::Error& e) { // not a layout error: a failure of the construction itself
+      ++r.unexpected;
+      ADD_FAILURE() << "configuration " << c << ": " << e.what();
     }
   }
   return r;
@@ -647,10 +687,11 @@ TEST(PatchLayout, StressCrossPlaneConfigurations)
       refused = kv.second;
   EXPECT_EQ(r.invalid, 0u);
   std::cout << "[ layout  ]   refused (feature_plane_mismatch): " << refused << '\n';
-  // Measured 178 (174 before the rest of a plane cut into pieces was developed with the centre
-  // and the pairs of planes were tried in other orders; 121 with whole planes only, 0 before
-  // developments).
-  EXPECT_GE(r.valid, 178u);
+  // Measured 187 (178 before a plane of a developed region could give its cells near another
+  // plane to that plane's region, 174 before the rest of a plane cut into pieces was developed
+  // with the centre and the pairs of planes were tried in other orders; 121 with whole planes
+  // only, 0 before developments).
+  EXPECT_GE(r.valid, 187u);
   EXPECT_GT(r.local, 0u); // some of them only through a local development
 }
 
@@ -659,18 +700,76 @@ TEST(PatchLayout, StressCrossPlaneConfigurations)
 // or, one configuration in four, at the same polycube corner on both (issue 7 Deliver 5): a
 // feature on an edge splits the boundary path there or lies on the common line of its two
 // planes developed together; its paths leave it into both planes. Never an invalid layout.
-// Disabled: run at the end of the sixth session, one of the first ten configurations throws
-// Polycube_error point_not_on_surface (a Polycube_surface::locate() of a position off the
-// polycube, most likely Patch_layout::map() in independent_checks); not yet investigated. The
-// small cases of FeaturesOnEdgesAndCorners pass; a similar sweep without the independent checks
-// gave 123 of 200 valid and 0 invalid.
+// Disabled. The sixth session's Polycube_error point_not_on_surface came from
+// Patch_layout::map(): a developed point on the border of a region, rounded just outside it, was
+// lifted onto the centre's plane outside the surface (Unfolding::lift() now takes the nearest
+// point of the region). Seventh session: 163 of 200 valid by the checker, 37 specific errors
+// (34 feature_plane_mismatch, 3 construction_failed), 0 invalid, no error of another kind; but
+// in configurations 57, 61, 110 and 146 independent_checks() finds a patch with a negative
+// developed area and a plane group whose patch areas do not add up. Not yet decided whether the
+// layouts or this test's development (whole planes, no restriction: a vertex on a leaf adjacent
+// to another leaf may be developed with the wrong one) are wrong.
 TEST(PatchLayout, DISABLED_StressEdgeAndCornerConfigurations)
 {
   const Stress_result r = stress(PCP::Patch_layout_options(), true, 2, true);
   print("with 1-2 cross-plane pairs and 1-2 pairs on polycube edges or a corner", r);
   EXPECT_EQ(r.invalid, 0u);
-  EXPECT_GE(r.valid, 110u);
+  EXPECT_EQ(r.unexpected, 0u);
+  EXPECT_GE(r.valid, 163u);
   EXPECT_GT(r.on_edges, 100u); // many valid layouts hold features on edges
+}
+
+// The layout inputs of the real camel/horse pair (written from `compute_feature_cross_map()`
+// on camel_closed_cgal.off -> horse_closed_vhacd.off through data/polycubes/camel_horse.polycube
+// with test/data/features/camel_horse_N.txt): the source polycube with its fitted grid lines
+// and, per pair, the source feature's image and the preimage of the target feature's image
+// (squarelet, s, t), at commit dcc73ed's cross map. 6 and 12 pairs: valid, exact, and every map
+// lands on the surface. 24 pairs: still refused (pair 13, planes 11 and 18 already in two
+// developed regions), which must stay that specific code until it is built.
+TEST(PatchLayout, CamelHorseLayoutInputs)
+{
+  for(int n : {6, 12, 24}) {
+    SCOPED_TRACE(n);
+    std::ifstream in(pcp_test::test_data("features/camel_horse_" + std::to_string(n) +
+                                         "_layout_input.txt"));
+    ASSERT_TRUE(in.good());
+    std::stringstream head;
+    std::string line;
+    while(std::getline(in, line) && line.rfind("points", 0) != 0)
+      head << line << '\n';
+    const Surface s(PCP::read_polycube(head, "camel_horse layout input"));
+    std::size_t m = 0;
+    std::istringstream(line.substr(6)) >> m;
+    Features f;
+    for(std::size_t i = 0; i < m; ++i) {
+      std::size_t a = 0, b = 0;
+      PCP::Polycube_point x, y;
+      in >> a >> x.s >> x.t >> b >> y.s >> y.t;
+      x.squarelet = Surface::face_descriptor(static_cast<Surface::Mesh::size_type>(a));
+      y.squarelet = Surface::face_descriptor(static_cast<Surface::Mesh::size_type>(b));
+      f.pairs.push_back({i, i});
+      f.p0.push_back(x);
+      f.p1.push_back(y);
+    }
+    ASSERT_TRUE(in.good());
+    ASSERT_EQ(m, static_cast<std::size_t>(n));
+    try {
+      const Layout L(s, s, f.p0, f.p1, f.pairs);
+      const PCP::Layout_validity v = L.validity();
+      EXPECT_TRUE(v.valid) << v.problem;
+      std::mt19937 rng(5);
+      independent_checks(L, f, rng);
+      std::cout << "[ layout  ] camel/horse " << n << " pairs: " << L.patches().size()
+                << " patches, " << L.number_of_developed_regions() << " developed regions ("
+                << L.number_of_local_developments() << " local), "
+                << L.number_of_soft_constraints() << " soft constraints\n";
+    } catch(const PCP::Patch_layout_error& e) {
+      if(n == 24 && e.code() == PCP::Patch_layout_error_code::feature_plane_mismatch)
+        std::cout << "[ layout  ] camel/horse 24 pairs refused: " << e.what() << '\n';
+      else
+        ADD_FAILURE() << e.what();
+    }
+  }
 }
 
 // Each strategy alone: how many configurations it solves (none may return an invalid layout).

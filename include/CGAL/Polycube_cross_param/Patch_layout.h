@@ -1200,15 +1200,117 @@ private:
     return true;
   }
 
+  // The first strip of plane q (strip_candidates(), smallest first) that the centre c with its
+  // leaves `ls` (restricted by `rs`) can develop locally (local_development_problem() empty), in
+  // `S`; false when none can, with the last candidate's problem in `why` (unchanged when plane q
+  // offers no candidate). The rest of q is a region of its own, or (rest_centre not npos) stays
+  // in the region of rest_centre with the leaves rest_leaves restricted by rest_rs.
+  bool first_embedded_strip(
+      std::size_t c, const std::vector<std::size_t>& ls,
+      const std::map<std::size_t, internal::Patch_layout_impl::Cell_set>& rs, std::size_t q,
+      const std::vector<std::array<internal::Patch_layout_impl::P3, 2>>& fpos,
+      const std::vector<std::array<std::vector<std::size_t>, 2>>& fplanes,
+      internal::Patch_layout_impl::Cell_set& S, std::string& why, std::size_t rest_centre = internal::Patch_layout_impl::npos,
+      const std::vector<std::size_t>& rest_leaves = {},
+      const std::map<std::size_t, internal::Patch_layout_impl::Cell_set>& rest_rs = {}) const
+  {
+    for(const internal::Patch_layout_impl::Cell_set& T :
+        strip_candidates(c, q, points_in(c, q, fpos, fplanes))) {
+      std::string w =
+          local_development_problem(c, ls, rs, q, T, fpos, rest_centre, rest_leaves, rest_rs);
+      if(w.empty()) {
+        S = T;
+        return true;
+      }
+      why = w;
+    }
+    return false;
+  }
+
+  // Why the cells Sc of plane c and Sq of plane q (adjacent) cannot be a region centred on c, the
+  // rest of c staying in the region of cc (leaves lc restricted by rc) and the rest of q in the
+  // region of cq (leaves lq, restricted by rq): a development not embedded on a polycube, a rest
+  // empty or not connected, a feature pair on a cut or with its two points in two of the three
+  // regions.
+  std::string two_strip_problem(
+      std::size_t c, const internal::Patch_layout_impl::Cell_set& Sc, std::size_t q,
+      const internal::Patch_layout_impl::Cell_set& Sq, std::size_t cc,
+      const std::vector<std::size_t>& lc,
+      std::map<std::size_t, internal::Patch_layout_impl::Cell_set> rc, std::size_t cq,
+      const std::vector<std::size_t>& lq,
+      std::map<std::size_t, internal::Patch_layout_impl::Cell_set> rq,
+      const std::vector<std::array<internal::Patch_layout_impl::P3, 2>>& fpos) const
+  {
+    using namespace internal::Patch_layout_impl;
+    std::array<Cell_set, 2> rest;
+    const std::array<std::size_t, 2> pl{{c, q}};
+    const std::array<const Cell_set*, 2> S{{&Sc, &Sq}};
+    for(int i = 0; i < 2; ++i) {
+      const Cell_set& all = geometry_[0]->cells(pl[i]);
+      std::set_difference(all.begin(), all.end(), S[i]->begin(), S[i]->end(),
+                          std::inserter(rest[i], rest[i].end()));
+      if(rest[i].empty())
+        return "no cell of plane " + std::to_string(pl[i]) + " left outside the strip";
+      Cell_set seen{*rest[i].begin()};
+      std::vector<std::pair<int, int>> stack{*rest[i].begin()};
+      while(!stack.empty()) {
+        const std::pair<int, int> x = stack.back();
+        stack.pop_back();
+        for(const std::pair<int, int>& y :
+            {std::make_pair(x.first + 1, x.second), std::make_pair(x.first - 1, x.second),
+             std::make_pair(x.first, x.second + 1), std::make_pair(x.first, x.second - 1)})
+          if(rest[i].count(y) && seen.insert(y).second)
+            stack.push_back(y);
+      }
+      if(seen.size() != rest[i].size())
+        return "the rest of plane " + std::to_string(pl[i]) + " is not connected";
+    }
+    rc[c] = rest[0];
+    rq[q] = rest[1];
+    std::array<Unfolding<Surface>, 2> N, A, B, Rc, Rq;
+    for(int k = 0; k < 2; ++k) {
+      N[k] = Unfolding<Surface>(*geometry_[k], c, std::vector<std::size_t>{q},
+                                std::map<std::size_t, Cell_set>{{c, Sc}, {q, Sq}});
+      A[k] = Unfolding<Surface>(*geometry_[k], cc, lc, rc);
+      B[k] = Unfolding<Surface>(*geometry_[k], cq, lq, rq);
+      Rc[k] = Unfolding<Surface>(*geometry_[k], c, std::vector<std::size_t>(),
+                                 std::map<std::size_t, Cell_set>{{c, rest[0]}});
+      Rq[k] = Unfolding<Surface>(*geometry_[k], q, std::vector<std::size_t>(),
+                                 std::map<std::size_t, Cell_set>{{q, rest[1]}});
+      for(const Unfolding<Surface>* u : {&N[k], &A[k], &B[k]}) {
+        const std::string w = u->problem();
+        if(!w.empty())
+          return "two strips: " + w;
+      }
+    }
+    for(std::size_t j = 0; j < fpos.size(); ++j) {
+      std::array<int, 2> r{{0, 0}};
+      for(int k = 0; k < 2; ++k) {
+        const P3& x = fpos[j][k];
+        if(N[k].contains(x) && (Rc[k].contains(x) || Rq[k].contains(x)))
+          return "feature pair " + std::to_string(j) + " lies on the cut of a strip";
+        r[k] = N[k].contains(x) ? 1 : (A[k].contains(x) ? 2 : (B[k].contains(x) ? 3 : 0));
+      }
+      if(r[0] != r[1] && (r[0] == 1 || r[1] == 1 || (r[0] >= 2 && r[1] >= 2)))
+        return "feature pair " + std::to_string(j) + " would lie in two regions";
+    }
+    return std::string();
+  }
+
   // Why the centre c with its leaves `ls` (restricted by `rs`) and the cells S of plane q cannot
   // be a region (the rest of q another one): a development not embedded on a polycube, the rest
   // of q empty or not connected, or a feature pair with a point on the cut between S and the
-  // rest or with its two points in that region and in the rest of q.
+  // rest or with its two points in that region and in the rest of q. With rest_centre not npos,
+  // the rest of q stays in the region of rest_centre and leaves rest_leaves (restricted by
+  // rest_rs; q among them or their centre), which must stay embedded too, and no feature pair may
+  // then have its two points in that region and in the one of c.
   std::string local_development_problem(
       std::size_t c, const std::vector<std::size_t>& ls,
       const std::map<std::size_t, internal::Patch_layout_impl::Cell_set>& rs, std::size_t q,
       const internal::Patch_layout_impl::Cell_set& S,
-      const std::vector<std::array<internal::Patch_layout_impl::P3, 2>>& fpos) const
+      const std::vector<std::array<internal::Patch_layout_impl::P3, 2>>& fpos,
+      std::size_t rest_centre = internal::Patch_layout_impl::npos, const std::vector<std::size_t>& rest_leaves = {},
+      const std::map<std::size_t, internal::Patch_layout_impl::Cell_set>& rest_rs = {}) const
   {
     using namespace internal::Patch_layout_impl;
     const Cell_set& all = geometry_[0]->cells(q);
@@ -1232,18 +1334,21 @@ private:
       if(seen.size() != rest.size())
         return "the rest of plane " + std::to_string(q) + " is not connected";
     }
-    std::array<Unfolding<Surface>, 2> U, R;
-    std::map<std::size_t, Cell_set> in_s = rs, in_rest;
+    std::array<Unfolding<Surface>, 2> U, R, B;
+    std::map<std::size_t, Cell_set> in_s = rs, in_rest, in_b = rest_rs;
     in_s[q] = S;
     in_rest[q] = rest;
+    in_b[q] = rest;
     std::vector<std::size_t> all_leaves = ls;
     all_leaves.push_back(q);
     for(int k = 0; k < 2; ++k) {
       U[k] = Unfolding<Surface>(*geometry_[k], c, all_leaves, in_s);
       R[k] = Unfolding<Surface>(*geometry_[k], q, std::vector<std::size_t>(), in_rest);
+      if(rest_centre != npos)
+        B[k] = Unfolding<Surface>(*geometry_[k], rest_centre, rest_leaves, in_b);
       std::string w = U[k].problem();
       if(w.empty())
-        w = R[k].problem();
+        w = (rest_centre != npos ? B[k] : R[k]).problem();
       if(!w.empty())
         return "local " + w;
     }
@@ -1256,6 +1361,8 @@ private:
           return "feature pair " + std::to_string(j) + " lies on the cut of plane " +
                  std::to_string(q);
         r[k] = in_u ? 1 : (in_r ? 2 : 0);
+        if(rest_centre != npos && r[k] == 0 && B[k].contains(x))
+          r[k] = 2;
       }
       if(r[0] != r[1] && (r[0] == 2 || r[1] == 2))
         return "feature pair " + std::to_string(j) + " would lie in two regions";
@@ -1291,8 +1398,30 @@ private:
     // a region of its own), by leaf plane; and the centres of such regions.
     std::map<std::size_t, Cell_set> partial;
     std::set<std::size_t> partial_centres;
+    // The centre of the region holding the cells `partial` of a plane. The rest of the plane is
+    // a region of its own when that is its centre[] too, else it stays in the region of its
+    // centre[] (a plane in two developed regions).
+    std::map<std::size_t, std::size_t> partial_owner;
     auto in_partial = [&](std::size_t x) {
       return partial.count(x) != 0 || partial_centres.count(x) != 0;
+    };
+    auto rest_of = [&](std::size_t x) {
+      const Cell_set& all = geometry_[0]->cells(x);
+      Cell_set r;
+      std::set_difference(all.begin(), all.end(), partial[x].begin(), partial[x].end(),
+                          std::inserter(r, r.end()));
+      return r;
+    };
+    // The cells kept by the planes of the region centred at c (its centre and leaves) that keep
+    // only some of theirs.
+    auto restrictions_of = [&](std::size_t c, const std::vector<std::size_t>& ls) {
+      std::map<std::size_t, Cell_set> rs;
+      std::vector<std::size_t> all = ls;
+      all.push_back(c);
+      for(std::size_t x : all)
+        if(partial.count(x))
+          rs[x] = partial_owner[x] == c ? partial[x] : rest_of(x);
+      return rs;
     };
     std::vector<P3> canonical_image(features.size());
     // The structure vertex (surface vertex index) a pair lies on on both polycubes, or npos.
@@ -1408,6 +1537,7 @@ private:
         l.clear();
       partial.clear();
       partial_centres.clear();
+      partial_owner.clear();
       try {
         for(const std::array<std::size_t, 3>& join : joins) {
           const std::size_t i = join[0];
@@ -1419,6 +1549,11 @@ private:
             const std::size_t a = plane[0], b = plane[1];
             if(centre[a] != npos && centre[a] == centre[b])
               continue; // already developed together
+            if((partial.count(a) != 0 && partial_owner[a] == centre[b]) ||
+               (partial.count(b) != 0 && partial_owner[b] == centre[a]) ||
+               (partial.count(a) != 0 && partial.count(b) != 0 &&
+                partial_owner[a] == partial_owner[b]))
+              continue; // the cells of one near the other developed with it (checked below)
             std::string why;
             std::vector<std::pair<std::size_t, std::vector<std::size_t>>> tries;
             const std::vector<std::size_t> adj = s0.adjacent_planes(a);
@@ -1444,16 +1579,17 @@ private:
             bool done = false;
             for(const auto& t : tries) {
               std::string w;
-              std::map<std::size_t, Cell_set> rs;
-              for(std::size_t x : t.second)
-                if(partial.count(x))
-                  rs[x] = partial[x];
+              const std::map<std::size_t, Cell_set> rs = restrictions_of(t.first, t.second);
+              for(const auto& x : rs)
+                if(partial_owner[x.first] != t.first && centre[x.first] != t.first)
+                  w = "plane " + std::to_string(x.first) + " is in a local development";
               for(int k = 0; k < 2 && w.empty(); ++k)
                 w = Unfolding<Surface>(*geometry_[k], t.first, t.second, rs).problem();
               if(w.empty()) {
                 // Install the region (dropping the old one it replaces).
                 for(std::size_t x : t.second)
-                  if(centre[x] != npos && centre[x] != t.first) {
+                  if(centre[x] != npos && centre[x] != t.first &&
+                     !(partial.count(x) != 0 && partial_owner[x] == t.first)) {
                     const std::size_t c = centre[x];
                     for(std::size_t y : leaves[c])
                       centre[y] = npos;
@@ -1470,7 +1606,8 @@ private:
                 centre[t.first] = t.first;
                 leaves[t.first] = t.second;
                 for(std::size_t x : t.second)
-                  centre[x] = t.first;
+                  if(partial.count(x) == 0 || partial_owner[x] != t.first)
+                    centre[x] = t.first; // (the rest of a plane in two regions stays in its own)
                 done = true;
                 break;
               }
@@ -1481,40 +1618,90 @@ private:
               // their common line (a rectangle reaching the feature), the rest of that plane alone.
               for(int side = 0; side < 2 && !done; ++side) {
                 const std::size_t c = side == 0 ? a : b, q = side == 0 ? b : a;
-                for(const Cell_set& S : strip_candidates(c, q, points_in(c, q, fpos, fplanes))) {
-                  std::string w = local_development_problem(c, {}, {}, q, S, fpos);
-                  if(w.empty()) {
-                    centre[c] = c;
-                    leaves[c] = {q};
-                    centre[q] = c;
-                    partial[q] = S;
-                    partial_centres.insert(c);
-                    done = true;
-                    break;
-                  }
-                  why = w;
+                Cell_set S;
+                if(first_embedded_strip(c, {}, {}, q, fpos, fplanes, S, why)) {
+                  centre[c] = c;
+                  leaves[c] = {q};
+                  centre[q] = c;
+                  partial[q] = S;
+                  partial_owner[q] = c;
+                  partial_centres.insert(c);
+                  done = true;
                 }
               }
             }
             if(!done && ((centre[a] == a && centre[b] == npos) || (centre[b] == b && centre[a] == npos))) {
               // A local development of the free plane added to the region of the other.
               const std::size_t c = centre[a] == a ? a : b, q = c == a ? b : a;
-              std::map<std::size_t, Cell_set> rs;
-              for(std::size_t x : leaves[c])
-                if(partial.count(x))
-                  rs[x] = partial[x];
-              for(const Cell_set& S : strip_candidates(c, q, points_in(c, q, fpos, fplanes))) {
-                std::string w = local_development_problem(c, leaves[c], rs, q, S, fpos);
-                if(w.empty()) {
-                  leaves[c].push_back(q);
-                  centre[q] = c;
-                  partial[q] = S;
-                  partial_centres.insert(c);
-                  done = true;
-                  break;
-                }
-                why = w;
+              const std::map<std::size_t, Cell_set> rs = restrictions_of(c, leaves[c]);
+              Cell_set S;
+              if(first_embedded_strip(c, leaves[c], rs, q, fpos, fplanes, S, why)) {
+                leaves[c].push_back(q);
+                centre[q] = c;
+                partial[q] = S;
+                partial_owner[q] = c;
+                partial_centres.insert(c);
+                done = true;
               }
+            }
+            if(!done && (centre[a] != npos || centre[b] != npos) &&
+               std::binary_search(adj.begin(), adj.end(), b)) {
+              // A plane in two developed regions: the cells of a plane q of a developed region
+              // near its common line with the other plane c (the centre of another region, or a
+              // free plane becoming one) developed with c; the rest of q stays in its region.
+              for(int side = 0; side < 2 && !done; ++side) {
+                const std::size_t c = side == 0 ? a : b, q = side == 0 ? b : a, cq = centre[q];
+                if(cq == npos || (centre[c] != c && centre[c] != npos) || centre[c] == cq ||
+                   partial.count(q) != 0 || partial.count(c) != 0)
+                  continue;
+                const std::map<std::size_t, Cell_set> rs = restrictions_of(c, leaves[c]);
+                const std::map<std::size_t, Cell_set> rq = restrictions_of(cq, leaves[cq]);
+                Cell_set S;
+                if(first_embedded_strip(c, leaves[c], rs, q, fpos, fplanes, S, why, cq, leaves[cq],
+                                        rq)) {
+                  centre[c] = c;
+                  leaves[c].push_back(q);
+                  partial[q] = S;
+                  partial_owner[q] = c;
+                  partial_centres.insert(c);
+                  partial_centres.insert(cq);
+                  done = true;
+                }
+              }
+            }
+            for(int side = 0; side < 2 && !done && centre[a] != npos && centre[b] != npos &&
+                              partial.count(a) == 0 && partial.count(b) == 0 &&
+                              std::binary_search(adj.begin(), adj.end(), b);
+                ++side) {
+              // Two planes of two developed regions, c a leaf of its region: a new region of the
+              // cells of c and of q near their common line (centred on c), the rest of each plane
+              // staying in its region.
+              const std::size_t c = side == 0 ? a : b, q = side == 0 ? b : a;
+              const std::size_t cc = centre[c], cq = centre[q];
+              if(cc == c || cc == cq || !leaves[c].empty())
+                continue;
+              const std::vector<Cell_set> sq = strip_candidates(c, q, points_in(c, q, fpos, fplanes));
+              const std::vector<Cell_set> sc = strip_candidates(q, c, points_in(q, c, fpos, fplanes));
+              for(std::size_t x = 0; x < sc.size() && !done; ++x)
+                for(std::size_t y = 0; y < sq.size() && !done; ++y) {
+                  const std::string w = two_strip_problem(c, sc[x], q, sq[y], cc, leaves[cc],
+                                                          restrictions_of(cc, leaves[cc]), cq,
+                                                          leaves[cq], restrictions_of(cq, leaves[cq]),
+                                                          fpos);
+                  if(!w.empty()) {
+                    why = w;
+                    continue;
+                  }
+                  partial[c] = sc[x];
+                  partial_owner[c] = c;
+                  partial[q] = sq[y];
+                  partial_owner[q] = c;
+                  leaves[c] = {q};
+                  partial_centres.insert(c);
+                  partial_centres.insert(cc);
+                  partial_centres.insert(cq);
+                  done = true;
+                }
             }
             if(!done)
               throw Patch_layout_error(C::feature_plane_mismatch,
@@ -1567,9 +1754,9 @@ private:
     };
     auto region_of_zone = [&](std::size_t z) {
       if(z >= np)
-        return centre[z - np];
+        return partial_owner[z - np];
       if(partial.count(z))
-        return z;
+        return centre[z] == partial_owner[z] ? z : centre[z];
       return centre[z] != npos ? centre[z] : z;
     };
     auto plane_of_zone = [np](std::size_t z) { return z >= np ? z - np : z; };
@@ -1802,20 +1989,18 @@ private:
     const std::array<const Geometry*, 2> g{{geometry_[0].get(), geometry_[1].get()}};
     patches_of_plane_.assign(s0.planes().size(), {});
     for(std::size_t pl = 0; pl < s0.planes().size(); ++pl) {
-      const bool rest = partial.count(pl) != 0; // the rest of a locally developed plane
-      if(centre[pl] != npos && centre[pl] != pl && !rest)
+      // The rest of a locally developed plane, a region of its own.
+      const bool rest = partial.count(pl) != 0 && centre[pl] == partial_owner[pl];
+      // The cells of a leaf near another plane, the centre of a region of its own.
+      const bool strip_centre = partial.count(pl) != 0 && partial_owner[pl] == pl && centre[pl] != pl;
+      if(centre[pl] != npos && centre[pl] != pl && !rest && !strip_centre)
         continue; // a leaf: done with its centre
       const std::vector<std::size_t> developed = rest ? std::vector<std::size_t>() : leaves[pl];
       std::map<std::size_t, Cell_set> restriction;
-      if(rest) {
-        const Cell_set& all = g[0]->cells(pl);
-        Cell_set& r = restriction[pl];
-        std::set_difference(all.begin(), all.end(), partial[pl].begin(), partial[pl].end(),
-                            std::inserter(r, r.end()));
-      }
-      for(std::size_t x : developed)
-        if(partial.count(x))
-          restriction[x] = partial[x];
+      if(rest)
+        restriction[pl] = rest_of(pl);
+      else
+        restriction = restrictions_of(pl, developed);
       std::array<Unfolding<Surface>, 2> region;
       for(int k = 0; k < 2; ++k) {
         region[k] = Unfolding<Surface>(*g[k], pl, developed, restriction);

@@ -228,15 +228,18 @@ public:
   }
 
   // The 3D point of a developed point (floating point): on the centre when its region holds it,
-  // else folded back onto the first leaf holding it (on the centre when none does).
+  // else folded back onto the first leaf holding it; a point just outside the region (rounding
+  // on its border) goes to the nearest point of the nearest plane part kept in the region, so
+  // the result always lies on the surface.
   P3 lift(const std::array<double, 2>& r) const
   {
     P3 y{{0, 0, 0}};
     y[A_] = cA_;
     y[u_] = r[0];
     y[v_] = r[1];
-    if(single() || in_2(p_, EFT(r[0]), EFT(r[1])))
+    if((single() && !restricted()) || in_2(p_, EFT(r[0]), EFT(r[1])))
       return y;
+    std::vector<std::pair<std::size_t, P3>> folded{{p_, y}};
     for(const Leaf& f : leaves_) {
       P3 x = y;
       x[f.B] = f.cB;
@@ -244,8 +247,26 @@ public:
       const int uq = (f.B + 1) % 3, vq = (f.B + 2) % 3;
       if(in_2(f.q, EFT(x[uq]), EFT(x[vq])))
         return x;
+      folded.push_back({f.q, x});
     }
-    return y;
+    const auto& L = g_->lines();
+    double best = -1;
+    P3 out = y;
+    for(const auto& px : folded) {
+      const int a = g_->axis(px.first), u = (a + 1) % 3, v = (a + 2) % 3;
+      for(const auto& c : cells_of(px.first)) {
+        P3 x = px.second;
+        x[u] = (std::min)((std::max)(x[u], L[u][c.first]), L[u][c.first + 1]);
+        x[v] = (std::min)((std::max)(x[v], L[v][c.second]), L[v][c.second + 1]);
+        const double d = (x[u] - px.second[u]) * (x[u] - px.second[u]) +
+                         (x[v] - px.second[v]) * (x[v] - px.second[v]);
+        if(best < 0 || d < best) {
+          best = d;
+          out = x;
+        }
+      }
+    }
+    return out;
   }
 
   // Whether the closed developed segment [a, b] lies in the region, crossing from the centre to
