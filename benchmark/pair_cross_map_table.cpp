@@ -1,7 +1,7 @@
 // Measures the shared polycube structure and the cross map on pairs of meshes (issue 6 item 3):
 // one table row per pair (charts, corners, certificates, cross-map distortion, seconds per step).
 // usage: pair_cross_map_table [--out DIR] [--repair-rounds N] [--smoothing-sweeps N] [--remesh N]
-//                             [--region-rings N] [--remesh-rings N] [--identity] [--fixed-planes]
+//                             [--region-rings N] [--passes N] [--remesh-rings N] [--identity] [--fixed-planes]
 //                             [--polycube FILE] [SOURCE TARGET ...]
 //   With no pair, runs the generated pairs and the real pairs of PCP_MESH_DIR. With --out, writes
 //   per pair DIR/<name>_source_charts.txt, DIR/<name>_target_aligned.off and
@@ -10,7 +10,8 @@
 //   DIR/<name>_source_on_target_flipped.txt (1 per flipped face, else 0).
 //   --repair-rounds and --smoothing-sweeps set Cross_map_options::embedding_repair_rounds and
 //   embedding_smoothing_sweeps (0 0 shows the embedding before its repair), --region-rings
-//   Cross_map_options::embedding_region_rings (0: no region relaxation). --remesh N adds the
+//   Cross_map_options::embedding_region_rings (0: no region relaxation), --passes N
+//   Cross_map_options::embedding_repair_passes. --remesh N adds the
 //   compatible remeshing at samples N (flipped triangles on each side before and after its repair,
 //   Hausdorff distances), --remesh-rings N its Compatible_remeshing_options::region_rings.
 //   --identity maps with the identity matrix instead of align_meshes().
@@ -98,6 +99,8 @@ int main(int argc, char** argv)
       identity = true;
     else if(a == "--region-rings" && i + 1 < argc)
       options.embedding_region_rings = std::size_t(std::stoul(argv[++i]));
+    else if(a == "--passes" && i + 1 < argc)
+      options.embedding_repair_passes = std::size_t(std::stoul(argv[++i]));
     else if(a == "--remesh-rings" && i + 1 < argc)
       remesh_rings = std::size_t(std::stoul(argv[++i]));
     else if(a == "--polycube" && i + 1 < argc)
@@ -210,6 +213,10 @@ int main(int argc, char** argv)
                   b.energy_before, b.energy, r.distortion.flipped, r.inverse_distortion.flipped,
                   static_cast<unsigned long long>(fingerprint(r.source_to_target)),
                   static_cast<unsigned long long>(fingerprint(r.target_to_source)));
+      std::string cpu;
+      for(const auto& st : r.cpu_seconds)
+        cpu += " " + st.first + " " + std::to_string(st.second).substr(0, 6);
+      std::printf("    processor seconds:%s\n", cpu.c_str());
       if(remesh_samples > 0) {
         pcp::Compatible_remeshing_options ro;
         ro.samples = remesh_samples;

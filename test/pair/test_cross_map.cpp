@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -377,4 +378,103 @@ TEST(CrossMap, GivenLabelingsWithoutSharedStructure)
   o.target_labels = std::vector<int>(3, 0);
   const pcp::Cross_map_result s = pcp::compute_cross_map(a, a, id, o);
   EXPECT_NE(s.failure.find("3 labels for"), std::string::npos) << s.failure;
+}
+
+// The embedding repair's chart-by-chart closest-point search (ipp::Chart_locator) finds what
+// Polycube_map::locate() (a 3D tree of all image triangles) finds: on the animal pair's source
+// map, for points on the polycube, points pushed off it along random directions (up to 5 % of
+// the polycube's extent, so also past edges and corners, inside and outside) and the midpoints of
+// far-apart image vertices, the same distance to the polycube (1e-9 of the extent), and the point
+// of the input mesh that locate() gives for the locator's closest point (the same within 1e-7 of
+// the extent: the refined face and its input face and coordinates are those of the map; a query
+// equidistant from two parts of the polycube may get either part from either search).
+TEST(CrossMap, ChartLocatorFindsWhatLocateFinds)
+{
+  const pcp::Cross_map_result& r = animal_pair();
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  const pcp::Polycube_map& map = *r.source_map;
+  const Mesh a = pcp_cross_test::read_mesh(pcp_test::generated_mesh("animal_a.off"));
+  // The input faces' corners in the order of the barycentric coordinates: from halfedge(f), its source first.
+  std::vector<std::array<std::size_t, 3>> faces;
+  for(auto f : a.faces()) {
+    const auto h = a.halfedge(f);
+    faces.push_back({{std::size_t(a.source(h)), std::size_t(a.target(h)), std::size_t(a.target(a.next(h)))}});
+  }
+  const ipp::Chart_locator locator(map, faces);
+  const auto images = map.vertex_image_map();
+  std::vector<Kernel::Point_3> pts;
+  for(auto v : map.refined_mesh().vertices())
+    pts.push_back(images[v].point);
+  const CGAL::Bbox_3 box = CGAL::bbox_3(pts.begin(), pts.end());
+  const double extent = std::max({box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin()});
+  std::uint64_t seed = 12345;
+  auto uniform = [&]() {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return double(seed >> 11) / double(1ull << 53);
+  };
+  auto on_mesh = [&](const pcp::Polycube_map_location& l) {
+    std::array<double, 3> x{{0, 0, 0}};
+    for(std::size_t k = 0; k < 3; ++k)
+      for(int i = 0; i < 3; ++i)
+        x[std::size_t(i)] += l.original_barycentric[k] * a.point(Mesh::Vertex_index(static_cast<Mesh::size_type>(faces[l.original_face][k])))[i];
+    return Kernel::Point_3(x[0], x[1], x[2]);
+  };
+  std::size_t queries = 0, off = 0, distance_differs = 0, point_differs = 0;
+  for(std::size_t i = 0; i < 3000; ++i) {
+    Kernel::Point_3 q;
+    const std::size_t kind = i % 3;
+    if(kind == 2) {
+      const std::size_t u = std::size_t(uniform() * double(pts.size())) % pts.size();
+      const std::size_t w = std::size_t(uniform() * double(pts.size())) % pts.size();
+      q = CGAL::midpoint(pts[u], pts[w]);
+    } else {
+      const std::size_t f = std::size_t(uniform() * double(map.image().triangles.size())) % map.image().triangles.size();
+      const auto& t = map.image().triangles[f];
+      double b0 = uniform(), b1 = uniform();
+      if(b0 + b1 > 1) {
+        b0 = 1 - b0;
+        b1 = 1 - b1;
+      }
+      auto P = [&](std::size_t k) { return images[Mesh::Vertex_index(static_cast<Mesh::size_type>(t[k]))].point; };
+      q = Kernel::Point_3(P(0).x() + b0 * (P(1).x() - P(0).x()) + b1 * (P(2).x() - P(0).x()),
+                          P(0).y() + b0 * (P(1).y() - P(0).y()) + b1 * (P(2).y() - P(0).y()),
+                          P(0).z() + b0 * (P(1).z() - P(0).z()) + b1 * (P(2).z() - P(0).z()));
+      if(kind == 1) {
+        const double s = 0.05 * extent * uniform();
+        q = q + Kernel::Vector_3(s * (2 * uniform() - 1), s * (2 * uniform() - 1), s * (2 * uniform() - 1));
+      }
+    }
+    const pcp::Polycube_map_location expected = map.locate(q);
+    Kernel::Point_3 closest;
+    const pcp::Polycube_map_location got = locator.locate(q, closest);
+    ++queries;
+    off += expected.distance > 1e-6 * extent;
+    ASSERT_LT(got.original_face, faces.size());
+    if(std::abs(got.distance - expected.distance) > 1e-9 * extent)
+      ++distance_differs;
+    if(std::sqrt(CGAL::squared_distance(on_mesh(got), on_mesh(map.locate(closest)))) > 1e-7 * extent)
+      ++point_differs;
+    EXPECT_NEAR(std::sqrt(CGAL::squared_distance(closest, q)), got.distance, 1e-9 * extent);
+  }
+  EXPECT_GT(off, queries / 2); // most queries are off the polycube: the search is not only a lookup
+  EXPECT_EQ(distance_differs, 0u);
+  EXPECT_EQ(point_differs, 0u);
+}
+
+// A pairing that passes its work limit (Pair_polycube_options::max_work, here 1 unit) is the
+// documented failure path of compute_cross_map(): no exception, a failure naming the stage and
+// the limit, and no vertex images.
+TEST(CrossMap, PairingWorkLimitIsAFailureNotAnException)
+{
+  const Mesh a = pcp_cross_test::read_mesh(pcp_test::generated_mesh("animal_a.off"));
+  const Mesh b = pcp_cross_test::read_mesh(pcp_test::generated_mesh("animal_b.off"));
+  const pcp::Alignment al = pcp::align_meshes(a, b, {}, pcp::Alignment_options());
+  pcp::Cross_map_options o;
+  o.pairing.max_work = 1;
+  pcp::Cross_map_result r;
+  ASSERT_NO_THROW(r = pcp::compute_cross_map(a, b, al.matrix, o));
+  EXPECT_NE(r.failure.find("target labeling (pairing): "), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("max_work"), std::string::npos) << r.failure;
+  EXPECT_TRUE(r.source_to_target.empty());
+  EXPECT_TRUE(r.target_to_source.empty());
 }

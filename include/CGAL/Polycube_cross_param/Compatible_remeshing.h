@@ -292,12 +292,6 @@ inline bool fewer_flips(const std::array<std::size_t, 3>& a, const std::array<st
   return a[key] < b[key];
 }
 
-// Barycentric coordinates of a point (in the triangle's plane) in a triangle.
-inline std::array<double, 3> barycentric(const Point_3& a, const Point_3& b, const Point_3& c, const Point_3& p)
-{
-  return projected_barycentric(a, b, c, p);
-}
-
 } // namespace compatible_remeshing
 } // namespace internal
 /// \endcond
@@ -717,7 +711,7 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
           const std::size_t f = std::size_t(hit.second);
           const auto& tv = im.triangles[f];
           auto P = [&](std::size_t k) { return rm.point(Refined::Vertex_index(static_cast<Refined::size_type>(tv[k]))); };
-          samples[v] = evaluate(to_source_polycube(f, icr::barycentric(P(0), P(1), P(2), hit.first)));
+          samples[v] = evaluate(to_source_polycube(f, internal::projected_barycentric(P(0), P(1), P(2), hit.first)));
           count_around(v, after);
           if(after[0] <= before[0] && better(after, best)) {
             best = after;
@@ -835,7 +829,7 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
                 const std::size_t f = std::size_t(hit.second);
                 const auto& tv = im.triangles[f];
                 auto P = [&](std::size_t c) { return rm.point(Refined::Vertex_index(static_cast<Refined::size_type>(tv[c]))); };
-                samples[region[i]] = evaluate(to_source_polycube(f, icr::barycentric(P(0), P(1), P(2), hit.first)));
+                samples[region[i]] = evaluate(to_source_polycube(f, internal::projected_barycentric(P(0), P(1), P(2), hit.first)));
               }
               const std::array<std::size_t, 3> after = count_region();
               if(after[0] <= before[0] && after[1] + after[2] < before[1] + before[2] && better(after, best)) {

@@ -21,6 +21,7 @@
 
 #include <array>
 #include <chrono>
+#include <ctime>
 #include <cstddef>
 #include <limits>
 #include <map>
@@ -86,6 +87,10 @@ struct Cross_map_options
   /// region has fewer bad triangles and no good one above symmetric Dirichlet 100 (or the worst
   /// there before); the repair runs again after it. 0 disables it.
   std::size_t embedding_region_rings = 6;
+  /// Passes of the second round of the embedding's quality steps (repair, region relaxation,
+  /// repair, smoothing), which runs when the first left flipped or (nearly) degenerate triangles;
+  /// a further pass runs only while bad triangles are left and the previous pass removed some.
+  std::size_t embedding_repair_passes = 1;
   /// A labeling of the source to use instead of the automatic one (0..5 per face, face index
   /// order; it must be valid, see `check_polycube_labeling()`). Unset by default.
   /// With `target_labels` also given, there is no automatic labeling and no pairing: the chart
@@ -233,6 +238,10 @@ struct Cross_map_result
   /// other_leader (the attempt with the other mesh leading, when made and not kept; 0 otherwise),
   /// composition, embedding_repair, metrics.
   std::vector<std::pair<std::string, double>> seconds;
+  /// Processor seconds of this process (`std::clock()`) for the last steps: composition,
+  /// embedding_repair, metrics (the steps are single-threaded, so on a loaded machine these stay
+  /// what the wall-clock seconds would be on an idle one).
+  std::vector<std::pair<std::string, double>> cpu_seconds;
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -474,7 +483,8 @@ auto distortion_of_embedding(const TriangleMesh& from, const TriangleMesh& to, c
 template <class TriangleMesh>
 Embedding_quality repair_embedding(const TriangleMesh& from, const TriangleMesh& to, const Polycube_map& to_map,
                                    std::vector<Surface_location>& image, const std::vector<Epick_point>& on_polycube,
-                                   std::size_t rounds, std::size_t sweeps, std::size_t region_rings = 0)
+                                   std::size_t rounds, std::size_t sweeps, std::size_t region_rings = 0,
+                                   std::size_t passes = 1)
 {
   std::vector<std::array<Epick_point, 3>> fp;
   std::vector<Epick_vector> fn;
@@ -502,21 +512,20 @@ Embedding_quality repair_embedding(const TriangleMesh& from, const TriangleMesh&
     ev[i].barycentric = image[i].barycentric;
     ev[i].point = image[i].point;
   }
-  // The faces of `to` as vertex indices (input face order), for candidates found on `to` itself.
+  // The faces of `to` as vertex indices (input face order; corners in the order of `face_geometry()`
+  // and of the barycentric coordinates: from halfedge(f), its source first), for candidates found
+  // on `to` itself and for the repair's chart locator.
   std::vector<std::array<std::size_t, 3>> to_faces;
   {
     const auto tvim = get(CGAL::vertex_index, to);
     for(auto f : faces(to)) {
-      std::array<std::size_t, 3> t{{0, 0, 0}};
-      int k = 0;
-      for(auto v : vertices_around_face(halfedge(f, to), to))
-        if(k < 3)
-          t[std::size_t(k++)] = std::size_t(get(tvim, v));
-      to_faces.push_back(t);
+      const auto h = halfedge(f, to);
+      to_faces.push_back({{std::size_t(get(tvim, source(h, to))), std::size_t(get(tvim, target(h, to))),
+                           std::size_t(get(tvim, target(next(h, to), to)))}});
     }
   }
   Embedding_repair repair(tris, pts, ev, to_map, fp, fn, to_faces);
-  const Embedding_repair_stats st = repair.run(rounds, sweeps, region_rings);
+  const Embedding_repair_stats st = repair.run(rounds, sweeps, region_rings, passes);
   for(std::size_t i = 0; i < image.size(); ++i) {
     image[i].face = ev[i].face;
     image[i].barycentric = ev[i].barycentric;
@@ -758,7 +767,19 @@ Cross_map_result lead_and_follow(const TriangleMesh& source, const TriangleMesh&
     return r;
   r.source_certified = r.source_map->certificate().bijective;
 
-  r.pairing = pair_target_labeling(source, r.source_map->labels(), aligned, options.pairing);
+  // A pairing that passes its work limit (Pair_polycube_error) ends the attempt with a failure
+  // naming the step (the documented failure path: no exception out of compute_cross_map()).
+  auto pairing_failed = [&](const Pair_polycube_error& e, const char* when) {
+    r.failure = std::string("target labeling (pairing") + when + "): " + e.what();
+    r.pairing.shared = false;
+    lap("target_labeling");
+  };
+  try {
+    r.pairing = pair_target_labeling(source, r.source_map->labels(), aligned, options.pairing);
+  } catch(const Pair_polycube_error& e) {
+    pairing_failed(e, "");
+    return r;
+  }
   // A chart the target cannot carry: the leading labeling is simplified (the chart with the
   // fewest target faces per source face merged into a neighbouring chart, the first neighbour
   // giving a valid labeling whose map can be built), its map rebuilt and the pairing redone.
@@ -769,7 +790,13 @@ Cross_map_result lead_and_follow(const TriangleMesh& source, const TriangleMesh&
       break;
     r.source_map = map;
     r.source_certified = map->certificate().bijective;
-    Pair_labelings again = pair_target_labeling(source, map->labels(), aligned, options.pairing);
+    Pair_labelings again;
+    try {
+      again = pair_target_labeling(source, map->labels(), aligned, options.pairing);
+    } catch(const Pair_polycube_error& e) {
+      pairing_failed(e, " after a chart merge");
+      return r;
+    }
     again.attempt_messages.insert(again.attempt_messages.begin(), "chart merged into a neighbour on the leading mesh (" +
                                                                        std::to_string(again.structure.source_charts) +
                                                                        " charts left)");
@@ -940,8 +967,10 @@ and likewise for the target vertices through \f$\Phi^{-1}\f$ and \f$F_S\f$.
 \param target the target mesh, in its own frame
 \param target_to_source the alignment matrix (row-major, target to source), e.g. from `align_meshes()`
 \param options the options
-\return the cross map; `failure` tells which step stopped it (then the vertex images are empty)
-\throws Polycube_map_error only for invalid input meshes (a failing map is reported in `failure`)
+\return the cross map; `failure` tells which step stopped it (then the vertex images are empty),
+e.g. "target labeling (pairing): ..." with the message of the `Pair_polycube_error` when the
+pairing passes `Pair_polycube_options::max_work`
+\throws Polycube_map_error only for invalid input meshes (a failing map or pairing is reported in `failure`)
 */
 template <class TriangleMesh>
 Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMesh& target,
@@ -984,10 +1013,14 @@ Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMes
   if(score(r) == 0)
     return r;
   t0 = Clock::now();
+  std::clock_t c0 = std::clock();
   auto lap = [&](const char* name) {
     const auto t1 = Clock::now();
+    const std::clock_t c1 = std::clock();
     r.seconds.emplace_back(name, std::chrono::duration<double>(t1 - t0).count());
+    r.cpu_seconds.emplace_back(name, double(c1 - c0) / CLOCKS_PER_SEC);
     t0 = t1;
+    c0 = c1;
   };
 
   const std::vector<std::size_t>& t2s = r.pairing.structure.target_to_source_chart;
@@ -1007,10 +1040,10 @@ Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMes
   lap("composition");
   r.source_on_target = ipp::repair_embedding(source, target, *r.target_map, r.source_to_target, forward_on_polycube,
                                              options.embedding_repair_rounds, options.embedding_smoothing_sweeps,
-                                             options.embedding_region_rings);
+                                             options.embedding_region_rings, options.embedding_repair_passes);
   r.target_on_source = ipp::repair_embedding(target, source, *r.source_map, r.target_to_source, backward_on_polycube,
                                              options.embedding_repair_rounds, options.embedding_smoothing_sweeps,
-                                             options.embedding_region_rings);
+                                             options.embedding_region_rings, options.embedding_repair_passes);
   lap("embedding_repair");
   r.charts_not_one_to_one = std::max(bad_forward, bad_backward);
   r.max_projection = std::max(proj_forward, proj_backward);

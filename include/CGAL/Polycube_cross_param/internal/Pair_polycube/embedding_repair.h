@@ -12,12 +12,16 @@
 // vertices migrate across faces (of the polycube and of the mesh); a smoothing move is kept only
 // when no incident triangle becomes bad and the symmetric Dirichlet energy of the incident
 // triangles decreases. Every position is a point of the other polycube mapped down by the
-// inverse of its polycube map (`Polycube_map::locate()`), so vertices stay on the other mesh.
+// inverse of its polycube map (what `Polycube_map::locate()` gives, found chart by chart in the
+// charts' flat frames by `Chart_locator`), so vertices stay on the other mesh. A vertex whose
+// neighbourhood did not change since it last found no better position is not tried again (the
+// same candidates would score the same).
 #ifndef CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_PAIR_POLYCUBE_EMBEDDING_REPAIR_H
 #define CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_PAIR_POLYCUBE_EMBEDDING_REPAIR_H
 
 #include <CGAL/Polycube_cross_param/Polycube_map.h>
 #include <CGAL/Polycube_cross_param/internal/Compatible_remeshing/projected_barycentric.h>
+#include <CGAL/Polycube_cross_param/internal/Pair_polycube/chart_map.h>
 #include <CGAL/Polycube_cross_param/internal/Distortion_metrics/exact_signs.h>
 
 #include <CGAL/AABB_traits.h>
@@ -30,6 +34,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -67,6 +72,273 @@ struct Embedding_repair_stats
   std::size_t region_moves = 0;    // accepted region relaxations (relax_regions())
 };
 
+// The closest point of a polycube map's image to a query point, found chart by chart in the
+// charts' own flat frames instead of by a 3D tree of all image triangles: every chart is a planar
+// axis-aligned polygon, so the distance to it is the distance to its plane and, in the plane, to
+// the chart's triangles (0 inside; else to its boundary edges). The charts are visited by a lower
+// bound (distance to the plane and to the chart's bounding box) and the search stops when the
+// bound reaches the best distance; inside a chart, a uniform grid finds the triangle under the
+// point. The result is `Polycube_map::locate()`'s: the refined face, its chart-plane barycentric
+// coordinates, the input face and the coordinates there (the same rule as the map's own: a
+// refined vertex's location in its input face, else its projection onto the face), the distance.
+class Chart_locator
+{
+public:
+  // `map`: the polycube map; `input_faces`: the vertex indices of the map's input faces (input
+  // face order).
+  Chart_locator(const Polycube_map& map, const std::vector<std::array<std::size_t, 3>>& input_faces)
+  {
+    const Polycube_map_image& img = map.image();
+    const auto& refined = map.refined_mesh();
+    // The input vertices in the map's frame (they are vertices of the refined mesh).
+    std::size_t max_input = 0;
+    for(const auto& f : input_faces)
+      for(std::size_t v : f)
+        max_input = std::max(max_input, v + 1);
+    std::vector<Epick_point> input_points(max_input, Epick_point(0, 0, 0));
+    for(auto v : refined.vertices()) {
+      const std::size_t o = map.original_vertex(v);
+      if(o < max_input)
+        input_points[o] = refined.point(v);
+    }
+    // Every refined face's corners in its input face.
+    face_original_.resize(img.triangles.size());
+    corner_barycentric_.resize(img.triangles.size());
+    for(std::size_t f = 0; f < img.triangles.size(); ++f) {
+      const std::size_t of = map.original_face(Polycube_map::Mesh::Face_index(static_cast<Polycube_map::Mesh::size_type>(f)));
+      face_original_[f] = of;
+      for(int k = 0; k < 3; ++k) {
+        const auto v = Polycube_map::Mesh::Vertex_index(static_cast<Polycube_map::Mesh::size_type>(img.triangles[f][std::size_t(k)]));
+        const auto loc = map.original_location(v);
+        if(loc.first == of || of >= input_faces.size()) {
+          corner_barycentric_[f][std::size_t(k)] = loc.second;
+          continue;
+        }
+        const std::array<Epick_point, 3> t{{input_points[input_faces[of][0]], input_points[input_faces[of][1]],
+                                            input_points[input_faces[of][2]]}};
+        corner_barycentric_[f][std::size_t(k)] = projected_barycentric(t[0], t[1], t[2], refined.point(v));
+      }
+    }
+    // The charts: plane, frame, triangles in a grid, boundary edges.
+    charts_.resize(img.charts.size());
+    for(std::size_t c = 0; c < img.charts.size(); ++c) {
+      Chart& ch = charts_[c];
+      ch.axis = img.charts[c].axis;
+      ch.frame = chart_frame_axes(img.charts[c].axis, img.charts[c].sign);
+      ch.coordinate = img.charts[c].coordinate;
+    }
+    std::vector<std::map<std::pair<std::size_t, std::size_t>, std::pair<int, std::size_t>>> edges(charts_.size());
+    for(std::size_t f = 0; f < img.triangles.size(); ++f) {
+      const std::size_t c = img.triangle_chart[f];
+      if(c >= charts_.size())
+        continue;
+      Chart& ch = charts_[c];
+      ch.triangles.push_back(f);
+      for(int k = 0; k < 3; ++k) {
+        const auto& q = img.triangle_coordinates[f][std::size_t(k)];
+        for(int i = 0; i < 2; ++i) {
+          ch.lo[std::size_t(i)] = std::min(ch.lo[std::size_t(i)], q[std::size_t(i)]);
+          ch.hi[std::size_t(i)] = std::max(ch.hi[std::size_t(i)], q[std::size_t(i)]);
+        }
+        const std::size_t a = img.triangles[f][std::size_t(k)], b = img.triangles[f][std::size_t((k + 1) % 3)];
+        auto& e = edges[c][{std::min(a, b), std::max(a, b)}];
+        ++e.first;
+        e.second = f * 3 + std::size_t(k);
+      }
+    }
+    for(std::size_t c = 0; c < charts_.size(); ++c) {
+      Chart& ch = charts_[c];
+      for(const auto& e : edges[c])
+        if(e.second.first == 1) {
+          const std::size_t f = e.second.second / 3, k = e.second.second % 3;
+          ch.boundary.push_back({{img.triangle_coordinates[f][k], img.triangle_coordinates[f][(k + 1) % 3]}});
+          ch.boundary_face.push_back(f);
+        }
+      if(ch.triangles.empty())
+        continue;
+      const double w = std::max(ch.hi[0] - ch.lo[0], 1e-300), h = std::max(ch.hi[1] - ch.lo[1], 1e-300);
+      const double n = double(ch.triangles.size());
+      ch.nx = std::max<std::size_t>(1, std::min<std::size_t>(4096, std::size_t(std::ceil(std::sqrt(n * w / h)))));
+      ch.ny = std::max<std::size_t>(1, std::min<std::size_t>(4096, std::size_t(std::ceil(n / double(ch.nx)))));
+      ch.cell = {{w / double(ch.nx), h / double(ch.ny)}};
+      std::vector<std::size_t> count(ch.nx * ch.ny + 1, 0);
+      auto cell_range = [&](std::size_t f, std::array<std::size_t, 4>& r) {
+        std::array<double, 2> lo{{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()}};
+        std::array<double, 2> hi{{-lo[0], -lo[1]}};
+        for(const auto& q : img.triangle_coordinates[f])
+          for(int i = 0; i < 2; ++i) {
+            lo[std::size_t(i)] = std::min(lo[std::size_t(i)], q[std::size_t(i)]);
+            hi[std::size_t(i)] = std::max(hi[std::size_t(i)], q[std::size_t(i)]);
+          }
+        r = {{ch.index(0, lo[0]), ch.index(0, hi[0]), ch.index(1, lo[1]), ch.index(1, hi[1])}};
+      };
+      std::array<std::size_t, 4> r{{0, 0, 0, 0}};
+      for(std::size_t f : ch.triangles) {
+        cell_range(f, r);
+        for(std::size_t y = r[2]; y <= r[3]; ++y)
+          for(std::size_t x = r[0]; x <= r[1]; ++x)
+            ++count[y * ch.nx + x + 1];
+      }
+      for(std::size_t i = 1; i < count.size(); ++i)
+        count[i] += count[i - 1];
+      ch.cell_start = count;
+      ch.cell_items.resize(count.back());
+      for(std::size_t f : ch.triangles) {
+        cell_range(f, r);
+        for(std::size_t y = r[2]; y <= r[3]; ++y)
+          for(std::size_t x = r[0]; x <= r[1]; ++x)
+            ch.cell_items[count[y * ch.nx + x]++] = f;
+      }
+    }
+    coordinates_ = &img.triangle_coordinates;
+  }
+
+  // The location of the point of the image closest to q, as `Polycube_map::locate()`; `point`
+  // receives that closest point.
+  Polycube_map_location locate(const Epick_point& q, Epick_point& point) const
+  {
+    const double x[3] = {q.x(), q.y(), q.z()};
+    order_.clear();
+    for(std::size_t c = 0; c < charts_.size(); ++c) {
+      const Chart& ch = charts_[c];
+      if(ch.triangles.empty())
+        continue;
+      const double d = x[ch.axis] - ch.coordinate;
+      double b = d * d;
+      for(int i = 0; i < 2; ++i) {
+        const double u = x[ch.frame[std::size_t(i)]];
+        const double o = u < ch.lo[std::size_t(i)] ? ch.lo[std::size_t(i)] - u : (u > ch.hi[std::size_t(i)] ? u - ch.hi[std::size_t(i)] : 0.0);
+        b += o * o;
+      }
+      order_.emplace_back(b, c);
+    }
+    std::sort(order_.begin(), order_.end());
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t best_face = 0, best_chart = 0;
+    P2 best_uv{{0, 0}};
+    for(const auto& bc : order_) {
+      if(bc.first >= best)
+        break;
+      const Chart& ch = charts_[bc.second];
+      const P2 u{{x[ch.frame[0]], x[ch.frame[1]]}};
+      const double d = x[ch.axis] - ch.coordinate;
+      std::size_t f = 0;
+      P2 uv = u;
+      double e2 = 0;
+      if(!ch.find(u, *coordinates_, f)) {
+        e2 = std::numeric_limits<double>::infinity();
+        for(std::size_t i = 0; i < ch.boundary.size(); ++i) {
+          const P2& a = ch.boundary[i][0];
+          const P2& b = ch.boundary[i][1];
+          const double dx = b[0] - a[0], dy = b[1] - a[1];
+          const double l2 = dx * dx + dy * dy;
+          const double t = l2 > 0 ? std::clamp(((u[0] - a[0]) * dx + (u[1] - a[1]) * dy) / l2, 0.0, 1.0) : 0.0;
+          const P2 p{{a[0] + t * dx, a[1] + t * dy}};
+          const double dd = (p[0] - u[0]) * (p[0] - u[0]) + (p[1] - u[1]) * (p[1] - u[1]);
+          if(dd < e2) {
+            e2 = dd;
+            uv = p;
+            f = ch.boundary_face[i];
+          }
+        }
+      }
+      const double total = d * d + e2;
+      if(total < best) {
+        best = total;
+        best_face = f;
+        best_chart = bc.second;
+        best_uv = uv;
+      }
+    }
+    Polycube_map_location r;
+    if(!(best < std::numeric_limits<double>::infinity())) {
+      r.original_face = std::size_t(-1);
+      point = q;
+      return r;
+    }
+    const Chart& ch = charts_[best_chart];
+    double y[3] = {0, 0, 0};
+    y[ch.axis] = ch.coordinate;
+    y[ch.frame[0]] = best_uv[0];
+    y[ch.frame[1]] = best_uv[1];
+    point = Epick_point(y[0], y[1], y[2]);
+    r.face = best_face;
+    r.distance = std::sqrt(best);
+    const auto& c = (*coordinates_)[best_face];
+    const double det = (c[1][0] - c[0][0]) * (c[2][1] - c[0][1]) - (c[1][1] - c[0][1]) * (c[2][0] - c[0][0]);
+    const double b1 = ((best_uv[0] - c[0][0]) * (c[2][1] - c[0][1]) - (best_uv[1] - c[0][1]) * (c[2][0] - c[0][0])) / det;
+    const double b2 = ((c[1][0] - c[0][0]) * (best_uv[1] - c[0][1]) - (c[1][1] - c[0][1]) * (best_uv[0] - c[0][0])) / det;
+    r.barycentric = {{1 - b1 - b2, b1, b2}};
+    r.original_face = face_original_[best_face];
+    std::array<double, 3> ob{{0, 0, 0}};
+    for(int k = 0; k < 3; ++k)
+      for(int i = 0; i < 3; ++i)
+        ob[std::size_t(i)] += r.barycentric[std::size_t(k)] * corner_barycentric_[best_face][std::size_t(k)][std::size_t(i)];
+    r.original_barycentric = ob;
+    return r;
+  }
+
+private:
+  struct Chart
+  {
+    int axis = 0;
+    std::array<int, 2> frame{{1, 2}};
+    double coordinate = 0;
+    std::array<double, 2> lo{{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()}};
+    std::array<double, 2> hi{{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}};
+    std::vector<std::size_t> triangles;
+    std::vector<std::array<P2, 2>> boundary;
+    std::vector<std::size_t> boundary_face;
+    std::size_t nx = 1, ny = 1;
+    std::array<double, 2> cell{{1, 1}};
+    std::vector<std::size_t> cell_start, cell_items;
+
+    std::size_t index(int i, double u) const
+    {
+      const std::size_t n = i == 0 ? nx : ny;
+      const double t = (u - lo[std::size_t(i)]) / cell[std::size_t(i)];
+      if(!(t > 0))
+        return 0;
+      return std::min(n - 1, std::size_t(t));
+    }
+
+    // The triangle of the chart containing u (its barycentric coordinates at least -1e-12, the
+    // least negative one when several are close); false when u is outside the chart.
+    bool find(const P2& u, const std::vector<std::array<std::array<double, 2>, 3>>& coords, std::size_t& f) const
+    {
+      if(u[0] < lo[0] || u[0] > hi[0] || u[1] < lo[1] || u[1] > hi[1])
+        return false;
+      const std::size_t cell_id = index(1, u[1]) * nx + index(0, u[0]);
+      double best = -1e-12;
+      bool found = false;
+      for(std::size_t i = cell_start[cell_id]; i < cell_start[cell_id + 1]; ++i) {
+        const std::size_t t = cell_items[i];
+        const auto& c = coords[t];
+        const double det = (c[1][0] - c[0][0]) * (c[2][1] - c[0][1]) - (c[1][1] - c[0][1]) * (c[2][0] - c[0][0]);
+        if(!(det != 0))
+          continue;
+        const double b1 = ((u[0] - c[0][0]) * (c[2][1] - c[0][1]) - (u[1] - c[0][1]) * (c[2][0] - c[0][0])) / det;
+        const double b2 = ((c[1][0] - c[0][0]) * (u[1] - c[0][1]) - (c[1][1] - c[0][1]) * (u[0] - c[0][0])) / det;
+        const double m = std::min({1 - b1 - b2, b1, b2});
+        if(m >= best) {
+          best = m;
+          f = t;
+          found = true;
+          if(m >= 0)
+            return true;
+        }
+      }
+      return found;
+    }
+  };
+
+  std::vector<Chart> charts_;
+  std::vector<std::size_t> face_original_;
+  std::vector<std::array<std::array<double, 3>, 3>> corner_barycentric_;
+  const std::vector<std::array<std::array<double, 2>, 3>>* coordinates_ = nullptr;
+  mutable std::vector<std::pair<double, std::size_t>> order_;
+};
+
 class Embedding_repair
 {
 public:
@@ -87,7 +359,11 @@ public:
         mesh_triangles_.emplace_back(f[0], f[1], f[2]);
       tree_ = std::make_unique<Tree>(mesh_triangles_.begin(), mesh_triangles_.end());
       tree_->accelerate_distance_queries();
+      locator_ = std::make_unique<Chart_locator>(to_, fv_);
     }
+    moved_at_.assign(v_.size(), 0);
+    failed_at_[0].assign(v_.size(), 0);
+    failed_at_[1].assign(v_.size(), 0);
     incident_.assign(v_.size(), {});
     ring_.assign(v_.size(), {});
     double area_s = 0, area_t = 0;
@@ -128,30 +404,38 @@ public:
     return c;
   }
 
-  Embedding_repair_stats run(std::size_t repair_rounds, std::size_t smoothing_sweeps, std::size_t region_rings = 0)
+  // `passes`: how many times the second block (repair, region relaxation, repair, smoothing) may
+  // run, again only while bad triangles are left and the previous pass removed some.
+  Embedding_repair_stats run(std::size_t repair_rounds, std::size_t smoothing_sweeps, std::size_t region_rings = 0,
+                             std::size_t passes = 1)
   {
     Embedding_repair_stats st;
     st.before = counts();
-    auto bad_left = [&]() {
+    auto bad = [&]() {
       const Embedding_counts c = counts();
-      return c.flipped > 0 || c.degenerate > 0;
+      return c.flipped + c.degenerate;
     };
     // The repair, the region relaxation where bad triangles are left, the smoothing, then all
     // again where bad triangles are left (the smoothing moves vertices so that other candidates
     // open up).
     repair(repair_rounds, st);
-    if(region_rings > 0 && bad_left()) {
+    if(region_rings > 0 && bad() > 0) {
       relax_regions(region_rings, st);
       repair(repair_rounds, st);
     }
     smooth(smoothing_sweeps, st);
-    if((smoothing_sweeps > 0 || region_rings > 0) && bad_left()) {
+    std::size_t left = bad();
+    for(std::size_t pass = 0; pass < passes && (smoothing_sweeps > 0 || region_rings > 0) && left > 0; ++pass) {
       repair(repair_rounds, st);
       if(region_rings > 0) {
         relax_regions(region_rings, st);
         repair(repair_rounds, st);
       }
       smooth(smoothing_sweeps, st);
+      const std::size_t now = bad();
+      if(now >= left)
+        break;
+      left = now;
     }
     st.after = counts();
     return st;
@@ -363,14 +647,24 @@ private:
     return w;
   }
 
+  // The closest point of the other mesh to x and its face, the search started from the point
+  // `near` of face `near_face` (the bound it gives prunes the tree; the result is the same).
+  auto closest_on_mesh(const Epick_point& x, const Epick_point& near, std::size_t near_face) const
+  {
+    if(near_face < mesh_triangles_.size())
+      return tree_->closest_point_and_primitive(x, std::make_pair(near, mesh_triangles_.cbegin() + std::ptrdiff_t(near_face)));
+    return tree_->closest_point_and_primitive(x);
+  }
+
   // The point of the other polycube for a point near the other mesh: its closest point on the
   // mesh, on the side of the vertex's face (normal test against `side_face`), carried to the
-  // polycube through the face's corners; false when there is no tree or the side differs.
-  bool mesh_point_to_polycube(const Epick_point& x, std::size_t side_face, Epick_point& q) const
+  // polycube through the face's corners; false when there is no tree or the side differs. `near`
+  // (a point of face `side_face`) starts the search with a bound.
+  bool mesh_point_to_polycube(const Epick_point& x, std::size_t side_face, const Epick_point& near, Epick_point& q) const
   {
     if(!tree_ || fv_.empty())
       return false;
-    const auto hit = tree_->closest_point_and_primitive(x);
+    const auto hit = closest_on_mesh(x, near, side_face);
     const std::size_t f = std::size_t(hit.second - mesh_triangles_.begin());
     if(f >= fv_.size() || !(fn_[f] * fn_[side_face] > 0))
       return false;
@@ -467,7 +761,7 @@ private:
           const Epick_point y(p.x() + step * (x[i][0] - p.x()), p.y() + step * (x[i][1] - p.y()),
                               p.z() + step * (x[i][2] - p.z()));
           Epick_point q = y;
-          if(space == 1 && !mesh_point_to_polycube(y, old[i].face, q))
+          if(space == 1 && !mesh_point_to_polycube(y, old[i].face, old[i].point, q))
             ok = false;
           Embedded_vertex e;
           if(ok && place(q, e))
@@ -492,7 +786,7 @@ private:
     if(best_v.empty())
       return false;
     for(std::size_t i = 0; i < region.size(); ++i)
-      v_[region[i]] = best_v[i];
+      set(region[i], best_v[i]);
     return true;
   }
 
@@ -500,6 +794,12 @@ private:
   // the smoothing: no more bad triangles and a lower energy). True when it moved.
   bool improve(std::size_t a, bool repairing, bool smoothing)
   {
+    // Nothing around the vertex changed since it last found no better position in this mode:
+    // the same candidates would be scored the same way.
+    std::vector<std::size_t>& failed = failed_at_[smoothing ? 1 : 0];
+    if(failed[a] != 0 && moved_at_[a] < failed[a] &&
+       std::all_of(ring_[a].begin(), ring_[a].end(), [&](std::size_t b) { return moved_at_[b] < failed[a]; }))
+      return false;
     const Embedded_vertex old = v_[a];
     const Score s0 = score(a);
     Score best = s0;
@@ -525,7 +825,9 @@ private:
       }
     }
     if(found)
-      v_[a] = best_v;
+      set(a, best_v);
+    else
+      failed[a] = ++stamp_;
     return found;
   }
 
@@ -555,7 +857,7 @@ private:
     // On the other mesh: the closest point to the mean of the neighbours' positions, on the same
     // side of the surface as the vertex, carried to the polycube through its face's corners.
     if(tree_ && !fv_.empty()) {
-      const auto hit = tree_->closest_point_and_primitive(Epick_point(mt[0], mt[1], mt[2]));
+      const auto hit = closest_on_mesh(Epick_point(mt[0], mt[1], mt[2]), v_[a].point, v_[a].face);
       const std::size_t f = std::size_t(hit.second - mesh_triangles_.begin());
       if(f < fv_.size() && fn_[f] * fn_[v_[a].face] > 0) {
         const auto b = barycentric(fp_[f], hit.first);
@@ -638,11 +940,19 @@ private:
     return 0.25 * (s[0] * s[0] + s[1] * s[1] + 1 / (s[0] * s[0]) + 1 / (s[1] * s[1]));
   }
 
+  // Vertex a moved to e (its time stamp renewed).
+  void set(std::size_t a, const Embedded_vertex& e)
+  {
+    v_[a] = e;
+    moved_at_[a] = ++stamp_;
+  }
+
   // The point q (near the polycube) located on the polycube and on the other mesh; false when
   // it cannot be placed.
   bool place(const Epick_point& q, Embedded_vertex& e) const
   {
-    const Polycube_map_location loc = to_.locate(q);
+    Epick_point closest = q;
+    const Polycube_map_location loc = locator_ ? locator_->locate(q, closest) : to_.locate(q);
     if(loc.original_face >= fp_.size())
       return false;
     e.face = loc.original_face;
@@ -657,7 +967,7 @@ private:
     e.point = Epick_point(e.barycentric[0] * t[0].x() + e.barycentric[1] * t[1].x() + e.barycentric[2] * t[2].x(),
                           e.barycentric[0] * t[0].y() + e.barycentric[1] * t[1].y() + e.barycentric[2] * t[2].y(),
                           e.barycentric[0] * t[0].z() + e.barycentric[1] * t[1].z() + e.barycentric[2] * t[2].z());
-    e.on_polycube = closest_on_polycube(q, loc);
+    e.on_polycube = locator_ ? (loc.distance > 0 ? closest : q) : closest_on_polycube(q, loc);
     return true;
   }
 
@@ -689,6 +999,12 @@ private:
                                                              std::vector<Triangle>::const_iterator>>>;
   std::vector<Triangle> mesh_triangles_;
   std::unique_ptr<Tree> tree_;
+  std::unique_ptr<Chart_locator> locator_;
+  // Time stamps: when each vertex last moved, and when it last found no better position (repair,
+  // smoothing); 0 for never.
+  std::vector<std::size_t> moved_at_;
+  std::array<std::vector<std::size_t>, 2> failed_at_;
+  std::size_t stamp_ = 0;
   std::vector<std::vector<std::size_t>> incident_;
   std::vector<std::vector<std::size_t>> ring_;
   double scale_ = 1;
