@@ -134,7 +134,8 @@ set(PCP_GENERATED_DIR "${PROJECT_BINARY_DIR}/generated_meshes")
 # programs its tests run or whose output they read). With PCP_EXAMPLES_FOR_TESTS_ONLY only those
 # are built (the others compile in any build without it, e.g. scripts/example.sh).
 option(PCP_EXAMPLES_FOR_TESTS_ONLY "Build only the example programs that the tests run or read" OFF)
-set(PCP_TEST_PROGRAMS generate_meshes polycube_morph transfer_texture check_mesh)
+set(PCP_TEST_PROGRAMS generate_meshes polycube_morph transfer_texture check_mesh make_polycube polycube_surface
+  mesh_distortion polycube_map polycube_texture)
 set(PCP_EXAMPLE_PROGRAMS)
 if(PCP_BUILD_EXAMPLES)
   file(GLOB _pcp_example_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/*.cpp")

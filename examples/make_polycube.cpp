@@ -14,6 +14,8 @@
 #include <CGAL/Polycube_cross_param/Polycube_surface.h>
 #include <CGAL/Polycube_cross_param/internal/Load_mesh.h>
 
+#include <CLI/CLI.hpp>
+
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -27,21 +29,20 @@ int main(int argc, char** argv)
   std::string mesh_path, out_path, obj_path, polycube_path;
   bool fit = false;
   pcp::Polycube_construction_options options;
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if(a == "--lines" && i + 1 < argc) options.grid_lines = std::atoi(argv[++i]);
-    else if(a == "--out" && i + 1 < argc) out_path = argv[++i];
-    else if(a == "--obj" && i + 1 < argc) obj_path = argv[++i];
-    else if(a == "--polycube" && i + 1 < argc) polycube_path = argv[++i];
-    else if(a == "--fit") fit = true;
-    else if(mesh_path.empty() && !a.empty() && a[0] != '-') mesh_path = a;
-    else {
-      std::cerr << "usage: make_polycube MESH [--lines N] [--out FILE] [--obj FILE] [--fit] [--polycube FILE]\n";
-      return 1;
-    }
+  CLI::App app{"Builds a polycube for a closed mesh, or fits a polycube file to it"};
+  app.add_option("mesh", mesh_path, "closed triangle mesh (OFF, OBJ, PLY, STL)")->required();
+  app.add_option("--lines", options.grid_lines, "at most this many grid lines in total (0: chosen automatically)");
+  app.add_option("--out", out_path, "write the polycube file");
+  app.add_option("--obj", obj_path, "write the polycube's surface (quads; .off also works)");
+  app.add_flag("--fit", fit, "fit the automatic polycube to the mesh");
+  app.add_option("--polycube", polycube_path, "fit this polycube file to the mesh instead");
+  try {
+    app.parse(argc, argv);
+  } catch(const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
   }
-  if(mesh_path.empty()) {
-    std::cerr << "usage: make_polycube MESH [--lines N] [--out FILE] [--obj FILE] [--fit] [--polycube FILE]\n";
+  if(options.grid_lines < 0) {
+    std::cerr << "make_polycube: --lines takes a number >= 0\n";
     return 1;
   }
   try {
@@ -84,6 +85,9 @@ int main(int argc, char** argv)
   } catch(const pcp::Error& e) {
     std::cerr << "make_polycube: " << e.what() << "\n";
     return e.exit_status();
+  } catch(const std::exception& e) {
+    std::cerr << "make_polycube: " << e.what() << "\n";
+    return 3;
   }
   return 0;
 }

@@ -9,6 +9,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include <CLI/CLI.hpp>
+
 #include <iostream>
 #include <string>
 
@@ -17,16 +19,22 @@ using Mesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_ker
 
 int main(int argc, char** argv)
 {
-  if(argc < 3) {
-    std::cerr << "usage: mesh_distortion SOURCE TARGET [--no-normalization]\n";
-    return 2;
+  std::string source_file, target_file;
+  bool no_normalization = false;
+  CLI::App app{"Distortion of the map between two triangle meshes with the same connectivity"};
+  app.add_option("source", source_file, "source mesh")->required();
+  app.add_option("target", target_file, "target mesh, same connectivity and vertex order")->required();
+  app.add_flag("--no-normalization", no_normalization, "do not scale the target to the source's area first");
+  try {
+    app.parse(argc, argv);
+  } catch(const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
   }
   pcp::Distortion_options options;
-  if(argc > 3 && std::string(argv[3]) == "--no-normalization")
-    options.equal_area_normalization = false;
+  options.equal_area_normalization = !no_normalization;
   Mesh source, target;
-  if(!CGAL::IO::read_polygon_mesh(argv[1], source) || !CGAL::IO::read_polygon_mesh(argv[2], target)) {
-    std::cerr << "cannot read " << argv[1] << " or " << argv[2] << " as a polygon mesh\n";
+  if(!CGAL::IO::read_polygon_mesh(source_file, source) || !CGAL::IO::read_polygon_mesh(target_file, target)) {
+    std::cerr << "mesh_distortion: cannot read " << source_file << " or " << target_file << " as a polygon mesh\n";
     return 2;
   }
   try {
@@ -36,8 +44,11 @@ int main(int argc, char** argv)
               << "\nLinf_stretch " << r.linf_stretch << "\nsymmetric_dirichlet " << r.symmetric_dirichlet
               << "\nflipped " << r.flipped << "\ndegenerate " << r.degenerate << "\nscale " << r.scale << "\n";
   } catch(const pcp::Error& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << "mesh_distortion: " << e.what() << "\n";
     return e.exit_status();
+  } catch(const std::exception& e) {
+    std::cerr << "mesh_distortion: " << e.what() << "\n";
+    return 3;
   }
   return 0;
 }

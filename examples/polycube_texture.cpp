@@ -3,12 +3,15 @@
 // subdivided copy with one value per triangle sampled from the atlas, to render a preview.
 // usage: polycube_texture [FILE.polycube] [--out DIR] [--tile S] [--smooth] [--preview N]
 // (without FILE: the ring of 8 voxels)
+// Exit status: 0 ok, 2 bad arguments or bad input, 3 the method failed.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <CGAL/Polycube_cross_param/Polycube_io.h>
 #include <CGAL/Polycube_cross_param/Polycube_texture_atlas.h>
 #include <CGAL/Polycube_cross_param/Procedural_textures.h>
 #include <CGAL/Polycube_cross_param/Squarelet_split.h>
 #include <CGAL/Polycube_cross_param/Textured_obj_io.h>
+
+#include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <filesystem>
@@ -60,22 +63,20 @@ int main(int argc, char** argv)
   std::string file, out_dir = "polycube_texture_out";
   int tile = 0, preview = 0;
   bool smooth = false;
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if(a == "--out" && i + 1 < argc)
-      out_dir = argv[++i];
-    else if(a == "--tile" && i + 1 < argc)
-      tile = std::stoi(argv[++i]);
-    else if(a == "--preview" && i + 1 < argc)
-      preview = std::stoi(argv[++i]);
-    else if(a == "--smooth")
-      smooth = true;
-    else if(!a.empty() && a[0] != '-' && file.empty())
-      file = a;
-    else {
-      std::cerr << "usage: " << argv[0] << " [FILE.polycube] [--out DIR] [--tile S] [--smooth] [--preview N]\n";
-      return 2;
-    }
+  CLI::App app{"Bakes a procedural texture into a seamless texture atlas of a polycube and writes the polycube as a textured OBJ"};
+  app.add_option("polycube", file, "polycube file (default: the ring of 8 voxels)");
+  app.add_option("--out", out_dir, "output folder (default polycube_texture_out)");
+  app.add_option("--tile", tile, "texels per squarelet edge (0: the atlas's default)");
+  app.add_flag("--smooth", smooth, "colour by position instead of the 3D checkerboard");
+  app.add_option("--preview", preview, "also write a preview mesh with N x N quads per squarelet (0: none)");
+  try {
+    app.parse(argc, argv);
+  } catch(const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  if(tile < 0 || preview < 0) {
+    std::cerr << "polycube_texture: --tile and --preview take a number >= 0\n";
+    return 2;
   }
   try {
     std::vector<pcp::Cell> ring;
@@ -160,8 +161,11 @@ int main(int argc, char** argv)
       std::cout << "wrote " << (dir / "preview.off").string() << " and preview_values.txt\n";
     }
   } catch(const pcp::Error& e) {
-    std::cerr << e.what() << '\n';
+    std::cerr << "polycube_texture: " << e.what() << '\n';
     return e.exit_status();
+  } catch(const std::exception& e) {
+    std::cerr << "polycube_texture: " << e.what() << '\n';
+    return 3;
   }
   return 0;
 }

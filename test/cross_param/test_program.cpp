@@ -647,3 +647,172 @@ TEST(PolycubeMorphProgram, FeaturePairsLandExactlyThroughTheLayouts)
   EXPECT_TRUE(c["bijective"].get<bool>());
 }
 #endif
+
+// The other example programs: each one runs on a small input and answers bad arguments and
+// bad files with its documented exit status and a message, never a crash.
+namespace {
+
+// Reads a whole file (empty when it cannot be read).
+std::string file_text(const std::string& file)
+{
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs the example program whose path CMake passed (nullptr: the target does not exist).
+Program_run run_example(const char* program, const char* name, const std::string& args, const std::string& dir)
+{
+  if(program == nullptr) {
+    ADD_FAILURE() << "built without the " << name << " target";
+    return Program_run();
+  }
+  return run_program(program, args, dir);
+}
+
+#ifdef PCP_MAKE_POLYCUBE
+const char* const make_polycube_program = PCP_MAKE_POLYCUBE;
+#else
+const char* const make_polycube_program = nullptr;
+#endif
+#ifdef PCP_POLYCUBE_SURFACE
+const char* const polycube_surface_program = PCP_POLYCUBE_SURFACE;
+#else
+const char* const polycube_surface_program = nullptr;
+#endif
+#ifdef PCP_MESH_DISTORTION
+const char* const mesh_distortion_program = PCP_MESH_DISTORTION;
+#else
+const char* const mesh_distortion_program = nullptr;
+#endif
+#ifdef PCP_POLYCUBE_MAP
+const char* const polycube_map_program = PCP_POLYCUBE_MAP;
+#else
+const char* const polycube_map_program = nullptr;
+#endif
+#ifdef PCP_POLYCUBE_TEXTURE
+const char* const polycube_texture_program = PCP_POLYCUBE_TEXTURE;
+#else
+const char* const polycube_texture_program = nullptr;
+#endif
+
+// The number after `key` in `text` (NaN when absent).
+double value_after(const std::string& text, const std::string& key)
+{
+  const std::size_t at = text.find(key);
+  if(at == std::string::npos)
+    return std::nan("");
+  return std::strtod(text.c_str() + at + key.size(), nullptr);
+}
+
+} // namespace
+
+TEST(ExamplePrograms, MakePolycubeAndPolycubeSurfaceOnAGeneratedTorus)
+{
+  const std::string dir = temp_dir("make_polycube");
+  const Program_run made = run_example(make_polycube_program, "make_polycube",
+                                       quote(pcp_test::generated_mesh("torus.off")) + " --out " +
+                                           quote(dir + "/torus.polycube") + " --obj " + quote(dir + "/torus_polycube.off"),
+                                       dir);
+  ASSERT_EQ(made.status, 0) << made.err;
+  const std::string made_out = file_text(dir + "/stdout.txt");
+  EXPECT_EQ(value_after(made_out, "genus: "), 1.0) << made_out;
+  ASSERT_TRUE(fs::exists(dir + "/torus.polycube"));
+  EXPECT_EQ(file_text(dir + "/torus_polycube.off").rfind("OFF", 0), 0u) << "the surface (quads) as OFF";
+
+  const Program_run surface = run_example(polycube_surface_program, "polycube_surface",
+                                          quote(dir + "/torus.polycube") + " --off " + quote(dir + "/surface.off") +
+                                              " --color-by face " + quote(dir + "/colors.txt"),
+                                          dir);
+  ASSERT_EQ(surface.status, 0) << surface.err;
+  const std::string surface_out = file_text(dir + "/stdout.txt");
+  EXPECT_EQ(value_after(surface_out, "genus "), 1.0) << surface_out;
+  const double squarelets = value_after(surface_out, "squarelets ");
+  const Off s = read_off(dir + "/surface.off");
+  EXPECT_EQ(double(s.triangles.size()), 2 * squarelets) << "two triangles per squarelet";
+  std::ifstream colors(dir + "/colors.txt");
+  std::size_t values = 0;
+  for(double x; colors >> x; ++values)
+    EXPECT_TRUE(x >= 0 && x < 1) << x;
+  EXPECT_EQ(values, s.triangles.size()) << "one colour value per triangle";
+}
+
+TEST(ExamplePrograms, MeshDistortionOfAMeshWithItselfIsOne)
+{
+  const std::string dir = temp_dir("mesh_distortion");
+  const std::string animal = quote(pcp_test::generated_mesh("animal_a.off"));
+  const Program_run r = run_example(mesh_distortion_program, "mesh_distortion", animal + " " + animal, dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string out = file_text(dir + "/stdout.txt");
+  EXPECT_NEAR(value_after(out, "E_angle "), 1.0, 1e-9) << out;
+  EXPECT_NEAR(value_after(out, "E_area "), 1.0, 1e-9) << out;
+  EXPECT_EQ(value_after(out, "flipped "), 0.0) << out;
+}
+
+#ifdef PCP_HAVE_JSON
+TEST(ExamplePrograms, PolycubeMapCertifiesAGeneratedTorus)
+{
+  const std::string dir = temp_dir("polycube_map");
+  const std::string out = dir + "/out";
+  const Program_run r = run_example(polycube_map_program, "polycube_map",
+                                    quote(pcp_test::generated_mesh("torus.off")) + " --out " + quote(out), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  nlohmann::json j;
+  {
+    std::ifstream in(out + "/report.json");
+    ASSERT_NO_THROW(in >> j);
+  }
+  EXPECT_TRUE(j["bijective"].get<bool>());
+  EXPECT_EQ(j["flipped"].get<int>(), 0);
+  EXPECT_EQ(j["polycube"]["genus"].get<int>(), 1);
+  EXPECT_GE(j["e_angle"].get<double>(), 1.0);
+  EXPECT_FALSE(read_off(out + "/mesh_on_polycube.off").triangles.empty());
+}
+#endif
+
+TEST(ExamplePrograms, PolycubeTextureWritesTheTexturedRing)
+{
+  const std::string dir = temp_dir("polycube_texture");
+  const Program_run r = run_example(polycube_texture_program, "polycube_texture",
+                                    "--tile 8 --out " + quote(dir + "/out"), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for(const char* f : {"polycube.obj", "polycube.mtl", "polycube_texture.png"})
+    EXPECT_GT(fs::file_size(dir + "/out/" + f), 0u) << f;
+}
+
+TEST(ExamplePrograms, BadArgumentsAndFilesGetTheirExitStatusAndAMessage)
+{
+  const std::string dir = temp_dir("bad_inputs");
+  const std::string missing = quote(dir + "/no_such_file.off");
+  const std::string torus = quote(pcp_test::generated_mesh("torus.off"));
+  const std::string broken_polycube = quote(pcp_test::test_data("polycube/bad_header.polycube"));
+  struct Case
+  {
+    const char* program;
+    const char* name;
+    std::string args;
+    int status;
+  };
+  const std::vector<Case> cases = {
+      {make_polycube_program, "make_polycube", missing, 2},
+      {make_polycube_program, "make_polycube", torus + " --lines many", 1},
+      {make_polycube_program, "make_polycube", torus + " --polycube " + broken_polycube, 2},
+      {polycube_surface_program, "polycube_surface", broken_polycube, 2},
+      {polycube_surface_program, "polycube_surface", missing, 2},
+      {polycube_surface_program, "polycube_surface",
+       quote(pcp_test::test_data("polycube/genus_2_fitted.polycube")) + " --color-by colour " + quote(dir + "/c.txt"), 2},
+      {mesh_distortion_program, "mesh_distortion", torus + " " + quote(pcp_test::generated_mesh("animal_a.off")), 2},
+      {mesh_distortion_program, "mesh_distortion", torus + " " + missing, 2},
+      {polycube_map_program, "polycube_map", missing, 2},
+      {polycube_map_program, "polycube_map", quote(pcp_test::test_data("broken/non_manifold_edge.off")) + " --out " +
+                                                 quote(dir + "/map_out"), 2},
+      {polycube_texture_program, "polycube_texture", "--tile many --out " + quote(dir + "/tex_out"), 2},
+      {polycube_texture_program, "polycube_texture", broken_polycube + " --out " + quote(dir + "/tex_out"), 2},
+  };
+  for(const Case& c : cases) {
+    const Program_run r = run_example(c.program, c.name, c.args, dir);
+    EXPECT_EQ(r.status, c.status) << c.name << " " << c.args << "\n" << r.err;
+    EXPECT_FALSE(r.err.empty()) << c.name << " " << c.args << ": no message";
+  }
+}
