@@ -180,8 +180,10 @@ struct Pair_polycube_options
   /// area): the boundary faces whose normal fits a neighbouring chart better by more than 0.3 in
   /// \f$n\cdot d\f$ are given to it (all at once, else the best half, quarter, eighth), kept only
   /// when the structure stays the same and the misfit falls. 0 disables it. A mesh paired with
-  /// itself is not changed (equal misfits).
-  std::size_t normal_fit_rounds = 8;
+  /// itself is not changed (equal misfits). Off by default: on automatic camel/horse 8 rounds took
+  /// the flipped triangles from 70 to 40 but the pairing's CPU about three times, and cow/horse's
+  /// cross map E_angle rose from 4.64 to 5.91 (seventh session, not yet understood).
+  std::size_t normal_fit_rounds = 0;
   /// Hard limit of the work of one `pair_target_labeling()` call, in work units (about one face
   /// visit of the repair loops each; every step is charged before it runs, so the count is
   /// deterministic). When it is passed the pairing stops with a `Pair_polycube_error` of code
