@@ -184,6 +184,10 @@ struct Pair_polycube_options
   /// the flipped triangles from 70 to 40 but the pairing's CPU about three times, and cow/horse's
   /// cross map E_angle rose from 4.64 to 5.91 (seventh session, not yet understood).
   std::size_t normal_fit_rounds = 0;
+  /// Whether the local structure repair first grows a source chart the target lacks (from its
+  /// least-cost target face over faces whose normal fits its direction, up to its share of the
+  /// source's area; kept only when the structure distance falls).
+  bool grow_missing_charts = false;
   /// Hard limit of the work of one `pair_target_labeling()` call, in work units (about one face
   /// visit of the repair loops each; every step is charged before it runs, so the count is
   /// deterministic). When it is passed the pairing stops with a `Pair_polycube_error` of code
@@ -283,6 +287,7 @@ Pair_labelings pair_target_labeling(const TriangleMesh& source, const std::vecto
   pp.structure_rounds = options.structure_repair_rounds;
   pp.structure_evaluations = options.structure_repair_evaluations;
   pp.normal_fit_rounds = options.normal_fit_rounds;
+  pp.grow_missing_charts = options.grow_missing_charts;
   pp.max_work = options.max_work;
   pp.deformation.iterations = options.deformation_iterations;
   pp.deformation.stiffness_start = options.deformation_stiffness_start;

@@ -192,6 +192,7 @@ struct Pairing_parameters
   std::size_t structure_rounds = 12;
   std::size_t structure_evaluations = 400; // candidate edits scored per attempt
   std::size_t normal_fit_rounds = 0;       // rounds of fit_normals() once the structure is reached
+  bool grow_missing_charts = true;         // refine() grows a source chart the target lacks first
   std::size_t max_work = 0;                // work units of the whole pairing; 0: no limit
   Deformation_parameters deformation;
 };
@@ -339,7 +340,7 @@ public:
     // is still missing.
     if(!all_present(id)) {
       std::vector<std::size_t> trial = id;
-      if(create_missing_charts(trial)) {
+      if(p_.grow_missing_charts && create_missing_charts(trial)) {
         repair_after_edit(trial);
         const std::size_t t = distance(trial);
         if(t < d) {
