@@ -15,8 +15,10 @@ cd "$(dirname "$0")/.."
 # cmake/pcp_time_launcher.sh under load 8-13), polycube_map ~150 s, polycube_surface and
 # polycube_texture not measured. Other units measured (CPU s): precompiled header 45 + 4,
 # generate_meshes 122 (3.6 GB), check_mesh 57, test_group_tools 339 (4.6 GB). CMake's Release -O3
-# is kept: -O2 compiled test_group_tools in 337 s (0.4 % less). Not yet measured as a whole
-# fresh-clone run (the machine was loaded 8-13 by six sessions).
+# is kept: -O2 compiled test_group_tools in 337 s (0.4 % less). Fresh clones with Ninja on a quiet
+# machine: e608bf6 18 min 29 s wall (33.3 min user + 2.5 sys, ctest 227 s: the camel/horse pairing
+# test alone 200 s), d9ae792 18 min 26 s (33.0 + 2.6, ctest 166 s); 310 tests pass, 0 warnings.
+# The build itself is now the critical path (~15.5 min).
 # Before: a clean CI run took 22 min on the CI (1321 s at da0308f), 1240 s in the sixth session.
 # Each test binary is one unity translation unit (PCP_UNITY_BUILD, on by default), and the stage
 # binaries of a group (test/CMakeLists.txt) are compiled as one binary (PCP_GROUPED_TESTS, on
