@@ -856,22 +856,11 @@ private:
         out.push_back(towards(m, step));
     // On the other mesh: the closest point to the mean of the neighbours' positions, on the same
     // side of the surface as the vertex, carried to the polycube through its face's corners.
-    if(tree_ && !fv_.empty()) {
-      const auto hit = closest_on_mesh(Epick_point(mt[0], mt[1], mt[2]), v_[a].point, v_[a].face);
-      const std::size_t f = std::size_t(hit.second - mesh_triangles_.begin());
-      if(f < fv_.size() && fn_[f] * fn_[v_[a].face] > 0) {
-        const auto b = barycentric(fp_[f], hit.first);
-        std::array<double, 3> q{{0, 0, 0}};
-        for(int k = 0; k < 3; ++k) {
-          const Epick_point& c = to_.image_of_original_vertex(fv_[f][std::size_t(k)]).point;
-          for(int i = 0; i < 3; ++i)
-            q[std::size_t(i)] += b[std::size_t(k)] * c[i];
-        }
-        for(double step : repairing ? steps_repair : steps_smooth)
-          if(step > 0)
-            out.push_back(towards(q, step));
-      }
-    }
+    Epick_point q;
+    if(mesh_point_to_polycube(Epick_point(mt[0], mt[1], mt[2]), v_[a].face, v_[a].point, q))
+      for(double step : repairing ? steps_repair : steps_smooth)
+        if(step > 0)
+          out.push_back(towards({{q.x(), q.y(), q.z()}}, step));
     if(repairing) {
       for(std::size_t t : incident_[a]) {
         std::array<double, 3> c{{0, 0, 0}};
