@@ -324,7 +324,7 @@ TEST(PolycubeMorphProgram, IdentityPairEndToEnd)
   EXPECT_EQ(j["source"]["genus"], 0);
   EXPECT_EQ(j["polycube"]["genus"], 0);
   EXPECT_TRUE(j["cross_map"]["bijective"].get<bool>());
-  // cross_map.flipped == 0 is checked by DISABLED_IdentityPairRemeshHasNoFlippedTriangle (fails today)
+  // cross_map.flipped == 0 is checked by IdentityPairRemeshHasNoFlippedTriangle
   EXPECT_LE(j["cross_map"]["flipped"].get<std::size_t>(), remesh.triangles.size());
   EXPECT_EQ(j["remesh"]["vertices"].get<std::size_t>(), remesh.points.size());
   EXPECT_EQ(j["remesh"]["faces"].get<std::size_t>(), remesh.triangles.size());
@@ -389,23 +389,32 @@ TEST(PolycubeMorphProgram, IdentityPairEndToEnd)
 #endif
 }
 
-// Issue 6 acceptance: cross_map.flipped is 0. It fails today even for the identity pair: the
-// semi-regular remesh (straight triangles between samples mapped through F_S^-1) has triangles
-// whose normal opposes the surface's (animal_a with itself: 18 at --samples 3, 34 at 4, 74 at 8),
-// a property of the remeshing through a strongly anisotropic polycube map (issue 6 item 4, flip
-// repair). Run with --gtest_also_run_disabled_tests.
-TEST(PolycubeMorphProgram, DISABLED_IdentityPairRemeshHasNoFlippedTriangle)
+// Issue 6 acceptance: cross_map.flipped is 0 (target-side triangles of the semi-regular pair whose
+// normal opposes the surface's) for the identity pair, at the default sampling and one coarser.
+// History: 18 flipped at --samples 3 and 34 at 4 in the fourth session, 0 since the remesh repair.
+// --samples 8 still leaves 2 in the fold between head and ear (CompatibleRemeshing's
+// DISABLED_NoFlippedTriangleOnAnimalAtSamples8 holds that bar).
+TEST(PolycubeMorphProgram, IdentityPairRemeshHasNoFlippedTriangle)
 {
   const std::string dir = temp_dir("identity_flips");
   const std::string mesh = quote(pcp_test::generated_mesh("animal_a.off"));
-  const Program_run r = run(mesh + " " + mesh + " --frames 2 --out " + quote(dir + "/out"), dir);
-  ASSERT_EQ(r.status, 0) << r.err;
+  for(const std::string& samples : {std::string(), std::string(" --samples 3")})
+  {
+    SCOPED_TRACE(samples.empty() ? "default samples" : samples);
+    const std::string out = dir + (samples.empty() ? "/out_default" : "/out_3");
+    const Program_run r = run(mesh + " " + mesh + " --frames 2" + samples + " --out " + quote(out), dir);
+    ASSERT_EQ(r.status, 0) << r.err;
 #ifdef PCP_HAVE_JSON
-  nlohmann::json j;
-  std::ifstream in(dir + "/out/report.json");
-  ASSERT_NO_THROW(in >> j);
-  EXPECT_EQ(j["cross_map"]["flipped"], 0);
+    nlohmann::json j;
+    std::ifstream in(out + "/report.json");
+    ASSERT_NO_THROW(in >> j);
+    EXPECT_EQ(j["cross_map"]["flipped"], 0);
+    EXPECT_EQ(j["cross_map"]["vertex_map"]["flipped"], 0);
+    EXPECT_GT(j["remesh"]["faces"].get<std::size_t>(), 1000u);
+#else
+    ADD_FAILURE() << "built without nlohmann_json: report.json not checked";
 #endif
+  }
 }
 
 #if defined(PCP_HAVE_JSON) && defined(PCP_HAVE_TINYGLTF)
