@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <random>
 
 namespace pcp = CGAL::Polycube_cross_param;
@@ -75,6 +76,27 @@ Mesh cube_mesh(int n, double jitter = 0)
 }
 
 using pcp_test::normal_labels;
+
+// The generated animal_a.off (long legs) and its automatic labeling, read and computed once for
+// the tests that map it; nullptr when the generated meshes are missing or unreadable.
+struct Labelled_animal
+{
+  Mesh mesh;
+  pcp::Labeling_result labeling;
+};
+
+const Labelled_animal* labelled_animal()
+{
+  static const std::optional<Labelled_animal> animal = []() -> std::optional<Labelled_animal> {
+    const std::string file = pcp_test::generated_mesh("animal_a.off");
+    Labelled_animal a;
+    if(!std::filesystem::exists(file) || !CGAL::IO::read_polygon_mesh(file, a.mesh))
+      return std::nullopt;
+    a.labeling = pcp::compute_polycube_labeling(a.mesh);
+    return a;
+  }();
+  return animal ? &*animal : nullptr;
+}
 
 // Every check the tests make on a map: certified, no flip, distortion finite, inverse evaluation.
 void expect_certified(const pcp::Polycube_map& map, const std::string& name, double max_e_angle, double max_e_area)
@@ -446,12 +468,11 @@ TEST(PolycubeMap, PlaneCoordinatesOptimisedWithTheMap)
   // animal_a (generated, long legs): the plane coordinates as unknowns of the whole-map
   // relaxation give a certified map on a polycube whose planes moved, with a lower symmetric
   // Dirichlet energy than the map on the fixed planes.
-  const std::string file = pcp_test::generated_mesh("animal_a.off");
-  if(!std::filesystem::exists(file))
-    GTEST_SKIP() << "no " << file;
-  Mesh m;
-  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(file, m));
-  const pcp::Labeling_result lr = pcp::compute_polycube_labeling(m);
+  const Labelled_animal* animal = labelled_animal();
+  if(!animal)
+    GTEST_SKIP() << "no readable " << pcp_test::generated_mesh("animal_a.off");
+  const Mesh& m = animal->mesh;
+  const pcp::Labeling_result& lr = animal->labeling;
   ASSERT_TRUE(lr.check.valid()) << lr.check.summary();
   pcp::Polycube_map_options fixed;
   fixed.optimize_plane_coordinates = false;
@@ -655,12 +676,11 @@ TEST(PolycubeMap, AngleAndAreaEnergyLowersTheAngleDistortion)
 {
   // animal_a: the relaxation on E_angle + 0.5 E_area gives a certified map with a lower E_angle
   // than the symmetric Dirichlet energy (measured: see the output), at some cost in E_area.
-  const std::string file = pcp_test::generated_mesh("animal_a.off");
-  if(!std::filesystem::exists(file))
-    GTEST_SKIP() << "no " << file;
-  Mesh m;
-  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(file, m));
-  const pcp::Labeling_result lr = pcp::compute_polycube_labeling(m);
+  const Labelled_animal* animal = labelled_animal();
+  if(!animal)
+    GTEST_SKIP() << "no readable " << pcp_test::generated_mesh("animal_a.off");
+  const Mesh& m = animal->mesh;
+  const pcp::Labeling_result& lr = animal->labeling;
   ASSERT_TRUE(lr.check.valid()) << lr.check.summary();
   pcp::Polycube_map_options aa;
   aa.energy = pcp::Polycube_map_energy::angle_and_area;
