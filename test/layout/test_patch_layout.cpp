@@ -61,10 +61,16 @@ bool map_checked(const Layout& L, int k, const PCP::Polycube_point& q, PCP::Poly
   }
 }
 
+// The number of patches whose corners the whole, unrestricted planes of their region develop
+// elsewhere than the layout's own development does (see independent_checks()).
+std::size_t development_differs = 0;
+
 // Checks that do not use the layout's own checker: every plane (or group of planes developed
-// together) is covered exactly by its patches on both polycubes (sum of positive areas equals
-// the planes' area), features sit at
-// their input positions, and mapping a point there and back returns it.
+// together) is covered exactly by its patches on both polycubes (sum of positive areas, in the
+// layout's own development of each region, equals the planes' area), that development is
+// isometric along every patch side (a side as long as its path's pieces on the polycube),
+// features sit at their input positions, and mapping a point there and back returns it.
+
 void independent_checks(const Layout& L, const Features& f, std::mt19937& rng)
 {
   for(int k = 0; k < 2; ++k) {
@@ -90,18 +96,43 @@ void independent_checks(const Layout& L, const Features& f, std::mt19937& rng)
       return p;
     };
     std::vector<std::pair<std::size_t, double>> own_area;
-    for(const PCP::Layout_patch& t : L.patches()) {
-      // Developed coordinates (the plane's own raw (u, v) for a single-plane patch).
-      const PCP::internal::Patch_layout_impl::Unfolding<Surface> U(geometry, t.plane,
-                                                                   t.developed_planes);
-      const auto A = U.raw(L.vertices()[t.vertices[0]].position[k]);
-      const auto B = U.raw(L.vertices()[t.vertices[1]].position[k]);
-      const auto C = U.raw(L.vertices()[t.vertices[2]].position[k]);
-      double det = (B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]);
+    for(std::size_t ti = 0; ti < L.patches().size(); ++ti) {
+      const PCP::Layout_patch& t = L.patches()[ti];
+      // The corners in the layout's own development of the patch's region.
+      const auto D = L.developed_corners(k, ti);
+      double det = (D[1][0] - D[0][0]) * (D[2][1] - D[0][1]) -
+                   (D[1][1] - D[0][1]) * (D[2][0] - D[0][0]);
       if(s.planes()[t.plane].sign < 0)
         det = -det;
-      EXPECT_GT(det, 0.0);
+      EXPECT_GT(det, 0.0) << "patch " << ti << " polycube " << k;
       own_area.push_back({t.plane, 0.5 * det});
+      // That development is isometric along the patch's sides: each side is as long as its
+      // path on the polycube (the lengths of its pieces in 3D, summed).
+      for(int i = 0; i < 3; ++i) {
+        const PCP::Layout_path& e = L.paths()[t.paths[i]];
+        double length = 0;
+        for(const PCP::Path_piece& pc : e.pieces[k])
+          length += std::sqrt((pc.target[0] - pc.source[0]) * (pc.target[0] - pc.source[0]) +
+                              (pc.target[1] - pc.source[1]) * (pc.target[1] - pc.source[1]) +
+                              (pc.target[2] - pc.source[2]) * (pc.target[2] - pc.source[2]));
+        const auto& a = D[i];
+        const auto& b = D[(i + 1) % 3];
+        const double side = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]));
+        EXPECT_NEAR(side, length, 1e-9 * (length + 1))
+            << "side " << i << " of patch " << ti << " polycube " << k;
+      }
+      // The whole planes developed without restriction (this test's own development) agree
+      // with the layout's, except on a plane of which the region keeps only the cells on one
+      // side of its common line with the centre: counted.
+      const PCP::internal::Patch_layout_impl::Unfolding<Surface> U(geometry, t.plane,
+                                                                   t.developed_planes);
+      bool same = true;
+      for(int i = 0; i < 3; ++i) {
+        const auto r = U.raw(L.vertices()[t.vertices[i]].position[k]);
+        same = same && r[0] == D[i][0] && r[1] == D[i][1];
+      }
+      if(!same)
+        ++development_differs;
       for(std::size_t q : t.developed_planes)
         group[root(q)] = root(t.plane);
     }
@@ -640,7 +671,8 @@ Stress_result stress(const PCP::Patch_layout_options& base, bool independent,
       }
     } catch(const PCP::Patch_layout_error& e) {
       ++r.specific;
-      if(r.codes[static_cast<int>(e.code())]++ < 3 && cross_plane > 0)
+      ++r.codes[static_cast<int>(e.code())];
+      if(cross_plane > 0)
         std::cout << "[ layout  ]   configuration " << c << ": " << e.what() << '\n';
       EXPECT_NE(e.code(), PCP::Patch_layout_error_code::invalid_result);
     } catch(const PCP::Error& e) { // not a layout error: a failure of the construction itself
@@ -679,8 +711,11 @@ TEST(PatchLayout, StressRandomConfigurations)
 // development is embedded, which has its own code; never an invalid layout.
 TEST(PatchLayout, StressCrossPlaneConfigurations)
 {
+  development_differs = 0;
   const Stress_result r = stress(PCP::Patch_layout_options(), true, 2);
   print("with 1-2 cross-plane pairs", r);
+  std::cout << "[ layout  ]   patches developed elsewhere by whole unrestricted planes: "
+            << development_differs << '\n';
   std::size_t refused = 0;
   for(const auto& kv : r.codes)
     if(kv.first == static_cast<int>(PCP::Patch_layout_error_code::feature_plane_mismatch))
@@ -700,23 +735,30 @@ TEST(PatchLayout, StressCrossPlaneConfigurations)
 // or, one configuration in four, at the same polycube corner on both (issue 7 Deliver 5): a
 // feature on an edge splits the boundary path there or lies on the common line of its two
 // planes developed together; its paths leave it into both planes. Never an invalid layout.
-// Disabled. The sixth session's Polycube_error point_not_on_surface came from
-// Patch_layout::map(): a developed point on the border of a region, rounded just outside it, was
-// lifted onto the centre's plane outside the surface (Unfolding::lift() now takes the nearest
-// point of the region). Seventh session: 163 of 200 valid by the checker, 37 specific errors
-// (34 feature_plane_mismatch, 3 construction_failed), 0 invalid, no error of another kind; but
-// in configurations 57, 61, 110 and 146 independent_checks() finds a patch with a negative
-// developed area and a plane group whose patch areas do not add up. Not yet decided whether the
-// layouts or this test's development (whole planes, no restriction: a vertex on a leaf adjacent
-// to another leaf may be developed with the wrong one) are wrong.
-TEST(PatchLayout, DISABLED_StressEdgeAndCornerConfigurations)
+// History: the sixth session's Polycube_error point_not_on_surface came from
+// Patch_layout::map() (a developed point on a region's border rounded just outside it was
+// lifted off the surface; Unfolding::lift() now takes the nearest point of the region). In the
+// seventh session the area check failed (negative patch areas) in configurations 57, 61, 110
+// and 146: it developed every patch with the whole, unrestricted planes of its region, while
+// the layout develops a locally developed plane restricted to its kept cells (which decide where
+// the plane is glued to the centre and on which side of their common line). Measured in the
+// eighth session: 22 patches of the sweep have corners that the unrestricted development puts
+// elsewhere, none in the cross-plane sweep without edge features; in the layout's own
+// development (Patch_layout::developed_corners()) every patch is positive, the patches of every
+// plane group add up to its area, and every patch side is exactly as long as its path on the
+// polycube (so that development is an isometric unfolding along the paths). 163 of 200 valid
+// (34 feature_plane_mismatch, 3 construction_failed), 0 invalid.
+TEST(PatchLayout, StressEdgeAndCornerConfigurations)
 {
+  development_differs = 0;
   const Stress_result r = stress(PCP::Patch_layout_options(), true, 2, true);
+  std::cout << "[ layout  ]   patches developed elsewhere by whole unrestricted planes: "
+            << development_differs << '\n';
   print("with 1-2 cross-plane pairs and 1-2 pairs on polycube edges or a corner", r);
   EXPECT_EQ(r.invalid, 0u);
   EXPECT_EQ(r.unexpected, 0u);
-  EXPECT_GE(r.valid, 163u);
-  EXPECT_GT(r.on_edges, 100u); // many valid layouts hold features on edges
+  EXPECT_GE(r.valid, 163u); // measured 163
+  EXPECT_GT(r.on_edges, 100u); // many valid layouts hold features on edges (282 measured)
 }
 
 // The layout inputs of the real camel/horse pair (written from `compute_feature_cross_map()`

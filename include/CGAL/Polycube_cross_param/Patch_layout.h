@@ -223,6 +223,12 @@ struct Patch_layout_options
   /// line to its place on polycube 1, flipping the path it would cross when the flip is valid on
   /// both polycubes.
   bool canonical_start = true;
+  /// The orders in which the pairs of planes to develop together (feature pairs lying in two
+  /// planes) are tried, which decides which planes end up in which developed region: the given
+  /// order, the reverse, then shuffled orders (fixed seeds) up to this many in all; the first
+  /// order's error is reported when all fail (24 orders measured no gain over 6 on the stress
+  /// configurations and camel/horse).
+  std::size_t join_orders = 6;
 };
 
 /// Options of the optimization of the layouts (soft-constraint relaxation and Steiner refinement).
@@ -471,6 +477,29 @@ public:
     for(double& b : best.barycentric)
       b /= sum;
     return best;
+  }
+
+  /*!
+  \brief develops the corners of a patch into the frame its region is developed in on one
+  polycube.
+
+  The frame is the raw (u, v) frame of the plane `Layout_patch::plane` (the two axes after its
+  normal axis, in cyclic order); its other planes are rotated into it around their common line
+  with that plane, and a plane of which the region keeps only some cells is developed as the
+  region does (the side of the common line it is glued on). So, seen from outside, the corners
+  turn counterclockwise when that plane's normal points along its axis and clockwise otherwise.
+  \param k the polycube (0 or 1)
+  \param t the patch index
+  \return the developed (u, v) coordinates of its three corners, in the order of
+          `Layout_patch::vertices`
+  */
+  std::array<std::array<double, 2>, 3> developed_corners(int k, std::size_t t) const
+  {
+    const auto& U = unfolding(k, t);
+    std::array<std::array<double, 2>, 3> out{};
+    for(int i = 0; i < 3; ++i)
+      out[i] = U.raw(vertices_[patches_.at(t).vertices[i]].position[k]);
+    return out;
   }
 
   /*!
@@ -1204,7 +1233,9 @@ private:
   // leaves `ls` (restricted by `rs`) can develop locally (local_development_problem() empty), in
   // `S`; false when none can, with the last candidate's problem in `why` (unchanged when plane q
   // offers no candidate). The rest of q is a region of its own, or (rest_centre not npos) stays
-  // in the region of rest_centre with the leaves rest_leaves restricted by rest_rs.
+  // in the region of rest_centre with the leaves rest_leaves restricted by rest_rs. When every
+  // candidate leaves some pair with a point in the strip and the other outside, the candidates
+  // are made again reaching that pair's points in q too.
   bool first_embedded_strip(
       std::size_t c, const std::vector<std::size_t>& ls,
       const std::map<std::size_t, internal::Patch_layout_impl::Cell_set>& rs, std::size_t q,
@@ -1214,17 +1245,36 @@ private:
       const std::vector<std::size_t>& rest_leaves = {},
       const std::map<std::size_t, internal::Patch_layout_impl::Cell_set>& rest_rs = {}) const
   {
-    for(const internal::Patch_layout_impl::Cell_set& T :
-        strip_candidates(c, q, points_in(c, q, fpos, fplanes))) {
-      std::string w =
-          local_development_problem(c, ls, rs, q, T, fpos, rest_centre, rest_leaves, rest_rs);
-      if(w.empty()) {
-        S = T;
-        return true;
+    std::vector<std::pair<internal::Patch_layout_impl::P3, int>> xs =
+        points_in(c, q, fpos, fplanes);
+    std::set<std::size_t> added;
+    for(;;) {
+      std::set<std::size_t> split;
+      for(const internal::Patch_layout_impl::Cell_set& T : strip_candidates(c, q, xs)) {
+        std::size_t j = internal::Patch_layout_impl::npos;
+        std::string w = local_development_problem(c, ls, rs, q, T, fpos, rest_centre, rest_leaves,
+                                                  rest_rs, &j);
+        if(w.empty()) {
+          S = T;
+          return true;
+        }
+        why = w;
+        if(j != internal::Patch_layout_impl::npos)
+          split.insert(j);
       }
-      why = w;
+      // A pair with one point in the strip and the other in the rest of q: strips reaching its
+      // points in q too (once per pair).
+      bool more = false;
+      for(std::size_t j : split)
+        if(added.insert(j).second)
+          for(int k = 0; k < 2; ++k)
+            if(std::find(fplanes[j][k].begin(), fplanes[j][k].end(), q) != fplanes[j][k].end()) {
+              xs.push_back({fpos[j][k], k});
+              more = true;
+            }
+      if(!more)
+        return false;
     }
-    return false;
   }
 
   // Why the cells Sc of plane c and Sq of plane q (adjacent) cannot be a region centred on c, the
@@ -1283,16 +1333,40 @@ private:
           return "two strips: " + w;
       }
     }
+    return feature_region_problem(
+        fpos,
+        [&](int k, const P3& x) {
+          return N[k].contains(x) && (Rc[k].contains(x) || Rq[k].contains(x));
+        },
+        "a strip",
+        [&](int k, const P3& x) {
+          return N[k].contains(x) ? 1 : (A[k].contains(x) ? 2 : (B[k].contains(x) ? 3 : 0));
+        },
+        [](int r0, int r1) { return r0 == 1 || r1 == 1 || (r0 >= 2 && r1 >= 2); });
+  }
+
+  // The first feature pair with a point on the cut between two regions (on_cut(k, x) for its
+  // point x on polycube k; `cut` names it) or with its two points in two regions that cannot
+  // share a pair (apart(r0, r1) for the different regions region(k, x) of its two points): why
+  // (the pair also in *split_pair for two regions); empty when there is none.
+  template <class On_cut, class Region, class Apart>
+  static std::string
+  feature_region_problem(const std::vector<std::array<internal::Patch_layout_impl::P3, 2>>& fpos,
+                         const On_cut& on_cut, const std::string& cut, const Region& region,
+                         const Apart& apart, std::size_t* split_pair = nullptr)
+  {
     for(std::size_t j = 0; j < fpos.size(); ++j) {
       std::array<int, 2> r{{0, 0}};
       for(int k = 0; k < 2; ++k) {
-        const P3& x = fpos[j][k];
-        if(N[k].contains(x) && (Rc[k].contains(x) || Rq[k].contains(x)))
-          return "feature pair " + std::to_string(j) + " lies on the cut of a strip";
-        r[k] = N[k].contains(x) ? 1 : (A[k].contains(x) ? 2 : (B[k].contains(x) ? 3 : 0));
+        if(on_cut(k, fpos[j][k]))
+          return "feature pair " + std::to_string(j) + " lies on the cut of " + cut;
+        r[k] = region(k, fpos[j][k]);
       }
-      if(r[0] != r[1] && (r[0] == 1 || r[1] == 1 || (r[0] >= 2 && r[1] >= 2)))
+      if(r[0] != r[1] && apart(r[0], r[1])) {
+        if(split_pair != nullptr)
+          *split_pair = j;
         return "feature pair " + std::to_string(j) + " would lie in two regions";
+      }
     }
     return std::string();
   }
@@ -1303,14 +1377,16 @@ private:
   // rest or with its two points in that region and in the rest of q. With rest_centre not npos,
   // the rest of q stays in the region of rest_centre and leaves rest_leaves (restricted by
   // rest_rs; q among them or their centre), which must stay embedded too, and no feature pair may
-  // then have its two points in that region and in the one of c.
+  // then have its two points in that region and in the one of c. The pair with its points in
+  // two regions goes to *split_pair when given.
   std::string local_development_problem(
       std::size_t c, const std::vector<std::size_t>& ls,
       const std::map<std::size_t, internal::Patch_layout_impl::Cell_set>& rs, std::size_t q,
       const internal::Patch_layout_impl::Cell_set& S,
       const std::vector<std::array<internal::Patch_layout_impl::P3, 2>>& fpos,
       std::size_t rest_centre = internal::Patch_layout_impl::npos, const std::vector<std::size_t>& rest_leaves = {},
-      const std::map<std::size_t, internal::Patch_layout_impl::Cell_set>& rest_rs = {}) const
+      const std::map<std::size_t, internal::Patch_layout_impl::Cell_set>& rest_rs = {},
+      std::size_t* split_pair = nullptr) const
   {
     using namespace internal::Patch_layout_impl;
     const Cell_set& all = geometry_[0]->cells(q);
@@ -1352,22 +1428,15 @@ private:
       if(!w.empty())
         return "local " + w;
     }
-    for(std::size_t j = 0; j < fpos.size(); ++j) {
-      std::array<int, 2> r{{0, 0}};
-      for(int k = 0; k < 2; ++k) {
-        const P3& x = fpos[j][k];
-        const bool in_u = U[k].contains(x), in_r = R[k].contains(x);
-        if(in_u && in_r)
-          return "feature pair " + std::to_string(j) + " lies on the cut of plane " +
-                 std::to_string(q);
-        r[k] = in_u ? 1 : (in_r ? 2 : 0);
-        if(rest_centre != npos && r[k] == 0 && B[k].contains(x))
-          r[k] = 2;
-      }
-      if(r[0] != r[1] && (r[0] == 2 || r[1] == 2))
-        return "feature pair " + std::to_string(j) + " would lie in two regions";
-    }
-    return std::string();
+    return feature_region_problem(
+        fpos, [&](int k, const P3& x) { return U[k].contains(x) && R[k].contains(x); },
+        "plane " + std::to_string(q),
+        [&](int k, const P3& x) {
+          if(U[k].contains(x))
+            return 1;
+          return R[k].contains(x) || (rest_centre != npos && B[k].contains(x)) ? 2 : 0;
+        },
+        [](int r0, int r1) { return r0 == 2 || r1 == 2; }, split_pair);
   }
 
   void build(const std::vector<Polycube_point>& points0, const std::vector<Polycube_point>& points1,
@@ -1559,8 +1628,18 @@ private:
             const std::vector<std::size_t> adj = s0.adjacent_planes(a);
             if(!std::binary_search(adj.begin(), adj.end(), b))
               why = "not adjacent";
-            else if(centre[a] != npos && centre[b] != npos)
+            else if(centre[a] != npos && centre[b] != npos) {
               why = "already in two developed regions";
+              for(const std::size_t x : {a, b}) {
+                why += std::string(x == a ? " (" : ", ") + std::to_string(x) + " in the region of " +
+                       std::to_string(centre[x]) + " with";
+                for(std::size_t y : leaves[centre[x]])
+                  why += " " + std::to_string(y) + (partial.count(y) ? "*" : "");
+                if(partial.count(x))
+                  why += ", " + std::to_string(x) + " partly";
+              }
+              why += ")";
+            }
             else {
               const std::size_t in = centre[a] != npos ? a : b, out = in == a ? b : a;
               if(centre[in] == npos) // two free planes
@@ -1716,7 +1795,7 @@ private:
           throw;
         if(attempt == 0)
           first_error = std::make_unique<Patch_layout_error>(e);
-        if(attempt >= 5)
+        if(attempt + 1 >= static_cast<int>((std::max)(std::size_t(1), options.join_orders)))
           throw *first_error;
         if(attempt == 0)
           std::reverse(joins.begin(), joins.end());
