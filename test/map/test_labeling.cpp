@@ -436,14 +436,28 @@ TEST(LabelingAutomatic, RingsCutByRidgesAndTrialBudgetIsDeterministic)
   // trials and a look-ahead of 4 x 60 more), no further attempt starts, and the result repeats.
   pcp::Labeling_options small;
   small.max_trials = 100;
+  small.last_pass = false;
   const pcp::Labeling_result c = pcp::compute_polycube_labeling(m, small);
   const pcp::Labeling_result d = pcp::compute_polycube_labeling(m, small);
+  const std::size_t round = small.max_trials_per_round + small.lookahead_width * small.lookahead_trials;
   EXPECT_TRUE(c.budget_spent);
   EXPECT_GE(c.total_trials, 100u);
-  EXPECT_LE(c.total_trials, 100u + small.max_trials_per_round + small.lookahead_width * small.lookahead_trials);
+  EXPECT_LE(c.total_trials, 100u + round);
   EXPECT_EQ(c.attempts, 1u);
   EXPECT_EQ(c.labels, d.labels);
   EXPECT_EQ(c.total_trials, d.total_trials);
+  // With the last pass (its own budget of max_trials / 4 = 25 trials): one more attempt, which
+  // continues the repair of the best labeling for one round (its budget is checked before each
+  // round), and the result repeats.
+  small.last_pass = true;
+  const pcp::Labeling_result e = pcp::compute_polycube_labeling(m, small);
+  const pcp::Labeling_result f = pcp::compute_polycube_labeling(m, small);
+  EXPECT_TRUE(e.budget_spent);
+  EXPECT_EQ(e.attempts, 2u);
+  EXPECT_GT(e.total_trials, c.total_trials);
+  EXPECT_LE(e.total_trials, c.total_trials + 25u + round);
+  EXPECT_EQ(e.labels, f.labels);
+  EXPECT_EQ(e.total_trials, f.total_trials);
 }
 
 TEST(LabelingAutomatic, HardMeshesAreReportedHonestly)

@@ -17,13 +17,17 @@ using Mesh = pcp::Polycube_map::Mesh;
 
 namespace {
 
-// The labeling of `file` (shown as `name`) is valid and its map certified, of genus `genus`.
-void expect_labeling_and_map_of(const std::string& file, const std::string& name, int genus)
+// The labeling of `file` (shown as `name`) is valid and its map certified, of genus `genus`; the
+// labeling is copied to `result` when given.
+void expect_labeling_and_map_of(const std::string& file, const std::string& name, int genus,
+                                pcp::Labeling_result* result = nullptr)
 {
   ASSERT_TRUE(std::filesystem::exists(file)) << file << " is missing";
   Mesh m;
   ASSERT_TRUE(CGAL::IO::read_polygon_mesh(file, m)) << file;
   const pcp::Labeling_result r = pcp::compute_polycube_labeling(m);
+  if(result)
+    *result = r;
   std::cout << name << ": " << r.check.summary() << ", " << r.repair_trials << " trials\n";
   ASSERT_TRUE(r.check.valid()) << name << ": " << r.check.summary();
   EXPECT_EQ(r.check.count[std::size_t(pcp::Labeling_violation_code::degenerate_edge)], 0u);
@@ -76,6 +80,8 @@ TEST(LabelingMaps, GeneratedGenus2HasACertifiedMap) { expect_labeling_and_map("g
 // ridge attempts end check-valid but the map stage finds a 2-cycle no reversal breaks. Seventh
 // session (01:40 UTC): the same labels and 1 degenerate_edge (39.6 s CPU); the directions its mesh
 // decides also order two planes in a cycle (6 contested edges, the bounded search incomplete).
+// Eighth session (04:25 UTC): still 1 degenerate_edge after the last pass (21 attempts, 50068
+// trials, 41.5 s CPU).
 TEST(LabelingMaps, DISABLED_GeneratedTanglecubeHasACertifiedMap) { expect_labeling_and_map("tanglecube.off"); }
 
 // The shared bunny: its repair ended with a three-face chart whose boundary turned once the wrong
@@ -86,13 +92,30 @@ TEST(LabelingMaps, SharedBunnyHasACertifiedMap)
   expect_labeling_and_map_of(pcp_test::shared_mesh("bunny_libigl.off"), "bunny_libigl.off", 0);
 }
 
+// blub_cinolib.obj: every attempt of the schedule ended with a chart turning right only with free
+// directions its neighbours cannot share, until the last pass (Labeling_options::last_pass), whose
+// objective takes the check's rule for the plane order. Measured 2026-12-14 04:25 UTC: valid, 6
+// charts (far from the normals, misfit 0.44), attempt 19 of the last pass, map certified, E_angle
+// 1.97.
+TEST(LabelingMaps, SharedBlubHasACertifiedMapFromTheLastPass)
+{
+  PCP_REQUIRE_MESH_DIR();
+  pcp::Labeling_result r;
+  expect_labeling_and_map_of(pcp_test::shared_mesh("blub_cinolib.obj"), "blub_cinolib.obj", 0, &r);
+  EXPECT_TRUE(r.last_pass);
+}
+
 // eight_766v_cfwen.off: until the seventh session its automatic labeling passed the check, but the
 // map stage refused it (a 2-cycle of plane orders that no reversal breaks). The check now searches
 // the directions the mesh decides on a cycle of their own too (Labeling_edge::reversed) and
 // reports a cycle no choice breaks as a violation of its own kind
 // (Labeling_violation_code::plane_order_cycle): the check's verdict is the map's. Measured
 // 2026-12-14 01:40 UTC: INVALID, 18 charts, 39 corners, 1 plane_order_cycle (the repair does not
-// break it yet).
+// break it yet). Eighth session: the last pass splits that plane (charts 10 and 11 touching at
+// vertex 592) but then leaves a cycle of two free Z edges between the bottom charts; the same
+// labels are returned. A last-pass labeling the check accepted only by reversing directions the
+// mesh decides (chart 15 flipped to -Y) was refused by the map stage (a cycle through a
+// separation), which is why the last pass keeps the ridge attempts' strict rule for its results.
 TEST(LabelingMaps, SharedEight766vCheckAgreesWithTheMap)
 {
   PCP_REQUIRE_MESH_DIR();

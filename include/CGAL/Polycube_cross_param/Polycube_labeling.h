@@ -559,6 +559,20 @@ struct Labeling_options
   /// a vertex first gives the faces of one of its sectors there to the chart beside them.
   /// Labelings found valid earlier are unchanged.
   bool ridge_cuts = true;
+  /// After every attempt above has stayed invalid, a last pass: the repair of the best labeling
+  /// found continues, then the (compactness, absorb ratio) schedule runs again from the graph cuts,
+  /// with ridge cuts, and with the check's own rule for the plane order in the objective besides
+  /// the ridge attempts' strict one (a cycle that reversing directions the mesh decides would
+  /// break, every chart still turning by four quarter turns, does not count, so the repair may pass
+  /// through such labelings; a result is valid only without them, as in the ridge attempts). The
+  /// repair may then also split the plane of a cycle of the plane order (at a corner where two
+  /// charts of one axis touch, which puts them on one plane, the faces of one of them around it
+  /// take the label of another chart met there) and cut a ring pinched at a vertex (its one
+  /// boundary loop taken as the two loops it joins there). The pass has a trial budget of its own,
+  /// `max_trials / 4`. Labelings found valid earlier are unchanged. Measured: blub_cinolib.obj
+  /// becomes valid (6 charts, far from its normals: misfit 0.44 against 0.13; map certified,
+  /// E_angle 1.97).
+  bool last_pass = true;
   /// Two-edit look-ahead of the repair, used in a round where no single edit lowers the
   /// objective: the number of best rejected edits each followed by a second edit (0: no
   /// look-ahead).
@@ -572,7 +586,8 @@ struct Labeling_options
   /// and `Labeling_result::budget_spent` is set). The count does not depend on the machine or its
   /// load, so neither does the result. Measured without a limit: the labelings that end valid
   /// use at most 15,749 trials (rocker_arm.obj, 22.7 s of CPU; camel_closed_cgal.off 10,932); the
-  /// default caps a mesh that stays invalid at about a minute of CPU.
+  /// default caps a mesh that stays invalid at about a minute of CPU. The last pass
+  /// (`Labeling_options::last_pass`) has a budget of its own, `max_trials / 4`.
   std::size_t max_trials = 40000;
   /// Wall-clock safety bound of the whole labeling in seconds (all attempts), applied like
   /// `max_trials` (`Labeling_result::timed_out` is then set). Off (infinity) by default: with a
@@ -603,6 +618,7 @@ struct Labeling_result
   double absorb_ratio = 0;                ///< the absorb ratio of the returned attempt
   double fidelity_weight = 0;             ///< the repair fidelity weight of the returned attempt
   bool ridge_cuts = false;                ///< whether the returned attempt cut rings by ridges (`Labeling_options::ridge_cuts`)
+  bool last_pass = false;                 ///< whether the returned attempt is one of the last pass (`Labeling_options::last_pass`)
   std::size_t attempts = 0;               ///< number of (compactness, absorb ratio, fidelity weight) attempts made
   double seconds_graph_cut = 0;           ///< time of the graph cuts (all attempts)
   double seconds_repair = 0;              ///< time of the repair loops (all attempts)
@@ -631,7 +647,8 @@ labeling stops after `Labeling_options::max_trials` candidate edits (a count, so
 depend on the machine's load), or at `Labeling_options::max_seconds` when that is finite. The attempts run the compactness schedule with
 every absorb ratio, first with `Labeling_options::repair_fidelity_weight`, then with each of
 `Labeling_options::fallback_fidelity_weights`, then (`Labeling_options::ridge_cuts`) all of these
-again with rings cut by ridges and grooves before steps, and stop at the first valid labeling.
+again with rings cut by ridges and grooves before steps, then (`Labeling_options::last_pass`) the
+last pass, and stop at the first valid labeling.
 
 The result is checked independently; it may still be invalid (see `Labeling_result::check`).
 \tparam TriangleMesh a model of `FaceListGraph`
@@ -668,6 +685,8 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
   {
     double compactness, ratio, fidelity_weight;
     bool ridges;
+    bool last = false;      // an attempt of the last pass (Labeling_options::last_pass)
+    bool from_best = false; // repair the best labeling so far instead of a new graph cut
   };
   std::vector<Attempt> attempts;
   std::vector<double> weights(1, options.repair_fidelity_weight);
@@ -681,6 +700,14 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
         for(double ratio : ratios)
           attempts.push_back(Attempt{compactness, ratio, w, ridges});
   }
+  if(options.repair && options.last_pass) {
+    attempts.push_back(Attempt{0, 0, options.repair_fidelity_weight, options.ridge_cuts, true, true});
+    for(double compactness : schedule)
+      for(double ratio : ratios)
+        attempts.push_back(Attempt{compactness, ratio, options.repair_fidelity_weight, options.ridge_cuts, true});
+  }
+  const std::size_t last_budget = options.max_trials / 4;
+  std::size_t last_trials = 0;
   const auto start = Clock::now();
   const Clock::time_point deadline =
       options.max_seconds < 1e9
@@ -689,32 +716,44 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
   bool timed_out = false, budget_spent = false;
   std::size_t total_trials = 0;
   for(const auto& attempt : attempts) {
-    if(best.attempts > 0 && total_trials >= options.max_trials) {
+    // The last pass has a budget of its own; the other attempts share `max_trials`.
+    if(best.attempts > 0 && (attempt.last ? last_trials >= last_budget : total_trials >= options.max_trials)) {
       budget_spent = true;
-      break;
+      if(attempt.last)
+        break;
+      continue;
     }
     if(best.attempts > 0 && Clock::now() >= deadline) {
       timed_out = true;
       break;
     }
-    const double compactness = attempt.compactness;
+    const double compactness = attempt.from_best ? best.compactness : attempt.compactness;
+    const double ratio = attempt.from_best ? best.absorb_ratio : attempt.ratio;
     Labeling_result r;
     const auto t0 = Clock::now();
-    r.labels = by_normals;
     r.charts_by_normals = charts_by_normals;
-    if(options.graph_cut)
-      il::graph_cut(g, r.labels, compactness, options.fidelity_sigma);
-    r.charts_after_graph_cut = il::analyse_charts(g, r.labels).charts.size();
+    if(attempt.from_best) {
+      r.labels = best.labels;
+      r.charts_after_graph_cut = best.charts_after_graph_cut;
+    } else {
+      r.labels = by_normals;
+      if(options.graph_cut)
+        il::graph_cut(g, r.labels, compactness, options.fidelity_sigma);
+      r.charts_after_graph_cut = il::analyse_charts(g, r.labels).charts.size();
+    }
     const auto t1 = Clock::now();
     if(options.repair) {
+      const std::size_t budget = attempt.last ? last_budget - last_trials
+                                              : (options.max_trials > total_trials ? options.max_trials - total_trials : 0);
       const il::Repair_statistics st =
           il::repair(g, r.labels, options.max_repair_rounds, options.min_chart_area_fraction,
-                     options.max_trials_per_round, attempt.fidelity_weight, attempt.ratio,
-                     options.lookahead_width, options.lookahead_trials, deadline,
-                     options.max_trials > total_trials ? options.max_trials - total_trials : 0, attempt.ridges);
+                     options.max_trials_per_round, attempt.fidelity_weight, ratio, options.lookahead_width,
+                     options.lookahead_trials, deadline, budget, attempt.ridges, attempt.last);
       timed_out = timed_out || st.timed_out;
       budget_spent = budget_spent || st.budget_spent;
       total_trials += st.trials;
+      if(attempt.last)
+        last_trials += st.trials;
       r.repair_rounds = st.iterations;
       r.repair_edits = st.edits;
       r.repair_trials = st.trials;
@@ -723,20 +762,23 @@ Labeling_result compute_polycube_labeling(const TriangleMesh& tm, const Labeling
     r.check = il::check(g, r.labels);
     r.charts = r.check.charts;
     r.compactness = compactness;
-    r.absorb_ratio = attempt.ratio;
+    r.absorb_ratio = ratio;
     r.fidelity_weight = attempt.fidelity_weight;
     r.ridge_cuts = attempt.ridges;
+    r.last_pass = attempt.last;
     seconds_graph_cut += std::chrono::duration<double>(t1 - t0).count();
     seconds_repair += std::chrono::duration<double>(t2 - t1).count();
     ++best.attempts;
     // Among invalid attempts, the lowest weighted violation count (the repair's objective): one
     // chart covering a whole genus-2 surface is one violation, but far from a polycube.
-    const il::Scored r_scored = il::score(g, r.labels, options.repair_fidelity_weight, attempt.ridges);
+    const il::Scored r_scored = il::score(g, r.labels, options.repair_fidelity_weight, attempt.ridges, attempt.last);
     const double r_score = r_scored.score;
     // A ridge attempt is valid only with a plane order that the mesh's own directions do not
-    // make cyclic (otherwise the map stage must reverse a wall and the wall's chart turns wrongly).
+    // make cyclic (otherwise the map stage must reverse a wall and the wall's chart turns wrongly,
+    // or the separations it adds between the sides of a chart close a cycle).
     const bool r_valid = r.check.valid() && (!attempt.ridges || r_scored.violations == 0);
-    if(!have_best || (r_valid && !best_valid) || (r_valid == best_valid && r_score < best_score)) {
+    // (An invalid result of the last pass, scored by another rule, does not replace the best.)
+    if(!have_best || (r_valid && !best_valid) || (r_valid == best_valid && !attempt.last && r_score < best_score)) {
       best_valid = r_valid;
       best_score = r_score;
       const std::size_t attempts = best.attempts;

@@ -102,6 +102,7 @@ struct Scored
   std::vector<Degenerate_arc> degenerate;
   std::vector<std::size_t> inconsistent; // disk charts whose free arc directions clash with the neighbours'
   std::vector<std::size_t> cycle_charts; // the charts of the edges of a cycle of the plane order
+  std::vector<std::size_t> cycle_groups; // the plane groups at the ends of those edges (Edge_directions::cycle_groups)
   double score = 0;
   double fidelity = 0; // the fidelity part of `score`
   double misfit_sum = 0; // area-weighted sum of 1 - n.d over the faces
@@ -113,7 +114,7 @@ struct Scored
 // mesh decides counts as a violation too (the ridge attempts: walls on a slope decide opposite
 // orders of their two planes).
 inline Scored score_structure(const Face_graph& g, Chart_structure&& s, double misfit_sum, double fidelity_weight,
-                              bool strict_order = false)
+                              bool strict_order = false, bool resolve_cycles = false)
 {
   Scored r;
   r.s = std::move(s);
@@ -150,8 +151,10 @@ inline Scored score_structure(const Face_graph& g, Chart_structure&& s, double m
     // (edge_directions without resolve_mesh_cycles: the labelings they find valid stay those of
     // the sixth session); the ridge attempts count every such cycle (strict_order), and the check
     // of each attempt's result reports the cycles that no reversal breaks.
-    const Edge_directions dirs = edge_directions(r.s, 0.2, 20000, false);
+    // `resolve_cycles` (the last pass): the check's own rule instead.
+    const Edge_directions dirs = edge_directions(r.s, 0.2, 20000, resolve_cycles);
     r.inconsistent = dirs.inconsistent_charts;
+    r.cycle_groups = dirs.cycle_groups;
     bad_turn += r.inconsistent.size();
     for(std::size_t e : dirs.cycle) {
       r.cycle_charts.push_back(dirs.edges[e].chart_a);
@@ -190,9 +193,10 @@ inline double misfit_sum(const Face_graph& g, const std::vector<int>& labels)
 
 // The score of `labels`, analysed from scratch.
 inline Scored score(const Face_graph& g, const std::vector<int>& labels, double fidelity_weight,
-                    bool strict_order = false)
+                    bool strict_order = false, bool resolve_cycles = false)
 {
-  return score_structure(g, analyse_charts(g, labels), misfit_sum(g, labels), fidelity_weight, strict_order);
+  return score_structure(g, analyse_charts(g, labels), misfit_sum(g, labels), fidelity_weight, strict_order,
+                         resolve_cycles);
 }
 
 // A candidate edit: new labels for some faces.
@@ -203,7 +207,7 @@ using Edit = std::vector<std::pair<std::size_t, int>>;
 // changes by the edited faces' terms.
 inline Scored score_edit(const Face_graph& g, const std::vector<int>& labels, const Scored& cur,
                          const std::vector<int>& trial, const Edit& e, double fidelity_weight,
-                         bool strict_order = false)
+                         bool strict_order = false, bool resolve_cycles = false)
 {
   std::vector<std::size_t> edited;
   edited.reserve(e.size());
@@ -218,7 +222,7 @@ inline Scored score_edit(const Face_graph& g, const std::vector<int>& labels, co
     edited.push_back(fl.first);
     m += g.areas[fl.first] * (alignment(g, fl.first, labels[fl.first]) - alignment(g, fl.first, trial[fl.first]));
   }
-  return score_structure(g, update_charts(g, cur.s, trial, edited), m, fidelity_weight, strict_order);
+  return score_structure(g, update_charts(g, cur.s, trial, edited), m, fidelity_weight, strict_order, resolve_cycles);
 }
 
 inline void apply(std::vector<int>& labels, const Edit& e)
@@ -384,19 +388,42 @@ struct Chart_cut_path
 // The cut paths of chart c: for each of the `max_runs` longest runs of equal neighbour chart along
 // the chart's first boundary loop, the shortest path of faces inside the chart (breadth first in the
 // face adjacency) from the run's middle face to a face of another loop; runs whose middle face
-// reaches no other loop give none. Empty when the chart has a single loop.
+// reaches no other loop give none. Empty when the chart has a single loop, unless
+// `split_pinches`: a single loop passing twice through a vertex (a ring whose inner and outer
+// boundaries touch there) is then taken as the two loops it joins at that vertex, and the faces
+// around the vertex are not targets (a cut there would end at the pinch).
 inline std::vector<Chart_cut_path> chart_cut_paths(const Face_graph& g, const Chart_structure& s, std::size_t c,
-                                                   std::size_t max_runs)
+                                                   std::size_t max_runs, bool split_pinches = false)
 {
   std::vector<Chart_cut_path> paths;
   const Chart& chart = s.charts[c];
-  if(chart.loops.size() < 2)
+  std::vector<std::vector<Half>> split;
+  std::size_t pinch = no_index;
+  if(chart.loops.size() == 1 && split_pinches) {
+    const std::vector<Half>& l = chart.loops.front();
+    std::map<std::size_t, std::size_t> first_visit;
+    for(std::size_t k = 0; k < l.size() && pinch == no_index; ++k) {
+      const std::size_t v = g.vertices[l[k].f][std::size_t(l[k].i)];
+      const auto it = first_visit.emplace(v, k).first;
+      if(it->second != k) {
+        pinch = v;
+        split.assign(2, std::vector<Half>());
+        for(std::size_t j = 0; j < l.size(); ++j)
+          split[(j >= it->second && j < k) ? 0 : 1].push_back(l[j]);
+      }
+    }
+  }
+  const std::vector<std::vector<Half>>& loops = split.empty() ? chart.loops : split;
+  if(loops.size() < 2)
     return paths;
   std::vector<char> target(g.num_faces(), 0);
-  for(std::size_t k = 1; k < chart.loops.size(); ++k)
-    for(const Half& h : chart.loops[k])
+  for(std::size_t k = 1; k < loops.size(); ++k)
+    for(const Half& h : loops[k])
       target[h.f] = 1;
-  const std::vector<Half>& loop = chart.loops[0];
+  if(pinch != no_index)
+    for(std::size_t k = g.fan_offsets[pinch]; k < g.fan_offsets[pinch + 1]; ++k)
+      target[g.fan_faces[k]] = 0;
+  const std::vector<Half>& loop = loops[0];
   auto nb = [&](const Half& h) { return loop_neighbour(g, s, h); };
   // Runs of equal neighbour chart along loop 0: (first index, length).
   std::vector<std::pair<std::size_t, std::size_t>> runs;
@@ -449,10 +476,11 @@ inline std::vector<Chart_cut_path> chart_cut_paths(const Face_graph& g, const Ch
 // the chart's face adjacency), relabelled with the direction orthogonal to the chart and to the
 // neighbour where the strip starts. One candidate per run of neighbours along the first loop,
 // starting at the middle of the run, so that the strip ends away from corners.
-inline void strip_edits(const Face_graph& g, const Chart_structure& s, std::size_t c, std::vector<Edit>& out)
+inline void strip_edits(const Face_graph& g, const Chart_structure& s, std::size_t c, std::vector<Edit>& out,
+                        bool split_pinches = false)
 {
   const Chart& chart = s.charts[c];
-  for(const Chart_cut_path& cut : chart_cut_paths(g, s, c, 6)) {
+  for(const Chart_cut_path& cut : chart_cut_paths(g, s, c, 6, split_pinches)) {
     const std::size_t wall = cut.wall;
     const std::vector<std::size_t>& path = cut.faces;
     for(int rings : {1, 2, 0}) {
@@ -480,10 +508,11 @@ inline void strip_edits(const Face_graph& g, const Chart_structure& s, std::size
 // axis orthogonal to the chart and to the neighbour where the path starts. One cut makes a ring a
 // disk and both walls join two different charts of the chart's axis, whereas a step (one wall,
 // strip_edits) has the same chart on both sides until a second cut splits it.
-inline void ridge_edits(const Face_graph& g, const Chart_structure& s, std::size_t c, std::vector<Edit>& out)
+inline void ridge_edits(const Face_graph& g, const Chart_structure& s, std::size_t c, std::vector<Edit>& out,
+                        bool split_pinches = false)
 {
   const Chart& chart = s.charts[c];
-  const std::vector<Chart_cut_path> cuts = chart_cut_paths(g, s, c, 4);
+  const std::vector<Chart_cut_path> cuts = chart_cut_paths(g, s, c, 4, split_pinches);
   if(cuts.empty())
     return;
   auto centroid = [&](std::size_t f, int ax) {
@@ -766,12 +795,57 @@ inline void corner_edits(const Face_graph& g, const Chart_structure& s, const Co
   absorb_edits(g, s, smallest, out);
 }
 
+// Split the plane groups of a cycle of the plane order: at every corner where two charts of one
+// axis meet (which puts them on one plane), with their plane group among `groups`, the faces of
+// either chart around the corner (alone, or grown by one or two rings inside the chart) take the
+// label of a chart of another axis met there, so that the two charts no longer touch and may lie
+// on two planes (a -X and a +X chart touching at a corner, each decided by the mesh to lie on
+// another side of a third plane).
+inline void plane_split_edits(const Face_graph& g, const Chart_structure& s, const std::vector<std::size_t>& groups,
+                              std::vector<Edit>& out)
+{
+  if(groups.empty())
+    return;
+  const std::vector<std::size_t> group = plane_groups(s);
+  for(const Corner_vertex& cv : s.corners) {
+    std::vector<std::size_t> joined;
+    for(std::size_t i = 0; i < cv.sector_charts.size(); ++i)
+      for(std::size_t j = 0; j < cv.sector_charts.size(); ++j) {
+        const std::size_t a = cv.sector_charts[i], b = cv.sector_charts[j];
+        if(a != b && axis_of(s.charts[a].label) == axis_of(s.charts[b].label) &&
+           std::binary_search(groups.begin(), groups.end(), group[a]) &&
+           std::find(joined.begin(), joined.end(), a) == joined.end())
+          joined.push_back(a);
+      }
+    for(std::size_t c : joined) {
+      std::vector<std::size_t> seeds;
+      for(std::size_t k = g.fan_offsets[cv.vertex]; k < g.fan_offsets[cv.vertex + 1]; ++k)
+        if(s.chart_of_face[g.fan_faces[k]] == c)
+          seeds.push_back(g.fan_faces[k]);
+      std::vector<int> labels;
+      for(int l : cv.sector_labels)
+        if(axis_of(l) != axis_of(s.charts[c].label) && std::find(labels.begin(), labels.end(), l) == labels.end())
+          labels.push_back(l);
+      for(int rings : {0, 1, 2}) {
+        const std::vector<std::size_t> region = grow(g, s, c, seeds, rings);
+        for(int l : labels) {
+          Edit e;
+          for(std::size_t f : region)
+            e.emplace_back(f, l);
+          out.push_back(std::move(e));
+        }
+      }
+    }
+  }
+}
+
 // Candidate edits around every violation of a scored labeling, grouped per violation, the groups
 // of the smallest charts first.
 // With `ridges`, a chart pinched at a vertex first tries pinch_edits, and a chart with several
 // boundary loops is first cut by ridges and grooves (ridge_edits), then by steps (strip_edits).
 inline std::vector<std::pair<double, std::vector<Edit>>> candidate_edits(const Face_graph& g, const Scored& cur,
-                                                                       double max_absorbed_ratio, bool ridges = false)
+                                                                       double max_absorbed_ratio, bool ridges = false,
+                                                                       bool split_planes = false)
 {
   std::vector<std::pair<double, std::vector<Edit>>> groups;
   const Chart_structure& s = cur.s;
@@ -803,9 +877,9 @@ inline std::vector<std::pair<double, std::vector<Edit>>> candidate_edits(const F
         }
       if(ridges) {
         pinch_edits(g, s, c, edits);
-        ridge_edits(g, s, c, edits);
+        ridge_edits(g, s, c, edits, split_planes);
       }
-      strip_edits(g, s, c, edits);
+      strip_edits(g, s, c, edits, split_planes);
       absorb_edits(g, s, c, edits);
     } else {
       int t, l, r, rev;
@@ -885,6 +959,8 @@ inline std::vector<std::pair<double, std::vector<Edit>>> candidate_edits(const F
     }
     for(std::size_t c : cur.cycle_charts)
       absorb_edits(g, s, c, edits);
+    if(split_planes)
+      plane_split_edits(g, s, cur.cycle_groups, edits);
     groups.emplace_back(a, std::move(edits));
   }
   for(const Corner_vertex& cv : s.corners) {
@@ -916,11 +992,14 @@ struct Repair_statistics
 // max_rounds, or (checked before each round and each look-ahead branch) once `trial_budget`
 // candidate edits were evaluated (deterministic) or the wall-clock `deadline` passed. `ridges`:
 // see candidate_edits; the score is then strict about the plane order (score_structure).
+// `split_planes` (the last pass): the edits of candidate_edits with that flag, and the check's
+// rule for the plane order in the score (resolve_cycles) besides the strict one.
 inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, std::size_t max_rounds,
                                 double min_chart_fraction, std::size_t max_trials_per_round, double fidelity_weight,
                                 double max_absorbed_ratio, std::size_t lookahead_width, std::size_t lookahead_trials,
                                 std::chrono::steady_clock::time_point deadline,
-                                std::size_t trial_budget = std::numeric_limits<std::size_t>::max(), bool ridges = false)
+                                std::size_t trial_budget = std::numeric_limits<std::size_t>::max(), bool ridges = false,
+                                bool split_planes = false)
 {
   Repair_statistics st;
   auto out_of_time = [&]() {
@@ -947,7 +1026,11 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
   // Two-edit look-ahead when no single edit helps: the best few rejected trials within this much
   // score of the current one, each followed by up to this many second edits.
   const double lookahead_margin = 3.0;
-  Scored cur = score(g, labels, fidelity_weight, ridges);
+  // The ridge attempts count the mesh's own cyclic plane orders; the last pass (`split_planes`)
+  // also takes the check's rule for the other cycles (searching the reversals of the directions
+  // the mesh decides where every chart still turns right).
+  const bool strict = ridges;
+  Scored cur = score(g, labels, fidelity_weight, strict, split_planes);
   // Tiny charts first: absorbed into a neighbour whenever that does not make things worse.
   {
     bool changed = true;
@@ -967,7 +1050,7 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
         for(const Edit& e : edits) {
           std::vector<int> trial = labels;
           apply(trial, e);
-          Scored sc = score_edit(g, labels, cur, trial, e, fidelity_weight, ridges);
+          Scored sc = score_edit(g, labels, cur, trial, e, fidelity_weight, strict, split_planes);
           ++st.trials;
           if(sc.score <= cur.score) {
             labels.swap(trial);
@@ -983,7 +1066,7 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
     }
   }
   for(; st.iterations < max_rounds && cur.violations > 0 && !out_of_time(); ++st.iterations) {
-    const std::vector<std::pair<double, std::vector<Edit>>> groups = candidate_edits(g, cur, max_absorbed_ratio, ridges);
+    const std::vector<std::pair<double, std::vector<Edit>>> groups = candidate_edits(g, cur, max_absorbed_ratio, ridges, split_planes);
     bool improved = false;
     // The rejected trials closest to an improvement, for a second edit when no single one helps.
     struct Near
@@ -1009,7 +1092,7 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
         }
         std::vector<int> trial = labels;
         apply(trial, e);
-        Scored sc = score_edit(g, labels, cur, trial, e, fidelity_weight, ridges);
+        Scored sc = score_edit(g, labels, cur, trial, e, fidelity_weight, strict, split_planes);
         ++st.trials;
         ++trials;
         if(sc.score < cur.score - 1e-9) {
@@ -1038,7 +1121,7 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
     for(std::size_t k = 0; k < near.size() && !improved && !out_of_time(); ++k) {
       const Scored& mid = near[k].mid;
       std::size_t second_trials = 0;
-      for(const auto& grp : candidate_edits(g, mid, max_absorbed_ratio, ridges)) {
+      for(const auto& grp : candidate_edits(g, mid, max_absorbed_ratio, ridges, split_planes)) {
         for(const Edit& e : grp.second) {
           if(score_lower_bound(g, near[k].labels, mid, e, fidelity_weight) >= cur.score - 1e-9) {
             ++st.bounded;
@@ -1048,7 +1131,7 @@ inline Repair_statistics repair(const Face_graph& g, std::vector<int>& labels, s
           }
           std::vector<int> trial = near[k].labels;
           apply(trial, e);
-          Scored sc = score_edit(g, near[k].labels, mid, trial, e, fidelity_weight, ridges);
+          Scored sc = score_edit(g, near[k].labels, mid, trial, e, fidelity_weight, strict, split_planes);
           ++st.trials;
           if(sc.score < cur.score - 1e-9) {
             labels.swap(trial);

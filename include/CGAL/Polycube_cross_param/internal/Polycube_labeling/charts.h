@@ -780,6 +780,9 @@ struct Edge_directions
   // The decided edges the search may reverse (both end groups in one strongly connected
   // component of the plane order the mesh decides).
   std::vector<std::size_t> contested;
+  // The plane groups (`plane_groups()`) at the two ends of the edges of `mesh_cycle` and of
+  // `cycle`, sorted, without repetition.
+  std::vector<std::size_t> cycle_groups;
 };
 
 // `resolve_mesh_cycles`: when the directions the mesh decides have a cycle, search the decided
@@ -1068,6 +1071,13 @@ inline Edge_directions edge_directions(const Chart_structure& s, double free_rat
     if(!r.cycle.empty())
       r.cycle_edge = r.cycle.front();
   }
+  for(const std::vector<std::size_t>* edges : {&r.mesh_cycle, &r.cycle})
+    for(std::size_t e : *edges)
+      for(std::size_t x : {group_first[e], group_last[e]})
+        if(x != no_index)
+          r.cycle_groups.push_back(x);
+  std::sort(r.cycle_groups.begin(), r.cycle_groups.end());
+  r.cycle_groups.erase(std::unique(r.cycle_groups.begin(), r.cycle_groups.end()), r.cycle_groups.end());
   for(std::size_t e = 0; e < r.edges.size(); ++e) {
     r.edges[e].reversed = !r.edges[e].free && value[e] != r.edges[e].direction;
     r.edges[e].direction = value[e];
