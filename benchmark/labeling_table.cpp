@@ -1,5 +1,5 @@
 // labeling_table [MESH...] [--compactness C] [--fidelity W] [--lookahead WIDTH TRIALS] [--max-trials N]
-//                [--max-seconds S] [--no-ridges] [--out DIR]
+//                [--max-seconds S] [--no-ridges] [--no-last-pass] [--out DIR]
 // (--compactness C: only that value instead of the default schedule; --lookahead, --max-trials and
 // --max-seconds set Labeling_options::lookahead_width / lookahead_trials, max_trials (0: no
 // limit) and max_seconds). 'total trials' are the candidate edits of all attempts, 'cpu s' the
@@ -51,6 +51,8 @@ int main(int argc, char** argv)
       options.max_seconds = std::atof(argv[++i]);
     else if(a == "--no-ridges")
       options.ridge_cuts = false;
+    else if(a == "--no-last-pass")
+      options.last_pass = false;
     else if(a == "--out" && i + 1 < argc)
       out_dir = argv[++i];
     else
@@ -88,7 +90,7 @@ int main(int argc, char** argv)
     std::printf("| %s | %zu | %zu | %zu | %zu | %zu / %zu / %zu | %g, %g, %g (%zu) | %.3f -> %.3f | %s | %.2f | %.2f | %zu | %.2f |\n",
                 fs::path(file).filename().string().c_str(), std::size_t(num_faces(m)), r.charts_by_normals,
                 r.charts_after_graph_cut, r.charts, r.repair_rounds, r.repair_edits, r.repair_trials,
-                r.compactness, r.absorb_ratio, r.fidelity_weight, r.attempts, r.misfit_by_normals, r.misfit, (r.check.summary() + (r.ridge_cuts ? " (ridge cuts)" : "") + (r.budget_spent ? " (trial budget spent)" : "") + (r.timed_out ? " (time budget spent)" : "")).c_str(), r.seconds_graph_cut,
+                r.compactness, r.absorb_ratio, r.fidelity_weight, r.attempts, r.misfit_by_normals, r.misfit, (r.check.summary() + (r.ridge_cuts ? " (ridge cuts)" : "") + (r.last_pass ? " (last pass)" : "") + (r.budget_spent ? " (trial budget spent)" : "") + (r.timed_out ? " (time budget spent)" : "")).c_str(), r.seconds_graph_cut,
                 r.seconds_repair, r.total_trials, cpu);
     std::fflush(stdout);
     for(std::size_t k = 0; k < r.check.violations.size() && k < 5; ++k)
