@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <random>
 
@@ -77,27 +78,6 @@ Mesh cube_mesh(int n, double jitter = 0)
 
 using pcp_test::normal_labels;
 
-// The generated animal_a.off (long legs) and its automatic labeling, read and computed once for
-// the tests that map it; nullptr when the generated meshes are missing or unreadable.
-struct Labelled_animal
-{
-  Mesh mesh;
-  pcp::Labeling_result labeling;
-};
-
-const Labelled_animal* labelled_animal()
-{
-  static const std::optional<Labelled_animal> animal = []() -> std::optional<Labelled_animal> {
-    const std::string file = pcp_test::generated_mesh("animal_a.off");
-    Labelled_animal a;
-    if(!std::filesystem::exists(file) || !CGAL::IO::read_polygon_mesh(file, a.mesh))
-      return std::nullopt;
-    a.labeling = pcp::compute_polycube_labeling(a.mesh);
-    return a;
-  }();
-  return animal ? &*animal : nullptr;
-}
-
 // Every check the tests make on a map: certified, no flip, distortion finite, inverse evaluation.
 void expect_certified(const pcp::Polycube_map& map, const std::string& name, double max_e_angle, double max_e_area)
 {
@@ -141,6 +121,47 @@ void expect_certified(const pcp::Polycube_map& map, const std::string& name, dou
     }
     EXPECT_NEAR(s, 1.0, 1e-9) << name;
   }
+}
+
+// The generated animal_a.off (long legs) and its automatic labeling, read and computed once for
+// the tests that map it; nullptr when the generated meshes are missing or unreadable.
+struct Labelled_animal
+{
+  Mesh mesh;
+  pcp::Labeling_result labeling;
+};
+
+const Labelled_animal* labelled_animal()
+{
+  static const std::optional<Labelled_animal> animal = []() -> std::optional<Labelled_animal> {
+    const std::string file = pcp_test::generated_mesh("animal_a.off");
+    Labelled_animal a;
+    if(!std::filesystem::exists(file) || !CGAL::IO::read_polygon_mesh(file, a.mesh))
+      return std::nullopt;
+    a.labeling = pcp::compute_polycube_labeling(a.mesh);
+    return a;
+  }();
+  return animal ? &*animal : nullptr;
+}
+
+// The maps of labelled_animal() with the options oa and ob, each checked by expect_certified()
+// under the names na and nb; empty when the generated mesh is missing (the caller skips) or its
+// labeling is invalid (a failure).
+std::vector<std::unique_ptr<pcp::Polycube_map>> animal_maps(const pcp::Polycube_map_options& oa, const std::string& na,
+                                                           const pcp::Polycube_map_options& ob, const std::string& nb)
+{
+  std::vector<std::unique_ptr<pcp::Polycube_map>> maps;
+  const Labelled_animal* animal = labelled_animal();
+  if(!animal)
+    return maps;
+  EXPECT_TRUE(animal->labeling.check.valid()) << animal->labeling.check.summary();
+  if(!animal->labeling.check.valid())
+    return maps;
+  maps.push_back(std::make_unique<pcp::Polycube_map>(animal->mesh, animal->labeling.labels, oa));
+  maps.push_back(std::make_unique<pcp::Polycube_map>(animal->mesh, animal->labeling.labels, ob));
+  expect_certified(*maps[0], na, 1e9, 1e9);
+  expect_certified(*maps[1], nb, 1e9, 1e9);
+  return maps;
 }
 
 } // namespace
@@ -468,18 +489,12 @@ TEST(PolycubeMap, PlaneCoordinatesOptimisedWithTheMap)
   // animal_a (generated, long legs): the plane coordinates as unknowns of the whole-map
   // relaxation give a certified map on a polycube whose planes moved, with a lower symmetric
   // Dirichlet energy than the map on the fixed planes.
-  const Labelled_animal* animal = labelled_animal();
-  if(!animal)
-    GTEST_SKIP() << "no readable " << pcp_test::generated_mesh("animal_a.off");
-  const Mesh& m = animal->mesh;
-  const pcp::Labeling_result& lr = animal->labeling;
-  ASSERT_TRUE(lr.check.valid()) << lr.check.summary();
   pcp::Polycube_map_options fixed;
   fixed.optimize_plane_coordinates = false;
-  const pcp::Polycube_map a(m, lr.labels, fixed);
-  const pcp::Polycube_map b(m, lr.labels);
-  expect_certified(a, "animal_a fixed planes", 1e9, 1e9);
-  expect_certified(b, "animal_a optimised planes", 1e9, 1e9);
+  const auto maps = animal_maps(fixed, "animal_a fixed planes", pcp::Polycube_map_options(), "animal_a optimised planes");
+  if(maps.empty())
+    GTEST_SKIP() << "no readable " << pcp_test::generated_mesh("animal_a.off");
+  const pcp::Polycube_map &a = *maps[0], &b = *maps[1];
   ASSERT_TRUE(a.polycube().has_value());
   ASSERT_TRUE(b.polycube().has_value());
   // The same charts (the same labeling), on moved planes.
@@ -676,19 +691,31 @@ TEST(PolycubeMap, AngleAndAreaEnergyLowersTheAngleDistortion)
 {
   // animal_a: the relaxation on E_angle + 0.5 E_area gives a certified map with a lower E_angle
   // than the symmetric Dirichlet energy (measured: see the output), at some cost in E_area.
-  const Labelled_animal* animal = labelled_animal();
-  if(!animal)
-    GTEST_SKIP() << "no readable " << pcp_test::generated_mesh("animal_a.off");
-  const Mesh& m = animal->mesh;
-  const pcp::Labeling_result& lr = animal->labeling;
-  ASSERT_TRUE(lr.check.valid()) << lr.check.summary();
   pcp::Polycube_map_options aa;
   aa.energy = pcp::Polycube_map_energy::angle_and_area;
-  const pcp::Polycube_map a(m, lr.labels);
-  const pcp::Polycube_map b(m, lr.labels, aa);
-  expect_certified(a, "animal_a symmetric Dirichlet", 1e9, 1e9);
-  expect_certified(b, "animal_a angle and area", 1e9, 1e9);
+  const auto maps = animal_maps(pcp::Polycube_map_options(), "animal_a symmetric Dirichlet", aa, "animal_a angle and area");
+  if(maps.empty())
+    GTEST_SKIP() << "no readable " << pcp_test::generated_mesh("animal_a.off");
+  const pcp::Polycube_map &a = *maps[0], &b = *maps[1];
   EXPECT_LT(b.distortion().e_angle, a.distortion().e_angle);
+}
+
+TEST(PolycubeMap, StretchReweightingSpreadsTheCrowdedEmbedding)
+{
+  // animal_a (long legs): without any relaxation the map is the pieces' embedding itself; the
+  // stretch reweighting passes give a certified embedding with a lower symmetric Dirichlet
+  // energy than the plain mean-value one (which crowds the vertices at the far end of a leg).
+  pcp::Polycube_map_options plain;
+  plain.relaxation_iterations = 0;
+  plain.global_relaxation_iterations = 0;
+  pcp::Polycube_map_options reweighted = plain;
+  reweighted.stretch_reweighting_passes = 4;
+  const auto maps = animal_maps(plain, "animal_a mean value", reweighted, "animal_a stretch reweighted");
+  if(maps.empty())
+    GTEST_SKIP() << "no readable " << pcp_test::generated_mesh("animal_a.off");
+  const double before = maps[0]->distortion().symmetric_dirichlet, after = maps[1]->distortion().symmetric_dirichlet;
+  std::cout << "animal_a embedding, symmetric Dirichlet: mean value " << before << ", stretch reweighted " << after << "\n";
+  EXPECT_LT(after, before);
 }
 
 TEST(PolycubeMap, SubdivisionToAMinimumFaceCount)

@@ -85,6 +85,14 @@ struct Polycube_map_options
   /// energy by less than this fraction (its iterations cost a factorisation or conjugate-gradient
   /// solves of the whole system, the most expensive part of a large map).
   double global_relaxation_tolerance = 1e-4;
+  /// Passes of the stretch reweighting of the mean-value embedding of every piece of a chart,
+  /// before the relaxation (Yoshizawa, Belyaev and Seidel 2004: the weight of every edge toward a
+  /// vertex divided by that vertex's L2 stretch relative to the piece's mean, then solved again;
+  /// a pass is kept while every triangle stays exactly positive and the largest vertex stretch
+  /// falls). It spreads out the vertices that the mean-value embedding crowds into the far end of
+  /// a long piece, so the relaxation of its chart needs fewer iterations; 0 keeps the plain
+  /// mean-value embedding.
+  int stretch_reweighting_passes = 0;
   /// Let the vertices on polycube edges slide along them in the relaxation (each between its
   /// neighbours on the edge); false keeps their arc-length positions.
   bool slide_boundary = true;
@@ -295,6 +303,7 @@ public:
     }
     b.chart_tolerance = options.relaxation_tolerance;
     b.tolerance = options.global_relaxation_tolerance;
+    b.stretch_passes = options.stretch_reweighting_passes;
     b.subdivide(options.minimum_faces);
     for(const Labeling_edge& e : check.edges)
       b.labeling_edges.emplace_back(e.first_vertex, e.last_vertex, e.axis, e.direction, e.free, e.chart_a, e.chart_b);

@@ -229,6 +229,8 @@ public:
   Map_energy chart_energy, energy;
   // The relative energy gains below which the relaxation of a chart and of the whole map stop.
   double chart_tolerance = 1e-4, tolerance = 1e-4;
+  // Passes of the stretch reweighting of every piece's mean-value embedding (reweight_by_stretch()).
+  int stretch_passes = 0;
 
   Builder(std::vector<P3> points, std::vector<std::array<std::size_t, 3>> faces, std::vector<std::size_t> chart_of_face,
           std::vector<int> chart_labels)
@@ -1943,6 +1945,96 @@ private:
                 << (reverted ? " (reverted)" : "") << "\n";
   }
 
+  // Stretch reweighting of the mean-value embedding of piece p of chart c (Yoshizawa, Belyaev and
+  // Seidel 2004): the mean-value embedding of a long patch crowds its far end exponentially;
+  // dividing the weight of every edge toward a vertex by that vertex's L2 stretch (of the map
+  // from the chart's plane back to the mesh, relative to the patch's mean) and solving again
+  // (`solve(false)`, weights times `factor`) spreads the crowded vertices out. The weights stay
+  // positive, so the embedding stays injective on the convex piece (Floater). Up to
+  // `stretch_passes` passes; a pass is kept while every triangle stays exactly positive and the
+  // largest vertex stretch falls (otherwise the images of the last kept pass are put back).
+  template <class Solve, class Positive>
+  void reweight_by_stretch(std::size_t c, std::size_t p, const std::vector<std::size_t>& faces,
+                           const std::vector<std::size_t>& interior, std::unordered_map<std::size_t, double>& factor,
+                           Solve& solve, Positive& positive_patch)
+  {
+    const int passes = stretch_passes;
+    if(passes <= 0)
+      return;
+    // Per vertex, the area-weighted root mean square of the L2 stretch of its triangles; the
+    // patch's own root mean square in `mean`.
+    auto vertex_stretch = [&](double& mean) {
+      std::unordered_map<std::size_t, std::array<double, 2>> acc;
+      double num = 0, den = 0;
+      for(std::size_t f : faces) {
+        const auto& t = m.faces[f];
+        const P2 q0 = frame(c, image[t[0]]), q1 = frame(c, image[t[1]]), q2 = frame(c, image[t[2]]);
+        const double a2 = 0.5 * ((q1[0] - q0[0]) * (q2[1] - q0[1]) - (q1[1] - q0[1]) * (q2[0] - q0[0]));
+        if(!(a2 > 0))
+          continue;
+        const P3 &p0 = m.points[t[0]], &p1 = m.points[t[1]], &p2 = m.points[t[2]];
+        P3 ss, st;
+        for(std::size_t i = 0; i < 3; ++i) {
+          ss[i] = (p0[i] * (q1[1] - q2[1]) + p1[i] * (q2[1] - q0[1]) + p2[i] * (q0[1] - q1[1])) / (2 * a2);
+          st[i] = (p0[i] * (q2[0] - q1[0]) + p1[i] * (q0[0] - q2[0]) + p2[i] * (q1[0] - q0[0])) / (2 * a2);
+        }
+        const double sigma2 = 0.5 * (dot(ss, ss) + dot(st, st));
+        const double a3 = 0.5 * norm(cross(sub(p1, p0), sub(p2, p0)));
+        for(std::size_t v : t) {
+          auto& e = acc[v];
+          e[0] += a3 * sigma2;
+          e[1] += a3;
+        }
+        num += a3 * sigma2;
+        den += a3;
+      }
+      mean = den > 0 ? std::sqrt(num / den) : 0;
+      std::unordered_map<std::size_t, double> sigma;
+      for(const auto& [v, e] : acc)
+        sigma.emplace(v, e[1] > 0 ? std::sqrt(e[0] / e[1]) : mean);
+      return sigma;
+    };
+    auto worst_of = [](const std::unordered_map<std::size_t, double>& sigma) {
+      double w = 0;
+      for(const auto& e : sigma)
+        w = (std::max)(w, e.second);
+      return w;
+    };
+    double mean = 0;
+    auto sigma = vertex_stretch(mean);
+    double worst = worst_of(sigma);
+    std::vector<P3> kept(interior.size());
+    for(std::size_t i = 0; i < interior.size(); ++i)
+      kept[i] = image[interior[i]];
+    int done = 0;
+    const double worst0 = worst;
+    for(int pass = 0; pass < passes && mean > 0 && worst > 1.5 * mean; ++pass) {
+      for(const auto& [v, sg] : sigma) {
+        const double r = (std::min)(1e3, (std::max)(1e-3, sg / mean));
+        auto it = factor.emplace(v, 1.0).first;
+        it->second /= r;
+      }
+      solve(false);
+      double mean2 = 0;
+      auto sigma2 = positive_patch() ? vertex_stretch(mean2) : std::unordered_map<std::size_t, double>();
+      const double worst2 = sigma2.empty() ? worst : worst_of(sigma2);
+      if(!(worst2 < worst)) {
+        for(std::size_t i = 0; i < interior.size(); ++i)
+          image[interior[i]] = kept[i];
+        break;
+      }
+      for(std::size_t i = 0; i < interior.size(); ++i)
+        kept[i] = image[interior[i]];
+      sigma.swap(sigma2);
+      worst = worst2;
+      mean = mean2;
+      ++done;
+    }
+    if(std::getenv("PCP_MAP_DEBUG"))
+      std::cerr << "patch " << p << " of chart " << c << ": " << done << " stretch reweighting pass(es), largest vertex stretch "
+                << worst0 << " -> " << worst << " (patch mean " << mean << ")\n";
+  }
+
   void embed_piece(std::size_t p, std::vector<std::size_t> faces)
   {
     // Boundary of the piece: directed edges whose opposite face is in another piece.
@@ -2055,8 +2147,10 @@ private:
     if(interior.empty())
       return;
     const std::size_t ni = interior.size();
-    for(int attempt = 0; attempt < 2; ++attempt) {
-    const bool uniform = attempt == 1;
+    // Factors of the edge weights toward a vertex (1 when absent), set by the stretch reweighting.
+    std::unordered_map<std::size_t, double> factor;
+    // Solves for the interior vertices with mean-value (times `factor`) or uniform weights.
+    auto solve = [&](bool uniform) {
     std::vector<Eigen::Triplet<double>> trip;
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(ni), 2);
     const double tiny = 1e-12 * diagonal_;
@@ -2074,7 +2168,12 @@ private:
         th = (std::min)(1e6, (std::max)(1e-6, th));
         for(const auto& [w, l] : {std::make_pair(y, la), std::make_pair(z, lb)}) {
           // Uniform (Tutte) weights: each edge twice over its two faces, 0.5 per face.
-          const double wt = uniform ? 0.5 : th / (std::max)(l, tiny);
+          double wt = uniform ? 0.5 : th / (std::max)(l, tiny);
+          if(!uniform && !factor.empty()) {
+            const auto iw = factor.find(w);
+            if(iw != factor.end())
+              wt *= iw->second;
+          }
           const Eigen::Index r = Eigen::Index(ix->second);
           trip.emplace_back(r, r, wt);
           auto iw = index.find(w);
@@ -2110,18 +2209,25 @@ private:
       image[interior[i]] = q;
       placed[interior[i]] = true;
     }
+    };
+    auto positive_patch = [&]() {
+      for(std::size_t f : faces) {
+        const auto& t = m.faces[f];
+        if(orient(frame(c, image[t[0]]), frame(c, image[t[1]]), frame(c, image[t[2]])) <= 0)
+          return false;
+      }
+      return true;
+    };
     // Mean-value weights of nearly degenerate source triangles can make the solve inaccurate:
     // if a triangle of the patch is not exactly positive, solve again with uniform weights.
-    bool positive = true;
-    for(std::size_t f : faces) {
-      const auto& t = m.faces[f];
-      if(orient(frame(c, image[t[0]]), frame(c, image[t[1]]), frame(c, image[t[2]])) <= 0) {
-        positive = false;
-        break;
-      }
-    }
-    if(positive)
+    for(int attempt = 0; attempt < 2; ++attempt) {
+    const bool uniform = attempt == 1;
+    solve(uniform);
+    if(positive_patch()) {
+      if(!uniform)
+        reweight_by_stretch(c, p, faces, interior, factor, solve, positive_patch);
       break;
+    }
     if(std::getenv("PCP_MAP_DEBUG")) {
       std::set<std::size_t> vs;
       std::size_t bad = 0, interior_edges2 = 0;
