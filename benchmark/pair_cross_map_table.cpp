@@ -1,7 +1,9 @@
 // Measures the shared polycube structure and the cross map on pairs of meshes (issue 6 item 3):
 // one table row per pair (charts, corners, certificates, cross-map distortion, seconds per step).
 // usage: pair_cross_map_table [--out DIR] [--repair-rounds N] [--smoothing-sweeps N] [--remesh N]
-//                             [--region-rings N] [--passes N] [--remesh-rings N] [--identity] [--fixed-planes]
+//                             [--region-rings N] [--passes N] [--untangle N] [--untangle-cap E] [--relax N]
+//                             [--remesh-rings N] [--remesh-untangle N]
+//                             [--identity] [--fixed-planes]
 //                             [--polycube FILE] [SOURCE TARGET ...]
 //   With no pair, runs the generated pairs and the real pairs of PCP_MESH_DIR. With --out, writes
 //   per pair DIR/<name>_source_charts.txt, DIR/<name>_target_aligned.off and
@@ -11,9 +13,12 @@
 //   --repair-rounds and --smoothing-sweeps set Cross_map_options::embedding_repair_rounds and
 //   embedding_smoothing_sweeps (0 0 shows the embedding before its repair), --region-rings
 //   Cross_map_options::embedding_region_rings (0: no region relaxation), --passes N
-//   Cross_map_options::embedding_repair_passes. --remesh N adds the
+//   Cross_map_options::embedding_repair_passes, --untangle N, --untangle-cap E and --relax N
+//   Cross_map_options::embedding_untangling_sweeps, embedding_untangling_cap and
+//   embedding_relaxation_sweeps. --remesh N adds the
 //   compatible remeshing at samples N (flipped triangles on each side before and after its repair,
-//   Hausdorff distances), --remesh-rings N its Compatible_remeshing_options::region_rings.
+//   Hausdorff distances), --remesh-rings N its Compatible_remeshing_options::region_rings,
+//   --remesh-untangle N its untangling_sweeps.
 //   --identity maps with the identity matrix instead of align_meshes().
 //   --fixed-planes sets Polycube_map_options::optimize_plane_coordinates to false. --polycube FILE
 //   labels both meshes (the target aligned) with that polycube's structure
@@ -85,6 +90,7 @@ int main(int argc, char** argv)
   pcp::Cross_map_options options;
   std::size_t remesh_samples = 0;
   std::size_t remesh_rings = pcp::Compatible_remeshing_options().region_rings;
+  std::size_t remesh_untangle = pcp::Compatible_remeshing_options().untangling_sweeps;
   bool identity = false;
   std::string polycube_file;
   for(int i = 1; i < argc; ++i) {
@@ -101,8 +107,16 @@ int main(int argc, char** argv)
       options.embedding_region_rings = std::size_t(std::stoul(argv[++i]));
     else if(a == "--passes" && i + 1 < argc)
       options.embedding_repair_passes = std::size_t(std::stoul(argv[++i]));
+    else if(a == "--untangle" && i + 1 < argc)
+      options.embedding_untangling_sweeps = std::size_t(std::stoul(argv[++i]));
+    else if(a == "--untangle-cap" && i + 1 < argc)
+      options.embedding_untangling_cap = std::stod(argv[++i]);
+    else if(a == "--relax" && i + 1 < argc)
+      options.embedding_relaxation_sweeps = std::size_t(std::stoul(argv[++i]));
     else if(a == "--remesh-rings" && i + 1 < argc)
       remesh_rings = std::size_t(std::stoul(argv[++i]));
+    else if(a == "--remesh-untangle" && i + 1 < argc)
+      remesh_untangle = std::size_t(std::stoul(argv[++i]));
     else if(a == "--polycube" && i + 1 < argc)
       polycube_file = argv[++i];
     else if(a == "--fixed-planes")
@@ -208,9 +222,10 @@ int main(int argc, char** argv)
                   q.flipped_before, q.flipped, q.degenerate_before, q.degenerate, q.repair_moves, q.smoothing_moves,
                   q.face_changes, q.region_moves, b.flipped_before, b.flipped, b.degenerate_before, b.degenerate, b.region_moves, r.leader.c_str(),
                   r.chart_removals);
-      std::printf("    embedding energy: source on target %.4f -> %.4f, target on source %.4f -> %.4f; flipped by the "
-                  "distortion %zu and %zu; fingerprints %016llx %016llx\n", q.energy_before, q.energy,
-                  b.energy_before, b.energy, r.distortion.flipped, r.inverse_distortion.flipped,
+      std::printf("    embedding energy: source on target %.4f -> %.4f, target on source %.4f -> %.4f; untangling moves "
+                  "%zu and %zu, relaxation moves %zu and %zu; flipped by the distortion %zu and %zu; fingerprints "
+                  "%016llx %016llx\n", q.energy_before, q.energy, b.energy_before, b.energy, q.untangle_moves,
+                  b.untangle_moves, q.relaxation_moves, b.relaxation_moves, r.distortion.flipped, r.inverse_distortion.flipped,
                   static_cast<unsigned long long>(fingerprint(r.source_to_target)),
                   static_cast<unsigned long long>(fingerprint(r.target_to_source)));
       std::string cpu;
@@ -221,14 +236,16 @@ int main(int argc, char** argv)
         pcp::Compatible_remeshing_options ro;
         ro.samples = remesh_samples;
         ro.region_rings = remesh_rings;
+        ro.untangling_sweeps = remesh_untangle;
         try {
           const pcp::Compatible_meshes m = pcp::compatible_remeshing(s, t, r, ro);
           const pcp::Remeshing_hausdorff h = pcp::remeshing_hausdorff(s, t, m);
           std::printf("    remesh samples %zu: %zu triangles; flipped source %zu -> %zu, target %zu -> %zu, polycube %zu; "
-                      "%zu vertices moved, %zu edges flipped, %zu region moves; Hausdorff source %.9f %%, target %.9f %%; %.2f s\n",
+                      "%zu vertices moved, %zu edges flipped, %zu region moves, %zu untangling moves; Hausdorff source "
+                      "%.9f %%, target %.9f %%; %.2f s\n",
                       remesh_samples, m.triangles.size(), m.source_flipped_before_repair, m.source_flipped,
                       m.target_flipped_before_repair, m.target_flipped, m.polycube_flipped, m.repaired_vertices,
-                      m.flipped_edges, m.region_moves, h.source.percent, h.target.percent, m.seconds);
+                      m.flipped_edges, m.region_moves, m.untangle_moves, h.source.percent, h.target.percent, m.seconds);
         } catch(const std::exception& e) {
           std::printf("    remesh failed: %s\n", e.what());
         }

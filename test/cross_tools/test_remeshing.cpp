@@ -294,11 +294,33 @@ TEST(CompatibleRemeshing, NoFlippedTriangleOnAnimal)
 // (51 before the repair, 14680 triangles) after the plane coordinates became unknowns of the
 // polycube map (4c61e1e; with Polycube_map_options::optimize_plane_coordinates false the same
 // code gives 30 -> 0 on 12936 triangles): another valid polycube, not a defect of the map. The two
-// left are neighbours across one edge in the fold between the head and an ear (remesh triangles
-// 9135 and 9732 around (0.08, 1.27, -0.69)); neither the steps along the polycube nor the region
-// moves added in the fifth session undo them (still 2 each side, build-h6, 2026-12-13 23:05).
-// Enable when it is 0 again. Run with --gtest_also_run_disabled_tests.
-TEST(CompatibleRemeshing, DISABLED_NoFlippedTriangleOnAnimalAtSamples8) { expect_no_flipped_triangle_on_animal(8); }
+// left were neighbours across one edge in the fold between the head and an ear (remesh triangles
+// 9135 and 9732 around (0.08, 1.27, -0.69)), which neither the candidate steps nor the region moves
+// undo; the untangling (Compatible_remeshing_options::untangling_sweeps, a descent of Garanzha et
+// al.'s energy on P_S) removes them: 51 -> 0 on both sides (pair_cross_map_table --identity
+// --remesh 8, 2026-12-14).
+TEST(CompatibleRemeshing, NoFlippedTriangleOnAnimalAtSamples8) { expect_no_flipped_triangle_on_animal(8); }
+
+// What removes the last flips at samples 8: without the untangling some are left, with it none,
+// and it moved vertices.
+TEST(CompatibleRemeshing, UntanglingRemovesTheFlipsTheRepairLeaves)
+{
+  const Pair_case& c = pair_case("animal_a.off", "animal_a.off");
+  ASSERT_TRUE(c.cross.failure.empty()) << c.cross.failure;
+  pcp::Compatible_remeshing_options o;
+  o.samples = 8;
+  const pcp::Compatible_meshes with = pcp::compatible_remeshing(c.source, c.target, c.cross, o);
+  o.untangling_sweeps = 0;
+  const pcp::Compatible_meshes without = pcp::compatible_remeshing(c.source, c.target, c.cross, o);
+  std::printf("[ remesh   ] samples 8: flipped without the untangling %zu / %zu, with it %zu / %zu (%zu moves)\n",
+              without.source_flipped, without.target_flipped, with.source_flipped, with.target_flipped,
+              with.untangle_moves);
+  EXPECT_EQ(without.untangle_moves, 0u);
+  EXPECT_GT(without.source_flipped + without.target_flipped, 0u);
+  EXPECT_GT(with.untangle_moves, 0u);
+  EXPECT_EQ(with.source_flipped + with.target_flipped, 0u);
+  EXPECT_EQ(with.polycube_flipped, 0u);
+}
 
 // The flip repair and the sampling on the identity animal: flipped triangles before and after
 // the repair with every combination (uniform or by-length sampling, edge flips on or off), for

@@ -478,3 +478,72 @@ TEST(CrossMap, PairingWorkLimitIsAFailureNotAnException)
   EXPECT_TRUE(r.source_to_target.empty());
   EXPECT_TRUE(r.target_to_source.empty());
 }
+
+namespace {
+
+// The animal pair's cross map with the embedding's quality steps chosen by `set`.
+template <class Set>
+pcp::Cross_map_result animal_pair_with(const Set& set)
+{
+  const Mesh a = pcp_cross_test::read_mesh(pcp_test::generated_mesh("animal_a.off"));
+  const Mesh b = pcp_cross_test::read_mesh(pcp_test::generated_mesh("animal_b.off"));
+  const pcp::Alignment al = pcp::align_meshes(a, b, {}, pcp::Alignment_options());
+  pcp::Cross_map_options o;
+  set(o);
+  return pcp::compute_cross_map(a, b, al.matrix, o);
+}
+
+} // namespace
+
+// The untangling alone (Cross_map_options::embedding_untangling_sweeps; no vertex repair, smoothing,
+// region relaxation or injective relaxation) on the animal pair's raw embedding: it moves vertices
+// and leaves at most a quarter of the bad (flipped or nearly degenerate) triangles each way,
+// without breaking the map's certificate or the images' validity.
+TEST(CrossMap, UntanglingAloneRemovesMostBadTriangles)
+{
+  const pcp::Cross_map_result r = animal_pair_with([](pcp::Cross_map_options& o) {
+    o.embedding_repair_rounds = 0;
+    o.embedding_smoothing_sweeps = 0;
+    o.embedding_region_rings = 0;
+    o.embedding_relaxation_sweeps = 0;
+  });
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_TRUE(r.bijective);
+  for(const pcp::Embedding_quality* q : {&r.source_on_target, &r.target_on_source}) {
+    std::printf("untangling alone: flipped %zu -> %zu, degenerate %zu -> %zu, %zu moves, energy %.4f -> %.4f\n",
+                q->flipped_before, q->flipped, q->degenerate_before, q->degenerate, q->untangle_moves,
+                q->energy_before, q->energy);
+    EXPECT_GT(q->flipped_before, 100u); // work to do
+    EXPECT_GT(q->untangle_moves, 0u);
+    EXPECT_EQ(q->repair_moves + q->smoothing_moves + q->region_moves + q->relaxation_moves, 0u);
+    EXPECT_LE(4 * (q->flipped + q->degenerate), q->flipped_before + q->degenerate_before);
+  }
+  EXPECT_EQ(r.distortion.flipped, r.source_on_target.flipped);
+  EXPECT_EQ(r.inverse_distortion.flipped, r.target_on_source.flipped);
+}
+
+// The injective relaxation (Cross_map_options::embedding_relaxation_sweeps) after the other steps:
+// it moves vertices, lowers the embedding energy of both ways against the same steps without it,
+// and makes no triangle bad (the flipped and degenerate counts do not grow).
+TEST(CrossMap, InjectiveRelaxationLowersTheEnergyAndKeepsTrianglesGood)
+{
+  const pcp::Cross_map_result with = animal_pair_with([](pcp::Cross_map_options&) {});
+  const pcp::Cross_map_result without =
+      animal_pair_with([](pcp::Cross_map_options& o) { o.embedding_relaxation_sweeps = 0; });
+  ASSERT_TRUE(with.failure.empty()) << with.failure;
+  ASSERT_TRUE(without.failure.empty()) << without.failure;
+  const std::array<const pcp::Embedding_quality*, 2> w{{&with.source_on_target, &with.target_on_source}};
+  const std::array<const pcp::Embedding_quality*, 2> n{{&without.source_on_target, &without.target_on_source}};
+  for(std::size_t k = 0; k < 2; ++k) {
+    std::printf("injective relaxation: energy %.4f -> %.4f, flipped %zu -> %zu, degenerate %zu -> %zu, %zu moves\n",
+                n[k]->energy, w[k]->energy, n[k]->flipped, w[k]->flipped, n[k]->degenerate, w[k]->degenerate,
+                w[k]->relaxation_moves);
+    EXPECT_GT(w[k]->relaxation_moves, 0u);
+    EXPECT_EQ(n[k]->relaxation_moves, 0u);
+    EXPECT_LT(w[k]->energy, n[k]->energy);
+    EXPECT_LE(w[k]->flipped, n[k]->flipped);
+    EXPECT_LE(w[k]->degenerate, n[k]->degenerate);
+  }
+  std::printf("E_angle %.4f / %.4f without, %.4f / %.4f with\n", without.distortion.e_angle,
+              without.inverse_distortion.e_angle, with.distortion.e_angle, with.inverse_distortion.e_angle);
+}

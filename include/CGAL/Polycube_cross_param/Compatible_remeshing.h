@@ -17,8 +17,10 @@ of each to its original.
 #include <CGAL/Polycube_cross_param/Polycube_map.h>
 #include <CGAL/Polycube_cross_param/Polycube_surface.h>
 #include <CGAL/Polycube_cross_param/Shape_interpolation.h>
+#include <CGAL/Polycube_cross_param/internal/Compatible_remeshing/k_ring.h>
 #include <CGAL/Polycube_cross_param/internal/Compatible_remeshing/projected_barycentric.h>
 #include <CGAL/Polycube_cross_param/internal/Compatible_remeshing/sampling.h>
+#include <CGAL/Polycube_cross_param/internal/Compatible_remeshing/untangling_energy.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -161,6 +163,17 @@ struct Compatible_remeshing_options
   /// and carried to \f$P_S\f$, full and half way; kept on the rule of the vertex moves, counted
   /// over the triangles around the region. 0 disables them.
   std::size_t region_rings = 3;
+  /// Sweeps of the untangling that ends the flip repair: the vertices within 2 rings of a triangle
+  /// still flipped on either side descend, one at a time, the untangling energy of Garanzha et al.
+  /// 2021 (finite on folded triangles, its epsilon from the most negative Jacobian determinant
+  /// around the vertex) of the maps from the triangles on the regular grid of the polycube to
+  /// their images on both meshes, each seen along its reference normal (the one of the flip
+  /// test). A vertex moves on \f$P_S\f$ in the frame of its chart (gradient by forward
+  /// differences, steps of 1/2, 1/4, ... of its mean edge length on the polycube with sufficient
+  /// decrease), a step leaving the chart continuing on the next chart (turned about the polycube
+  /// edge); a move is kept only when it flips no more triangles on the polycube and on the two
+  /// sides together. Until no triangle is flipped or a sweep moves nothing; 0 disables it.
+  std::size_t untangling_sweeps = 30;
 };
 
 /*!
@@ -206,6 +219,7 @@ struct Compatible_meshes
   std::size_t repaired_vertices = 0; ///< vertices moved off the regular grid by the flip repair
   std::size_t flipped_edges = 0;     ///< edges flipped by the flip repair
   std::size_t region_moves = 0;      ///< accepted region moves of the flip repair (`Compatible_remeshing_options::region_rings`)
+  std::size_t untangle_moves = 0;    ///< accepted moves of the untangling (`Compatible_remeshing_options::untangling_sweeps`)
   std::vector<std::size_t> source_flipped_triangles; ///< the triangles counted in `source_flipped`
   std::vector<std::size_t> target_flipped_triangles; ///< the triangles counted in `target_flipped`
   /// Largest distance from a sample's image \f$\Phi(p)\f$ to the target polycube, over the
@@ -615,8 +629,27 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
         c[2] += side_flipped(f, true) ? 1 : 0;
       }
     };
-    // One pass of moves on one side; whether a vertex moved.
-    auto move_vertices = [&](bool on_target) {
+    // Tries `trial` at the vertices `vs` (their samples now `old`): counts the flipped triangles
+    // with `count` ({polycube, source, target}), puts the old samples back, and keeps the trial in
+    // `best` / `best_samples` when `acceptable` holds for its counts and it beats `best`
+    // (`icr::fewer_flips()` on `key`); true when it kept it.
+    auto try_samples = [&](const std::vector<std::size_t>& vs, const std::vector<Sample>& trial,
+                           const std::vector<Sample>& old, const auto& count, const auto& acceptable,
+                           std::size_t key, std::array<std::size_t, 3>& best, std::vector<Sample>& best_samples) {
+      for(std::size_t i = 0; i < vs.size(); ++i)
+        samples[vs[i]] = trial[i];
+      const std::array<std::size_t, 3> after = count();
+      const bool keep = acceptable(after) && icr::fewer_flips(after, best, key);
+      if(keep) {
+        best = after;
+        best_samples = trial;
+      }
+      for(std::size_t i = 0; i < vs.size(); ++i)
+        samples[vs[i]] = old[i];
+      return keep;
+    };
+    // The triangles around every vertex and its neighbours (the edge flips change them).
+    auto build_adjacency = [&]() {
       for(std::size_t v = 0; v < n; ++v) {
         incident[v].clear();
         neighbours[v].clear();
@@ -627,6 +660,10 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
           neighbours[r.triangles[f][k]].insert(r.triangles[f][(k + 1) % 3]);
           neighbours[r.triangles[f][k]].insert(r.triangles[f][(k + 2) % 3]);
         }
+    };
+    // One pass of moves on one side; whether a vertex moved.
+    auto move_vertices = [&](bool on_target) {
+      build_adjacency();
       const Polycube_map& map = on_target ? ft : fs;
       const Refined& rm = map.refined_mesh();
       const Polycube_map_image& im = map.image();
@@ -700,25 +737,24 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
           }
         // Kept when it flips nothing more on the polycube and fewer triangles on the two sides
         // together (so the total decreases from move to move); among those the best.
-        auto better = [&](const std::array<std::size_t, 3>& a, const std::array<std::size_t, 3>& b) {
-          return icr::fewer_flips(a, b, key);
+        const std::vector<std::size_t> vs{v};
+        const std::vector<Sample> olds{old};
+        auto count = [&]() {
+          count_around(v, after);
+          return after;
         };
+        auto acceptable = [&](const std::array<std::size_t, 3>& a) { return a[0] <= before[0]; };
         std::array<std::size_t, 3> best = before;
-        Sample best_sample = old;
+        std::vector<Sample> best_sample{old};
         bool found = false;
         for(const std::array<double, 3>& x : candidates) {
           const auto hit = tree->closest_point_and_primitive(Point_3(x[0], x[1], x[2]));
           const std::size_t f = std::size_t(hit.second);
           const auto& tv = im.triangles[f];
           auto P = [&](std::size_t k) { return rm.point(Refined::Vertex_index(static_cast<Refined::size_type>(tv[k]))); };
-          samples[v] = evaluate(to_source_polycube(f, internal::projected_barycentric(P(0), P(1), P(2), hit.first)));
-          count_around(v, after);
-          if(after[0] <= before[0] && better(after, best)) {
-            best = after;
-            best_sample = samples[v];
-            found = true;
-          }
-          samples[v] = old;
+          const std::vector<Sample> trial{
+              evaluate(to_source_polycube(f, internal::projected_barycentric(P(0), P(1), P(2), hit.first)))};
+          found = try_samples(vs, trial, olds, count, acceptable, key, best, best_sample) || found;
         }
         // Steps on the polycube itself, towards and away from each neighbour of the same chart
         // (so the point stays in the chart's plane; kept only when it lies on P_S): the image on
@@ -733,18 +769,11 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
             const Point_3 q(a.x() + step * (b.x() - a.x()), a.y() + step * (b.y() - a.y()), a.z() + step * (b.z() - a.z()));
             if(!(fs.locate(q).distance <= 1e-9 * diag))
               continue;
-            samples[v] = evaluate(q);
-            count_around(v, after);
-            if(after[0] <= before[0] && better(after, best)) {
-              best = after;
-              best_sample = samples[v];
-              found = true;
-            }
-            samples[v] = old;
+            found = try_samples(vs, {evaluate(q)}, olds, count, acceptable, key, best, best_sample) || found;
           }
         }
         if(found && best[1] + best[2] < before[1] + before[2]) {
-          samples[v] = best_sample;
+          samples[v] = best_sample[0];
           moved[v] = 1;
           any = true;
         }
@@ -762,19 +791,7 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
           if(!side_flipped(f0, on_target))
             continue;
           for(std::size_t k = 1; k <= options.region_rings; ++k) {
-            std::vector<std::size_t> region(r.triangles[f0].begin(), r.triangles[f0].end());
-            for(std::size_t v : region)
-              in_region[v] = 1;
-            for(std::size_t ring = 1, begin = 0; ring < k; ++ring) {
-              const std::size_t end = region.size();
-              for(std::size_t i = begin; i < end; ++i)
-                for(std::size_t w : neighbours[region[i]])
-                  if(!in_region[w]) {
-                    in_region[w] = 1;
-                    region.push_back(w);
-                  }
-              begin = end;
-            }
+            const std::vector<std::size_t> region = internal::k_ring_region(r.triangles[f0], k - 1, neighbours, in_region);
             std::set<std::size_t> region_tris;
             for(std::size_t v : region)
               region_tris.insert(incident[v].begin(), incident[v].end());
@@ -814,12 +831,13 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
               if(change <= 1e-12 * diag)
                 break;
             }
-            auto better = [&](const std::array<std::size_t, 3>& a, const std::array<std::size_t, 3>& b) {
-              return icr::fewer_flips(a, b, key);
+            auto acceptable = [&](const std::array<std::size_t, 3>& a) {
+              return a[0] <= before[0] && a[1] + a[2] < before[1] + before[2];
             };
             std::array<std::size_t, 3> best = before;
             std::vector<Sample> best_samples;
             for(double step : {1.0, 0.5}) {
+              std::vector<Sample> trial(region.size());
               for(std::size_t i = 0; i < region.size(); ++i) {
                 const Point_3 o = old[i].source.point;
                 const Point_3 p = on_target ? old[i].aligned : o;
@@ -829,17 +847,9 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
                 const std::size_t f = std::size_t(hit.second);
                 const auto& tv = im.triangles[f];
                 auto P = [&](std::size_t c) { return rm.point(Refined::Vertex_index(static_cast<Refined::size_type>(tv[c]))); };
-                samples[region[i]] = evaluate(to_source_polycube(f, internal::projected_barycentric(P(0), P(1), P(2), hit.first)));
+                trial[i] = evaluate(to_source_polycube(f, internal::projected_barycentric(P(0), P(1), P(2), hit.first)));
               }
-              const std::array<std::size_t, 3> after = count_region();
-              if(after[0] <= before[0] && after[1] + after[2] < before[1] + before[2] && better(after, best)) {
-                best = after;
-                best_samples.clear();
-                for(std::size_t v : region)
-                  best_samples.push_back(samples[v]);
-              }
-              for(std::size_t i = 0; i < region.size(); ++i)
-                samples[region[i]] = old[i];
+              try_samples(region, trial, old, count_region, acceptable, key, best, best_samples);
             }
             for(std::size_t v : region)
               in_region[v] = 0;
@@ -869,6 +879,143 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
         changed = move_vertices(true) || changed;
       if(!changed)
         break;
+    }
+    // The untangling (`Compatible_remeshing_options::untangling_sweeps`).
+    if(options.untangling_sweeps > 0) {
+      build_adjacency();
+      using Vector_3 = Exact_predicates_inexact_constructions_kernel::Vector_3;
+      // Rest shapes: the triangles on the regular grid of the polycube; every side's image scaled
+      // to the polycube's area.
+      std::vector<std::array<double, 4>> rest(r.triangles.size());
+      std::vector<double> rest_area(r.triangles.size(), 0.0);
+      double polycube_area = 0;
+      std::array<double, 2> side_area{{0, 0}};
+      for(std::size_t f = 0; f < r.triangles.size(); ++f) {
+        const Index_triangle& t = r.triangles[f];
+        rest[f] = internal::distortion::frame_coordinates(grid.points[t[0]], grid.points[t[1]], grid.points[t[2]]);
+        const double det = rest[f][0] * rest[f][3] - rest[f][2] * rest[f][1];
+        rest_area[f] = det > 0 ? 0.5 * det : 0.0;
+        polycube_area += rest_area[f];
+        side_area[0] += std::sqrt(CGAL::squared_area(samples[t[0]].source.point, samples[t[1]].source.point,
+                                                     samples[t[2]].source.point));
+        side_area[1] += std::sqrt(CGAL::squared_area(samples[t[0]].target.point, samples[t[1]].target.point,
+                                                     samples[t[2]].target.point));
+      }
+      std::array<double, 2> scale{{1, 1}};
+      for(std::size_t k = 0; k < 2; ++k)
+        if(side_area[k] > 0)
+          scale[k] = std::sqrt(polycube_area / side_area[k]);
+      auto jacobian = [&](std::size_t f, bool target_side) {
+        const Index_triangle& t = r.triangles[f];
+        std::array<double, 3> nn{{0, 0, 0}};
+        for(std::size_t v : t) {
+          const Surface_location& l = target_side ? samples[v].target : samples[v].source;
+          const auto& fn = (target_side ? target_normals : source_normals)[l.face];
+          for(std::size_t k = 0; k < 3; ++k)
+            nn[k] += fn[k];
+        }
+        auto P = [&](std::size_t v) { return target_side ? samples[v].target.point : samples[v].source.point; };
+        return internal::projected_jacobian(rest[f], P(t[0]), P(t[1]), P(t[2]), Vector_3(nn[0], nn[1], nn[2]),
+                                            scale[target_side ? 1 : 0]);
+      };
+      auto energy_around = [&](std::size_t v, double eps, std::array<std::size_t, 3>& c) {
+        double e = 0;
+        for(std::size_t f : incident[v])
+          for(bool side : {false, true})
+            e += rest_area[f] * internal::untangling_energy(jacobian(f, side), eps);
+        count_around(v, c);
+        return e;
+      };
+      // A point of P_S for q, a point of the plane of `chart` near it: q itself when it lies on
+      // P_S; else, beyond the chart's edge, its part beyond the edge turned about the edge onto
+      // the next chart (whichever turn lands on P_S), else the closest point of P_S.
+      auto onto_polycube = [&](const Point_3& q, std::size_t chart) {
+        const Polycube_map_location l = fs.locate(q);
+        if(l.distance <= 1e-9 * diag)
+          return q;
+        std::array<double, 2> uv{{0, 0}};
+        for(std::size_t k = 0; k < 3; ++k)
+          for(std::size_t i = 0; i < 2; ++i)
+            uv[i] += l.barycentric[k] * image.triangle_coordinates[l.face][k][i];
+        const auto x = internal::polycube_map::to_space(image.charts[image.triangle_chart[l.face]], uv);
+        const Point_3 closest(x[0], x[1], x[2]);
+        double c[3] = {0, 0, 0};
+        c[image.charts[chart].axis] = image.charts[chart].sign > 0 ? 1.0 : -1.0;
+        for(double side : {-1.0, 1.0}) {
+          const Point_3 y(closest.x() + side * l.distance * c[0], closest.y() + side * l.distance * c[1],
+                          closest.z() + side * l.distance * c[2]);
+          if(fs.locate(y).distance <= 1e-9 * diag)
+            return y;
+        }
+        return closest;
+      };
+      // One descent step of vertex v (see the option); true when it moved.
+      auto descend = [&](std::size_t v) {
+        const Sample old = samples[v];
+        const std::size_t chart = old.polycube.chart;
+        if(chart >= image.charts.size() || neighbours[v].empty())
+          return false;
+        const auto fa = chart_frame_axes(image.charts[chart].axis, image.charts[chart].sign);
+        double c1[3] = {0, 0, 0}, c2[3] = {0, 0, 0};
+        c1[fa[0]] = 1;
+        c2[fa[1]] = 1;
+        const Vector_3 e1(c1[0], c1[1], c1[2]), e2(c2[0], c2[1], c2[2]);
+        double least = 0;
+        for(std::size_t f : incident[v])
+          for(bool side : {false, true})
+            least = std::min(least, internal::jacobian_determinant(jacobian(f, side)));
+        const double eps = std::max(1e-3, -least);
+        std::array<std::size_t, 3> before, after;
+        const double e0 = energy_around(v, eps, before);
+        double length = 0;
+        for(std::size_t w : neighbours[v])
+          length += std::sqrt(CGAL::squared_distance(old.polycube.point, samples[w].polycube.point));
+        length /= double(neighbours[v].size());
+        if(!std::isfinite(e0) || !(length > 0))
+          return false;
+        Sample moved_to;
+        auto trial = [&](const Vector_3& step) {
+          moved_to = evaluate(onto_polycube(old.polycube.point + step, chart));
+          samples[v] = moved_to;
+          const double x = energy_around(v, eps, after);
+          samples[v] = old;
+          return x;
+        };
+        const double h = 1e-4 * length;
+        const double g1 = (trial(h * e1) - e0) / h, g2 = (trial(h * e2) - e0) / h;
+        const double gn = std::sqrt(g1 * g1 + g2 * g2);
+        if(!std::isfinite(gn) || !(gn > 0))
+          return false;
+        const Vector_3 direction = (-g1 / gn) * e1 + (-g2 / gn) * e2;
+        double step = 0.5 * length;
+        for(int k = 0; k < 10; ++k, step *= 0.5) {
+          const double x = trial(step * direction);
+          if(x < e0 - 1e-4 * step * gn && e0 - x > 1e-10 * e0 && after[0] <= before[0] && after[1] + after[2] <= before[1] + before[2]) {
+            samples[v] = moved_to;
+            moved[v] = 1;
+            return true;
+          }
+        }
+        return false;
+      };
+      std::vector<char> in_region(n, 0);
+      for(std::size_t sweep = 0; sweep < options.untangling_sweeps; ++sweep) {
+        std::vector<std::size_t> seeds;
+        for(std::size_t f = 0; f < r.triangles.size(); ++f)
+          if(side_flipped(f, false) || side_flipped(f, true))
+            seeds.insert(seeds.end(), r.triangles[f].begin(), r.triangles[f].end());
+        if(seeds.empty())
+          break;
+        const std::vector<std::size_t> active = internal::k_ring_region(seeds, 2, neighbours, in_region);
+        for(std::size_t v : active)
+          in_region[v] = 0;
+        std::size_t moves = 0;
+        for(std::size_t v : active)
+          moves += descend(v) ? 1 : 0;
+        r.untangle_moves += moves;
+        if(moves == 0)
+          break;
+      }
     }
     r.repaired_vertices = std::size_t(std::count(moved.begin(), moved.end(), char(1)));
   }

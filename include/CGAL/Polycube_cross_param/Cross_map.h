@@ -91,6 +91,27 @@ struct Cross_map_options
   /// repair, smoothing), which runs when the first left flipped or (nearly) degenerate triangles;
   /// a further pass runs only while bad triangles are left and the previous pass removed some.
   std::size_t embedding_repair_passes = 1;
+  /// Sweeps of the untangling of the bad triangles the repair left: the vertices within 2 rings of
+  /// a flipped or (nearly) degenerate triangle descend, one at a time, the untangling energy of
+  /// Garanzha et al. 2021 (finite on folded triangles; its epsilon from the most negative Jacobian
+  /// determinant around the vertex) of the maps from their triangles' own geometry to their images
+  /// on the other mesh seen along the reference normal, each move kept only when no more triangles
+  /// around the vertex are bad (and none of its good ones goes above `embedding_untangling_cap`). A vertex moves in the flat frame of its chart of the other polycube
+  /// (gradient by forward differences, steps of 1/2, 1/4, ... of its mean edge length with
+  /// sufficient decrease); a step that leaves the chart continues on the neighbouring chart, turned
+  /// about the polycube edge. Until no triangle is bad or a sweep moves nothing; where bad
+  /// triangles are still left, the repair (`embedding_repair_rounds`) and the untangling run once
+  /// more. 0 disables it.
+  std::size_t embedding_untangling_sweeps = 30;
+  /// The largest symmetric Dirichlet energy an untangling move may give a good triangle around the
+  /// vertex (or the largest there before the move); 0: no limit (the injective relaxation after
+  /// it lowers the distortion again without letting a triangle fold).
+  double embedding_untangling_cap = 0;
+  /// Sweeps of the injective relaxation that ends the embedding's quality steps: every vertex
+  /// descends, as in the untangling, the symmetric Dirichlet energy of its triangles, infinite on
+  /// a flipped or (nearly) degenerate triangle, so that no good triangle becomes bad; until a
+  /// sweep lowers the total energy by less than \f$10^{-3}\f$ of it; 0 disables it.
+  std::size_t embedding_relaxation_sweeps = 5;
   /// A labeling of the source to use instead of the automatic one (0..5 per face, face index
   /// order; it must be valid, see `check_polycube_labeling()`). Unset by default.
   /// With `target_labels` also given, there is no automatic labeling and no pairing: the chart
@@ -126,6 +147,8 @@ struct Embedding_quality
   std::size_t smoothing_moves = 0;   ///< accepted smoothing moves
   std::size_t face_changes = 0;      ///< accepted moves that put a vertex into another face of the other mesh
   std::size_t region_moves = 0;      ///< accepted region relaxations (`Cross_map_options::embedding_region_rings`)
+  std::size_t untangle_moves = 0;    ///< accepted moves of the untangling (`Cross_map_options::embedding_untangling_sweeps`)
+  std::size_t relaxation_moves = 0;  ///< accepted moves of the injective relaxation (`Cross_map_options::embedding_relaxation_sweeps`)
 };
 
 /*!
@@ -484,7 +507,8 @@ template <class TriangleMesh>
 Embedding_quality repair_embedding(const TriangleMesh& from, const TriangleMesh& to, const Polycube_map& to_map,
                                    std::vector<Surface_location>& image, const std::vector<Epick_point>& on_polycube,
                                    std::size_t rounds, std::size_t sweeps, std::size_t region_rings = 0,
-                                   std::size_t passes = 1)
+                                   std::size_t passes = 1, std::size_t untangle_sweeps = 0,
+                                   std::size_t relaxation_sweeps = 0, double untangle_cap = 0)
 {
   std::vector<std::array<Epick_point, 3>> fp;
   std::vector<Epick_vector> fn;
@@ -525,7 +549,7 @@ Embedding_quality repair_embedding(const TriangleMesh& from, const TriangleMesh&
     }
   }
   Embedding_repair repair(tris, pts, ev, to_map, fp, fn, to_faces);
-  const Embedding_repair_stats st = repair.run(rounds, sweeps, region_rings, passes);
+  const Embedding_repair_stats st = repair.run(rounds, sweeps, region_rings, passes, untangle_sweeps, relaxation_sweeps, untangle_cap);
   for(std::size_t i = 0; i < image.size(); ++i) {
     image[i].face = ev[i].face;
     image[i].barycentric = ev[i].barycentric;
@@ -542,6 +566,8 @@ Embedding_quality repair_embedding(const TriangleMesh& from, const TriangleMesh&
   q.smoothing_moves = st.smoothing_moves;
   q.face_changes = st.face_changes;
   q.region_moves = st.region_moves;
+  q.untangle_moves = st.untangle_moves;
+  q.relaxation_moves = st.relaxation_moves;
   return q;
 }
 
@@ -1040,10 +1066,14 @@ Cross_map_result compute_cross_map(const TriangleMesh& source, const TriangleMes
   lap("composition");
   r.source_on_target = ipp::repair_embedding(source, target, *r.target_map, r.source_to_target, forward_on_polycube,
                                              options.embedding_repair_rounds, options.embedding_smoothing_sweeps,
-                                             options.embedding_region_rings, options.embedding_repair_passes);
+                                             options.embedding_region_rings, options.embedding_repair_passes,
+                                             options.embedding_untangling_sweeps, options.embedding_relaxation_sweeps,
+                                             options.embedding_untangling_cap);
   r.target_on_source = ipp::repair_embedding(target, source, *r.source_map, r.target_to_source, backward_on_polycube,
                                              options.embedding_repair_rounds, options.embedding_smoothing_sweeps,
-                                             options.embedding_region_rings, options.embedding_repair_passes);
+                                             options.embedding_region_rings, options.embedding_repair_passes,
+                                             options.embedding_untangling_sweeps, options.embedding_relaxation_sweeps,
+                                             options.embedding_untangling_cap);
   lap("embedding_repair");
   r.charts_not_one_to_one = std::max(bad_forward, bad_backward);
   r.max_projection = std::max(proj_forward, proj_backward);

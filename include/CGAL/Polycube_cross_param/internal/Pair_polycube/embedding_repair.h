@@ -15,12 +15,18 @@
 // inverse of its polycube map (what `Polycube_map::locate()` gives, found chart by chart in the
 // charts' flat frames by `Chart_locator`), so vertices stay on the other mesh. A vertex whose
 // neighbourhood did not change since it last found no better position is not tried again (the
-// same candidates would score the same).
+// same candidates would score the same). Last, the bad triangles left are untangled (a descent of
+// the untangling energy of Garanzha et al. 2021, vertex by vertex, around them) and the whole
+// embedding relaxed injectively (a descent of the symmetric Dirichlet energy, infinite on a bad
+// triangle, so that its line search keeps every good triangle good), each vertex moving in the flat
+// frame of its chart of the other polycube and across the chart's boundary onto the next chart.
 #ifndef CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_PAIR_POLYCUBE_EMBEDDING_REPAIR_H
 #define CGAL_POLYCUBE_CROSS_PARAM_INTERNAL_PAIR_POLYCUBE_EMBEDDING_REPAIR_H
 
 #include <CGAL/Polycube_cross_param/Polycube_map.h>
+#include <CGAL/Polycube_cross_param/internal/Compatible_remeshing/k_ring.h>
 #include <CGAL/Polycube_cross_param/internal/Compatible_remeshing/projected_barycentric.h>
+#include <CGAL/Polycube_cross_param/internal/Compatible_remeshing/untangling_energy.h>
 #include <CGAL/Polycube_cross_param/internal/Pair_polycube/chart_map.h>
 #include <CGAL/Polycube_cross_param/internal/Distortion_metrics/exact_signs.h>
 
@@ -54,6 +60,7 @@ struct Embedded_vertex
   std::size_t face = 0;
   std::array<double, 3> barycentric{{0, 0, 0}};
   Epick_point point;
+  std::size_t chart = std::size_t(-1); // the chart of the other polycube holding on_polycube (-1: not known)
 };
 
 struct Embedding_counts
@@ -70,6 +77,8 @@ struct Embedding_repair_stats
   std::size_t smoothing_moves = 0; // accepted smoothing moves
   std::size_t face_changes = 0;    // accepted moves that put a vertex in another face of the other mesh
   std::size_t region_moves = 0;    // accepted region relaxations (relax_regions())
+  std::size_t untangle_moves = 0;  // accepted moves of the untangling (untangle())
+  std::size_t relaxation_moves = 0; // accepted moves of the injective relaxation (relax_injective())
 };
 
 // The closest point of a polycube map's image to a query point, found chart by chart in the
@@ -362,8 +371,8 @@ public:
       locator_ = std::make_unique<Chart_locator>(to_, fv_);
     }
     moved_at_.assign(v_.size(), 0);
-    failed_at_[0].assign(v_.size(), 0);
-    failed_at_[1].assign(v_.size(), 0);
+    for(auto& f : failed_at_)
+      f.assign(v_.size(), 0);
     incident_.assign(v_.size(), {});
     ring_.assign(v_.size(), {});
     double area_s = 0, area_t = 0;
@@ -405,9 +414,13 @@ public:
   }
 
   // `passes`: how many times the second block (repair, region relaxation, repair, smoothing) may
-  // run, again only while bad triangles are left and the previous pass removed some.
+  // run, again only while bad triangles are left and the previous pass removed some. Then the
+  // untangling (`untangle_sweeps`, where bad triangles are left; then the repair and the
+  // untangling once more where some are still left) and the injective relaxation
+  // (`relaxation_sweeps`); `untangle_cap`: see `untangle()`.
   Embedding_repair_stats run(std::size_t repair_rounds, std::size_t smoothing_sweeps, std::size_t region_rings = 0,
-                             std::size_t passes = 1)
+                             std::size_t passes = 1, std::size_t untangle_sweeps = 0, std::size_t relaxation_sweeps = 0,
+                             double untangle_cap = 0)
   {
     Embedding_repair_stats st;
     st.before = counts();
@@ -437,6 +450,16 @@ public:
         break;
       left = now;
     }
+    // The untangling moves vertices so that the repair's candidates open up again: untangling,
+    // repair, untangling.
+    if(left > 0 && untangle_sweeps > 0) {
+      untangle(untangle_sweeps, st, untangle_cap);
+      if(bad() > 0) {
+        repair(repair_rounds, st);
+        untangle(untangle_sweeps, st, untangle_cap);
+      }
+    }
+    relax_injective(relaxation_sweeps, st);
     st.after = counts();
     return st;
   }
@@ -458,14 +481,7 @@ public:
         }
       if(!any)
         break;
-      for(std::size_t r = 0; r < rings; ++r) {
-        std::vector<char> grown = active;
-        for(std::size_t a = 0; a < v_.size(); ++a)
-          if(active[a])
-            for(std::size_t b : ring_[a])
-              grown[b] = 1;
-        active.swap(grown);
-      }
+      grow_flags(active, rings);
       std::size_t moves = 0;
       for(std::size_t a = 0; a < v_.size(); ++a) {
         if(!active[a] || incident_[a].empty())
@@ -530,19 +546,7 @@ public:
         continue;
       for(std::size_t k : ring_counts) {
         // The inner vertices and the triangles around them.
-        std::vector<std::size_t> region(tris_[t0].begin(), tris_[t0].end());
-        for(std::size_t a : region)
-          inner[a] = 1;
-        for(std::size_t r = 1, begin = 0; r < k; ++r) {
-          const std::size_t end = region.size();
-          for(std::size_t i = begin; i < end; ++i)
-            for(std::size_t b : ring_[region[i]])
-              if(!inner[b]) {
-                inner[b] = 1;
-                region.push_back(b);
-              }
-          begin = end;
-        }
+        const std::vector<std::size_t> region = k_ring_region(tris_[t0], k - 1, ring_, inner);
         std::vector<std::size_t> region_tris;
         for(std::size_t a : region)
           for(std::size_t t : incident_[a])
@@ -563,7 +567,256 @@ public:
     }
   }
 
+  // The untangling of the bad triangles left: the vertices within `untangle_rings` rings of a
+  // flipped or (nearly) degenerate triangle descend, one at a time (`descend()`), the untangling
+  // energy of Garanzha et al. 2021 of their triangles (finite on folded ones, its epsilon from the
+  // most negative Jacobian determinant around the vertex), kept only when no more triangles around
+  // the vertex are bad and, when `energy_cap` > 0, no good one there has a symmetric Dirichlet
+  // energy above it (or the worst one there before); until no triangle is bad, a sweep moves
+  // nothing, or `sweeps` sweeps.
+  void untangle(std::size_t sweeps, Embedding_repair_stats& st, double energy_cap = 0)
+  {
+    untangle_cap_ = energy_cap;
+    if(!locator_ || sweeps == 0)
+      return;
+    prepare_rest_frames();
+    for(std::size_t sweep = 0; sweep < sweeps; ++sweep) {
+      std::vector<char> active(v_.size(), 0);
+      bool any = false;
+      for(std::size_t t = 0; t < tris_.size(); ++t)
+        if(state(t, v_) <= 0) {
+          any = true;
+          for(std::size_t a : tris_[t])
+            active[a] = 1;
+        }
+      if(!any)
+        break;
+      grow_flags(active, untangle_rings);
+      std::size_t moves = 0;
+      for(std::size_t a = 0; a < v_.size(); ++a)
+        if(active[a] && !incident_[a].empty() && descend(a, true))
+          ++moves;
+      st.untangle_moves += moves;
+      if(moves == 0)
+        break;
+    }
+  }
+
+  // The injective relaxation: every vertex descends (`descend()`) the symmetric Dirichlet energy of
+  // its triangles, infinite on a bad triangle, so that the line search keeps every good triangle
+  // good; until a sweep lowers the total energy by less than `relaxation_tolerance` of it, moves
+  // nothing, or `sweeps` sweeps.
+  void relax_injective(std::size_t sweeps, Embedding_repair_stats& st)
+  {
+    if(!locator_ || sweeps == 0)
+      return;
+    prepare_rest_frames();
+    double total = 0;
+    for(std::size_t t = 0; t < tris_.size(); ++t) {
+      const double e = triangle_energy(t, false, 0);
+      if(std::isfinite(e))
+        total += rest_area_[t] * e;
+    }
+    for(std::size_t sweep = 0; sweep < sweeps; ++sweep) {
+      std::size_t moves = 0;
+      double gain = 0;
+      for(std::size_t a = 0; a < v_.size(); ++a) {
+        double g = 0;
+        if(!incident_[a].empty() && descend(a, false, &g)) {
+          ++moves;
+          gain += g;
+        }
+      }
+      st.relaxation_moves += moves;
+      if(moves == 0 || !(gain > relaxation_tolerance * total))
+        break;
+      total -= gain;
+    }
+  }
+
 private:
+  // The vertices flagged in `flags`, grown by `rings` rings.
+  void grow_flags(std::vector<char>& flags, std::size_t rings) const
+  {
+    for(std::size_t r = 0; r < rings; ++r) {
+      std::vector<char> grown = flags;
+      for(std::size_t a = 0; a < v_.size(); ++a)
+        if(flags[a])
+          for(std::size_t b : ring_[a])
+            grown[b] = 1;
+      flags.swap(grown);
+    }
+  }
+
+  // Every triangle's own edges in its own plane (`frame_coordinates()`) and its area, once.
+  void prepare_rest_frames()
+  {
+    if(rest_.size() == tris_.size())
+      return;
+    rest_.resize(tris_.size());
+    rest_area_.resize(tris_.size());
+    for(std::size_t t = 0; t < tris_.size(); ++t) {
+      rest_[t] = internal::distortion::frame_coordinates(pts_[tris_[t][0]], pts_[tris_[t][1]], pts_[tris_[t][2]]);
+      const double det = rest_[t][0] * rest_[t][3] - rest_[t][2] * rest_[t][1];
+      rest_area_[t] = det > 0 ? 0.5 * det : 0.0;
+    }
+  }
+
+  // The Jacobian of the map from triangle t's own geometry to its image on the other mesh (scaled
+  // to this mesh's area) seen along its reference normal (`projected_jacobian()`).
+  std::array<double, 4> jacobian(std::size_t t) const
+  {
+    const auto& T = tris_[t];
+    return projected_jacobian(rest_[t], v_[T[0]].point, v_[T[1]].point, v_[T[2]].point, reference(t, v_), scale_);
+  }
+
+  // The energy of triangle t: untangling, `untangling_energy()` with `eps` (the image seen along
+  // the reference normal, so that a flipped one has a negative determinant); else the symmetric
+  // Dirichlet energy in the image's own plane (`energy()`, 1 for an isometry, as the metrics
+  // measure it), infinite on a bad triangle (`state()`).
+  double triangle_energy(std::size_t t, bool untangling, double eps) const
+  {
+    if(!(rest_area_[t] > 0))
+      return 0;
+    if(untangling)
+      return untangling_energy(jacobian(t), eps);
+    return state(t, v_) > 0 ? energy(t, v_) : std::numeric_limits<double>::infinity();
+  }
+
+  // The energy of the triangles around vertex a (weighted by their own areas), how many of them
+  // are bad and the largest symmetric Dirichlet energy of the good ones.
+  double vertex_energy(std::size_t a, bool untangling, double eps, std::size_t& bad, double& worst) const
+  {
+    double e = 0;
+    bad = 0;
+    worst = 0;
+    for(std::size_t t : incident_[a]) {
+      e += rest_area_[t] * triangle_energy(t, untangling, eps);
+      if(state(t, v_) <= 0)
+        ++bad;
+      else if(untangling)
+        worst = std::max(worst, energy(t, v_));
+    }
+    return e;
+  }
+
+  // Vertex a moved by the step s from its point on the other polycube (in the plane of its chart):
+  // where the step leaves the chart, the part beyond the polycube edge is turned about the edge onto
+  // the neighbouring chart (whichever of the two turns lands on the polycube), then the point is
+  // placed (`place()`); false when it cannot be.
+  bool move_on_polycube(std::size_t a, const Epick_vector& s, Embedded_vertex& e) const
+  {
+    Epick_point q = v_[a].on_polycube + s;
+    Epick_point closest = q;
+    const Polycube_map_location loc = locator_->locate(q, closest);
+    if(loc.original_face >= fp_.size())
+      return false;
+    const auto& charts = to_.image().charts;
+    if(!(loc.distance > 0))
+      return place_located(q, loc, closest, e);
+    if(v_[a].chart < charts.size()) {
+      Epick_vector n(0, 0, 0);
+      double c[3] = {0, 0, 0};
+      c[charts[v_[a].chart].axis] = charts[v_[a].chart].sign > 0 ? 1.0 : -1.0;
+      n = Epick_vector(c[0], c[1], c[2]);
+      double best = loc.distance;
+      Epick_point turned = closest;
+      for(double side : {-1.0, 1.0}) {
+        const Epick_point y = closest + side * loc.distance * n;
+        Epick_point yc = y;
+        const Polycube_map_location l = locator_->locate(y, yc);
+        if(l.original_face < fp_.size() && l.distance < best) {
+          best = l.distance;
+          turned = y;
+        }
+      }
+      q = best < 0.5 * loc.distance ? turned : closest;
+    }
+    return place(q, e);
+  }
+
+  // One descent step of vertex a in the flat frame of its chart of the other polycube: the
+  // gradient of its energy (`vertex_energy()`, untangling or symmetric Dirichlet) by forward
+  // differences, then steps of 1/2, 1/4, ... (10 of them) of the mean length of its edges on the
+  // polycube against it, the first with sufficient decrease (Armijo, 1e-4, and at least 1e-10 of
+  // the energy, so that a vertex at its minimum does not drift by rounding) kept; in the untangling
+  // also no more bad triangles around it and, with a cap (`untangle()`), none of its good ones above
+  // that symmetric Dirichlet energy (or the worst there before). `gain` receives the decrease.
+  // True when it moved.
+  bool descend(std::size_t a, bool untangling, double* gain = nullptr)
+  {
+    std::vector<std::size_t>& failed = failed_at_[untangling ? 2 : 3];
+    if(failed[a] != 0 && moved_at_[a] < failed[a] &&
+       std::all_of(ring_[a].begin(), ring_[a].end(), [&](std::size_t b) { return moved_at_[b] < failed[a]; }))
+      return false;
+    const auto& charts = to_.image().charts;
+    if(v_[a].chart >= charts.size()) {
+      Embedded_vertex e;
+      if(place(v_[a].on_polycube, e))
+        v_[a].chart = e.chart;
+    }
+    if(v_[a].chart >= charts.size() || ring_[a].empty()) {
+      failed[a] = ++stamp_;
+      return false;
+    }
+    const auto frame = chart_frame_axes(charts[v_[a].chart].axis, charts[v_[a].chart].sign);
+    double c1[3] = {0, 0, 0}, c2[3] = {0, 0, 0};
+    c1[frame[0]] = 1;
+    c2[frame[1]] = 1;
+    const Epick_vector e1(c1[0], c1[1], c1[2]), e2(c2[0], c2[1], c2[2]);
+    double eps = 0;
+    if(untangling) {
+      double least = 0;
+      for(std::size_t t : incident_[a]) {
+        least = std::min(least, jacobian_determinant(jacobian(t)));
+      }
+      eps = std::max(1e-3, -least);
+    }
+    std::size_t bad0 = 0;
+    double worst0 = 0;
+    const double e0 = vertex_energy(a, untangling, eps, bad0, worst0);
+    double length = 0;
+    for(std::size_t b : ring_[a])
+      length += std::sqrt(CGAL::squared_distance(v_[a].on_polycube, v_[b].on_polycube));
+    length /= double(ring_[a].size());
+    if(!std::isfinite(e0) || !(length > 0)) {
+      failed[a] = ++stamp_;
+      return false;
+    }
+    const Embedded_vertex old = v_[a];
+    double worst = 0;
+    auto trial = [&](const Epick_vector& s, Embedded_vertex& e, std::size_t& bad) {
+      if(!move_on_polycube(a, s, e))
+        return std::numeric_limits<double>::infinity();
+      v_[a] = e;
+      const double x = vertex_energy(a, untangling, eps, bad, worst);
+      v_[a] = old;
+      return x;
+    };
+    const double h = 1e-4 * length;
+    Embedded_vertex e;
+    std::size_t bad = 0;
+    const double g1 = (trial(h * e1, e, bad) - e0) / h, g2 = (trial(h * e2, e, bad) - e0) / h;
+    const double gn = std::sqrt(g1 * g1 + g2 * g2);
+    if(!std::isfinite(gn) || !(gn > 0)) {
+      failed[a] = ++stamp_;
+      return false;
+    }
+    const Epick_vector direction = (-g1 / gn) * e1 + (-g2 / gn) * e2;
+    double step = 0.5 * length;
+    for(int k = 0; k < 10; ++k, step *= 0.5) {
+      const double x = trial(step * direction, e, bad);
+      if(x < e0 - 1e-4 * step * gn && e0 - x > 1e-10 * e0 && (!untangling || (bad <= bad0 && (!(untangle_cap_ > 0) || worst <= std::max(worst0, untangle_cap_))))) {
+        if(gain)
+          *gain = e0 - x;
+        set(a, e);
+        return true;
+      }
+    }
+    failed[a] = ++stamp_;
+    return false;
+  }
+
   // How good the triangles around a vertex are: bad ones first, then how deep the flipped ones
   // are (their signed area against the reference normal, over the source area), then the energy
   // of the good ones.
@@ -915,6 +1168,8 @@ private:
 
   static constexpr double sliver_ratio = 1e-4;
   static constexpr double max_repair_energy = 100.0;
+  static constexpr std::size_t untangle_rings = 2;
+  static constexpr double relaxation_tolerance = 1e-3;
 
   double energy(std::size_t t, const std::vector<Embedded_vertex>& v) const
   {
@@ -942,6 +1197,14 @@ private:
   {
     Epick_point closest = q;
     const Polycube_map_location loc = locator_ ? locator_->locate(q, closest) : to_.locate(q);
+    return place_located(q, loc, closest, e);
+  }
+
+  // `place()` for a point q already located (`loc`, and `closest` its closest point of the polycube
+  // when found by the chart locator).
+  bool place_located(const Epick_point& q, const Polycube_map_location& loc, const Epick_point& closest,
+                     Embedded_vertex& e) const
+  {
     if(loc.original_face >= fp_.size())
       return false;
     e.face = loc.original_face;
@@ -957,6 +1220,8 @@ private:
                           e.barycentric[0] * t[0].y() + e.barycentric[1] * t[1].y() + e.barycentric[2] * t[2].y(),
                           e.barycentric[0] * t[0].z() + e.barycentric[1] * t[1].z() + e.barycentric[2] * t[2].z());
     e.on_polycube = locator_ ? (loc.distance > 0 ? closest : q) : closest_on_polycube(q, loc);
+    const auto& tc = to_.image().triangle_chart;
+    e.chart = loc.face < tc.size() ? tc[loc.face] : std::size_t(-1);
     return true;
   }
 
@@ -990,13 +1255,17 @@ private:
   std::unique_ptr<Tree> tree_;
   std::unique_ptr<Chart_locator> locator_;
   // Time stamps: when each vertex last moved, and when it last found no better position (repair,
-  // smoothing); 0 for never.
+  // smoothing, untangling, injective relaxation); 0 for never.
   std::vector<std::size_t> moved_at_;
-  std::array<std::vector<std::size_t>, 2> failed_at_;
+  std::array<std::vector<std::size_t>, 4> failed_at_;
   std::size_t stamp_ = 0;
   std::vector<std::vector<std::size_t>> incident_;
   std::vector<std::vector<std::size_t>> ring_;
   double scale_ = 1;
+  // Every triangle's own edges in its own plane and its area (`prepare_rest_frames()`).
+  std::vector<std::array<double, 4>> rest_;
+  std::vector<double> rest_area_;
+  double untangle_cap_ = 0; // the energy cap of the untangling in progress (0: none)
 };
 
 } // namespace pair_polycube
