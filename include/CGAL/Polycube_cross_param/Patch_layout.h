@@ -1301,18 +1301,7 @@ private:
                           std::inserter(rest[i], rest[i].end()));
       if(rest[i].empty())
         return "no cell of plane " + std::to_string(pl[i]) + " left outside the strip";
-      Cell_set seen{*rest[i].begin()};
-      std::vector<std::pair<int, int>> stack{*rest[i].begin()};
-      while(!stack.empty()) {
-        const std::pair<int, int> x = stack.back();
-        stack.pop_back();
-        for(const std::pair<int, int>& y :
-            {std::make_pair(x.first + 1, x.second), std::make_pair(x.first - 1, x.second),
-             std::make_pair(x.first, x.second + 1), std::make_pair(x.first, x.second - 1)})
-          if(rest[i].count(y) && seen.insert(y).second)
-            stack.push_back(y);
-      }
-      if(seen.size() != rest[i].size())
+      if(!cells_connected(rest[i]))
         return "the rest of plane " + std::to_string(pl[i]) + " is not connected";
     }
     rc[c] = rest[0];
@@ -1343,6 +1332,24 @@ private:
           return N[k].contains(x) ? 1 : (A[k].contains(x) ? 2 : (B[k].contains(x) ? 3 : 0));
         },
         [](int r0, int r1) { return r0 == 1 || r1 == 1 || (r0 >= 2 && r1 >= 2); });
+  }
+
+  // Whether a non-empty set of cells (raw (u, v) cell indices of one plane) is connected through
+  // shared cell sides.
+  static bool cells_connected(const internal::Patch_layout_impl::Cell_set& cells)
+  {
+    internal::Patch_layout_impl::Cell_set seen{*cells.begin()};
+    std::vector<std::pair<int, int>> stack{*cells.begin()};
+    while(!stack.empty()) {
+      const std::pair<int, int> x = stack.back();
+      stack.pop_back();
+      for(const std::pair<int, int>& y :
+          {std::make_pair(x.first + 1, x.second), std::make_pair(x.first - 1, x.second),
+           std::make_pair(x.first, x.second + 1), std::make_pair(x.first, x.second - 1)})
+        if(cells.count(y) && seen.insert(y).second)
+          stack.push_back(y);
+    }
+    return seen.size() == cells.size();
   }
 
   // The first feature pair with a point on the cut between two regions (on_cut(k, x) for its
@@ -1395,21 +1402,8 @@ private:
                         std::inserter(rest, rest.end()));
     if(rest.empty())
       return "no cell left outside the local development";
-    {
-      Cell_set seen{*rest.begin()};
-      std::vector<std::pair<int, int>> stack{*rest.begin()};
-      while(!stack.empty()) {
-        const std::pair<int, int> x = stack.back();
-        stack.pop_back();
-        for(const std::pair<int, int>& y :
-            {std::make_pair(x.first + 1, x.second), std::make_pair(x.first - 1, x.second),
-             std::make_pair(x.first, x.second + 1), std::make_pair(x.first, x.second - 1)})
-          if(rest.count(y) && seen.insert(y).second)
-            stack.push_back(y);
-      }
-      if(seen.size() != rest.size())
-        return "the rest of plane " + std::to_string(q) + " is not connected";
-    }
+    if(!cells_connected(rest))
+      return "the rest of plane " + std::to_string(q) + " is not connected";
     std::array<Unfolding<Surface>, 2> U, R, B;
     std::map<std::size_t, Cell_set> in_s = rs, in_rest, in_b = rest_rs;
     in_s[q] = S;
