@@ -456,3 +456,24 @@ TEST(AutomaticAlignment, OverlapCriterionOnThePairs)
     EXPECT_EQ(chosen(d).rotation, (PCP::Axis_aligned_rotation{{1, 0, 0, 0, 1, 0, 0, 0, 1}}));
   }
 }
+
+// Spot faces -z and blub +z (both +y up): the Chamfer-like distance alone prefers the identity
+// (blub's tail on spot's head, 0.052 against 0.072); the volume profiles along the axes (a heavy
+// head against a thin tail) pick the half turn about y, the rotation of the shipped
+// data/transforms/blub_onto_spot.txt. The Chamfer criterion alone still keeps the identity.
+TEST(AutomaticAlignment, TurnsBlubToFaceLikeSpotByTheVolumeProfiles)
+{
+  PCP_REQUIRE_MESH_DIR();
+  const Mesh spot = read_mesh(pcp_test::shared_mesh("spot.obj"));
+  const Mesh blub = read_mesh(pcp_test::shared_mesh("blub_cinolib.obj"));
+  PCP::Alignment a;
+  const double sec = seconds_of([&] { a = PCP::align_automatically(spot, blub); });
+  print_alignment("spot <- blub", a, sec);
+  EXPECT_EQ(chosen(a).rotation, (PCP::Axis_aligned_rotation{{-1, 0, 0, 0, 1, 0, 0, 0, -1}}));
+  EXPECT_GT(chosen(a).chamfer, a.candidates[0].chamfer) << "the identity fits the surfaces better";
+  EXPECT_LT(chosen(a).profile, a.candidates[0].profile);
+  PCP::Automatic_alignment_options o;
+  o.criterion = PCP::Alignment_criterion::chamfer;
+  EXPECT_EQ(chosen(PCP::align_automatically(spot, blub, o)).rotation,
+            (PCP::Axis_aligned_rotation{{1, 0, 0, 0, 1, 0, 0, 0, 1}}));
+}

@@ -30,6 +30,7 @@ be a finite invertible affine matrix.
 #include <cmath>
 #include <cstddef>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -83,6 +84,11 @@ struct Alignment_candidate
   /// the symmetric Chamfer-like distance: the area-weighted mean distance of each surface to the
   /// other, the two directions averaged, divided by the source's bounding-box diagonal
   double chamfer = 0;
+  /// the volume-profile distance: for each source axis, the earth mover's distance between the
+  /// source's and the rotated target's distributions of enclosed volume along that axis (volume
+  /// centroids on each other, lengths in units of the cube root of each mesh's volume), summed
+  /// over the three axes; it tells a heavy end (a head) from a thin one (a tail)
+  double profile = 0;
 };
 
 /// The result of an alignment.
@@ -93,8 +99,9 @@ struct Alignment
   Affine_matrix matrix{{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}};
   double scale =
       1; ///< the uniform scale `s` of the transform (cube root of |det| for a user matrix)
-  /// `automatic`: the criterion value of the chosen candidate (its overlap, or its Chamfer
-  /// distance with `Alignment_criterion::chamfer`); `feature_pairs`: the root mean square
+  /// `automatic`: the criterion value of the chosen candidate (its overlap, its Chamfer
+  /// distance with `Alignment_criterion::chamfer`, its profile distance with
+  /// `Alignment_criterion::chamfer_then_profile`); `feature_pairs`: the root mean square
   /// distance of the aligned pairs divided by the source's bounding-box diagonal; otherwise 0
   double score = 0;
   /// `automatic`: the 24 candidates, in the order of `axis_aligned_rotations()`; otherwise empty
@@ -110,20 +117,35 @@ enum class Alignment_normalization {
   bounding_box
 };
 
-/// Which measure picks the automatic alignment's rotation (both are computed for every candidate).
+/// Which measure picks the automatic alignment's rotation (all are computed for every candidate).
 enum class Alignment_criterion {
   overlap, ///< the largest volume of intersection over union
-  chamfer  ///< the smallest symmetric Chamfer-like surface distance
+  chamfer, ///< the smallest symmetric Chamfer-like surface distance
+  /// among the candidates whose Chamfer-like distance is at most
+  /// `Automatic_alignment_options::profile_window` times the smallest, the smallest volume-profile
+  /// distance (`Alignment_candidate::profile`); candidates within `profile_tie` of that smallest
+  /// profile distance are decided by the Chamfer-like distance
+  chamfer_then_profile
 };
 
 /// Options of the automatic alignment.
 struct Automatic_alignment_options
 {
-  /// the measure that picks the rotation (default `Alignment_criterion::chamfer`: both pick the
-  /// right rotation on camel/horse, cow/horse, torus/donut and the generated animals, the Chamfer
-  /// distance with a wider margin, e.g. 0.032 against 0.052 for the next candidate on camel/horse,
-  /// where the overlap gives 0.50 against 0.48)
-  Alignment_criterion criterion = Alignment_criterion::chamfer;
+  /// the measure that picks the rotation (default `Alignment_criterion::chamfer_then_profile`.
+  /// The overlap and the Chamfer distance alone pick the right rotation on camel/horse,
+  /// cow/horse, torus/donut and the generated animals, the Chamfer distance with a wider margin,
+  /// e.g. 0.032 against 0.052 for the next candidate on camel/horse, where the overlap gives 0.50
+  /// against 0.48; both put blub's tail onto spot's head (Chamfer 0.052 against 0.072 for the
+  /// half turn that is right), where the volume profiles pick the half turn, 0.212 against 0.216;
+  /// on venus/maxplanck they move the chosen rotation from one whose feature pairs lie a median
+  /// 39 % of the diagonal apart to one at 24 % (the right one, 19 %, is third by profile))
+  Alignment_criterion criterion = Alignment_criterion::chamfer_then_profile;
+  /// `Alignment_criterion::chamfer_then_profile`: the candidates whose Chamfer-like distance is at
+  /// most this factor times the smallest are compared by their volume profiles (default 1.5)
+  double profile_window = 1.5;
+  /// `Alignment_criterion::chamfer_then_profile`: relative margin within which two profile
+  /// distances count as equal (then the smaller Chamfer-like distance wins; default 0.01)
+  double profile_tie = 0.01;
   /// at most this many face centroids per surface are used for the Chamfer distance (default
   /// 1000; the distance queries dominate the running time, and 4000 samples change the camel/horse
   /// distances by less than 1 %)
@@ -425,8 +447,12 @@ these shapes (the camel's lie at 45 degrees in its y-z plane). The scale and the
 relative to each mesh's own size: the result does not depend on the units (tested at 1e-8 and 1e8).
 The symmetric Chamfer-like distance of the two surfaces (area-weighted mean distance of face
 centroids to the other surface, both ways, each candidate with its refined translation) is
-computed for every candidate too; by default it picks the rotation (the smallest distance),
-`Alignment_criterion::overlap` picks the largest overlap instead. The scores of all 24 candidates
+computed for every candidate too, and the distance of their volume profiles along the three
+axes (`Alignment_candidate::profile`). By default (`Alignment_criterion::chamfer_then_profile`)
+the candidates within `profile_window` of the smallest Chamfer-like distance are compared by their
+profiles: the Chamfer-like distance does not tell a heavy end from a thin one (spot's head from
+blub's tail), the profiles do. `Alignment_criterion::chamfer` picks the smallest Chamfer-like
+distance, `Alignment_criterion::overlap` the largest overlap. The scores of all 24 candidates
 are returned; ties keep the first candidate. \tparam TriangleMesh a model of `FaceListGraph` with an
 internal vertex point map, closed \param source the source mesh \param target the target mesh \param
 options the grid resolution \return the alignment with method `Alignment_method::automatic` \throws
@@ -488,6 +514,12 @@ align_automatically(const TriangleMesh& source, const TriangleMesh& target,
       std::sqrt((bs[3] - bs[0]) * (bs[3] - bs[0]) + (bs[4] - bs[1]) * (bs[4] - bs[1]) +
                 (bs[5] - bs[2]) * (bs[5] - bs[2]));
   const bool by_overlap = options.criterion == Alignment_criterion::overlap;
+  // Distributions of enclosed volume along the three grid axes (normalized to sum 1); a rotated
+  // target's profile along source axis r is its profile along the axis R maps there, reversed
+  // when the sign is negative (the grid is symmetric about the centroid).
+  const std::array<std::vector<double>, 3> ps = internal::axis_profiles(os, N),
+                                           pt = internal::axis_profiles(ot, N);
+  const double profile_cell = 2 * L / N;
   double best = 0;
   for(const Axis_aligned_rotation& R : axis_aligned_rotations()) {
     Alignment_candidate c;
@@ -510,12 +542,34 @@ align_automatically(const TriangleMesh& source, const TriangleMesh& target,
                 (cht.mean_distance_to(chs, c.matrix) +
                  a.scale * chs.mean_distance_to(cht, inverse_transform(c.matrix))) /
                 source_diagonal;
+    c.profile = internal::rotated_profile_distance(ps, pt, R) * profile_cell;
     const double value = by_overlap ? c.score : c.chamfer;
     if(a.candidates.empty() || (by_overlap ? value > best : value < best)) {
       best = value;
       a.chosen = a.candidates.size();
     }
     a.candidates.push_back(c);
+  }
+  if(options.criterion == Alignment_criterion::chamfer_then_profile) {
+    // the Chamfer-like distance picks the candidates that fit the surfaces about as well (it
+    // cannot tell a cow's head from a fish's tail, the profiles can), the profile decides
+    const double window = a.candidates[a.chosen].chamfer * std::max(1.0, options.profile_window);
+    double least = std::numeric_limits<double>::infinity();
+    for(const Alignment_candidate& c : a.candidates)
+      if(c.chamfer <= window)
+        least = std::min(least, c.profile);
+    std::size_t pick = a.chosen;
+    bool found = false;
+    for(std::size_t k = 0; k < a.candidates.size(); ++k) {
+      const Alignment_candidate& c = a.candidates[k];
+      if(c.chamfer <= window && c.profile <= least * (1 + std::max(0.0, options.profile_tie)) &&
+         (!found || c.chamfer < a.candidates[pick].chamfer)) {
+        pick = k;
+        found = true;
+      }
+    }
+    a.chosen = pick;
+    best = a.candidates[pick].profile;
   }
   a.matrix = a.candidates[a.chosen].matrix;
   a.score = best;

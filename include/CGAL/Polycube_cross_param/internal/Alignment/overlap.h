@@ -155,6 +155,57 @@ inline double best_shift_overlap(const std::vector<float>& a, double sum_a,
   return best;
 }
 
+// Distributions of the occupancy along the three axes of the N^3 grid, each summing to 1.
+inline std::array<std::vector<double>, 3> axis_profiles(const std::vector<float>& o, int N)
+{
+  std::array<std::vector<double>, 3> p;
+  for(auto& v : p)
+    v.assign(static_cast<std::size_t>(N), 0.0);
+  double sum = 0;
+  for(int i = 0; i < N; ++i)
+    for(int j = 0; j < N; ++j)
+      for(int k = 0; k < N; ++k) {
+        const double x = o[(static_cast<std::size_t>(i) * N + j) * N + k];
+        p[0][static_cast<std::size_t>(i)] += x;
+        p[1][static_cast<std::size_t>(j)] += x;
+        p[2][static_cast<std::size_t>(k)] += x;
+        sum += x;
+      }
+  if(sum > 0)
+    for(auto& v : p)
+      for(double& x : v)
+        x /= sum;
+  return p;
+}
+
+// Sum over the source axes of the earth mover's distance (in cells) between the source profile
+// and the target profile that the rotation R (row-major, target to source) brings onto that
+// axis, reversed for a negative entry.
+inline double rotated_profile_distance(const std::array<std::vector<double>, 3>& ps,
+                                       const std::array<std::vector<double>, 3>& pt,
+                                       const std::array<int, 9>& R)
+{
+  double d = 0;
+  for(int r = 0; r < 3; ++r) {
+    int col = 0, sign = 1;
+    for(int c = 0; c < 3; ++c)
+      if(R[3 * r + c] != 0) {
+        col = c;
+        sign = R[3 * r + c];
+      }
+    const std::vector<double>& s = ps[static_cast<std::size_t>(r)];
+    const std::vector<double>& t = pt[static_cast<std::size_t>(col)];
+    const std::size_t n = s.size();
+    double cs = 0, ct = 0;
+    for(std::size_t i = 0; i < n; ++i) {
+      cs += s[i];
+      ct += t[sign > 0 ? i : n - 1 - i];
+      d += std::abs(cs - ct);
+    }
+  }
+  return d;
+}
+
 inline double total(const std::vector<float>& v)
 {
   double s = 0;
