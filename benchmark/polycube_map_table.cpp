@@ -59,11 +59,13 @@ std::string map_one(const Mesh& mesh, const std::string& labeling_file, double& 
   }
   try {
     // The options of the polycube_map program: the angle-and-area energy, coarse meshes
-    // subdivided to 10000 faces, the whole-map relaxation stopped below 1e-3 relative gain.
+    // subdivided to 10000 faces, the whole-map relaxation stopped below 1e-3 relative gain, 4
+    // stretch reweighting passes of the pieces' mean-value embeddings.
     pcp::Polycube_map_options options;
     options.energy = pcp::Polycube_map_energy::angle_and_area;
     options.minimum_faces = 10000;
     options.global_relaxation_tolerance = 1e-3;
+    options.stretch_reweighting_passes = 4;
     const pcp::Polycube_map map(mesh, labels, options);
     const pcp::Distortion_result d = map.distortion();
     seconds_total = std::chrono::duration<double>(Clock::now() - t0).count();

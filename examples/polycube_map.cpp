@@ -64,16 +64,21 @@ int main(int argc, char** argv)
                  "relative energy gain below which the relaxation of a chart stops");
   app.add_option("--global-relax-tolerance", options.global_relaxation_tolerance,
                  "relative energy gain below which the relaxation of the whole map stops (default 1e-3)");
+  app.add_option("--stretch-passes", options.stretch_reweighting_passes,
+                 "stretch reweighting passes of the mean-value embedding of every chart piece (default 4; 0: none)");
   app.add_option("--optimize-planes", options.optimize_plane_coordinates,
                  "plane coordinates as unknowns of the relaxation of the whole map (0/1, default 1)");
   // The program's defaults differ from the library's: the angle-and-area energy and a subdivision
   // of coarse meshes to 10000 faces (median E_angle over the certified shared meshes 1.222 instead
   // of 1.326 with the library's symmetric Dirichlet energy on the input faces), and the whole-map
   // relaxation stopped below 1e-3 relative gain instead of 1e-4 (spot remeshed to 181k faces:
-  // its whole-map solve 27.1 -> 19.0 s CPU, E_angle 1.1416 -> 1.1427).
+  // its whole-map solve 27.1 -> 19.0 s CPU, E_angle 1.1416 -> 1.1427), and 4 stretch reweighting
+  // passes of the pieces' mean-value embeddings (horse: relaxation 1.75 -> 1.37 s CPU, embedding
+  // 0.11 -> 0.29 s, E_angle 1.72676 -> 1.72685).
   std::string energy = "angle_and_area";
   options.minimum_faces = 10000;
   options.global_relaxation_tolerance = 1e-3;
+  options.stretch_reweighting_passes = 4;
   app.add_option("--energy", energy, "energy of the relaxation of the whole map: angle_and_area (default) or symmetric_dirichlet")
       ->check(CLI::IsMember({"symmetric_dirichlet", "angle_and_area"}));
   app.add_option("--area-weight", options.area_weight, "weight of E_area against E_angle in the angle_and_area energy");
@@ -259,6 +264,7 @@ int main(int argc, char** argv)
                          {"minimum_faces", options.minimum_faces},
                          {"relaxation_tolerance", options.relaxation_tolerance},
                          {"global_relaxation_tolerance", options.global_relaxation_tolerance},
+                         {"stretch_reweighting_passes", options.stretch_reweighting_passes},
                          {"optimize_plane_coordinates", options.optimize_plane_coordinates}};
     std::ofstream(out_dir + "/report.json") << report.dump(2) << '\n';
     std::cerr << "[polycube_map] bijective " << (c.bijective ? "yes" : "NO") << ", flipped " << c.flipped
