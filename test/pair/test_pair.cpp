@@ -524,3 +524,78 @@ TEST(PairPolycube, NormalFitLowersTheMisfitAndKeepsTheStructure)
   EXPECT_LT(fitted, pushed);
   std::printf("normal fit: misfit %.4f (source %.4f) -> %.4f in %zu rounds\n", pushed, source, fitted, rounds);
 }
+
+// The small-chart merge: every chart under the threshold that a merge can take away is merged,
+// only faces of such charts change, and the labeling stays valid; a threshold of 0 changes nothing.
+TEST(PairPolycube, MergeSmallChartsKeepsTheLabelingValid)
+{
+  const Self_pairing s = self_pairing();
+  ASSERT_GT(num_faces(s.mesh), 0u);
+  ASSERT_TRUE(s.labeling.check.valid());
+  const pcp::Chart_merge_result none = pcp::merge_small_charts(s.mesh, s.labeling.labels, 0.0);
+  EXPECT_EQ(none.merged, 0u);
+  EXPECT_EQ(none.labels, s.labeling.labels);
+  // The threshold raised over the chart areas, smallest first, until a merge keeps the labeling
+  // valid (the animal's two smallest charts cannot be merged: measured); within the smaller half.
+  std::vector<double> areas;
+  for(const il::Chart& c : s.structure.charts)
+    areas.push_back(c.area / s.graph.total_area);
+  std::sort(areas.begin(), areas.end());
+  ASSERT_GE(areas.size(), 3u);
+  double threshold = 0;
+  pcp::Chart_merge_result m;
+  for(std::size_t k = 0; k < areas.size() / 2 && m.merged == 0; ++k) {
+    threshold = areas[k] * 1.001;
+    m = pcp::merge_small_charts(s.mesh, s.labeling.labels, threshold);
+    EXPECT_TRUE(m.check.valid()) << m.check.summary();
+  }
+  EXPECT_GE(m.merged, 1u) << "no chart of the smaller half could be merged";
+  EXPECT_LT(m.check.charts, s.labeling.check.charts);
+  for(std::size_t f = 0; f < m.labels.size(); ++f)
+    if(m.labels[f] != s.labeling.labels[f]) {
+      const il::Chart& c = s.structure.charts[s.structure.chart_of_face[f]];
+      EXPECT_LT(c.area, threshold * s.graph.total_area) << "face " << f << " of a chart above the threshold changed";
+    }
+  std::printf("merge below %.4f of the area: %zu merged, %zu -> %zu charts\n", threshold, m.merged,
+              s.labeling.check.charts, m.check.charts);
+}
+
+// The attempt choice by misfit: gathering more attempts with the source's structure never returns
+// a target that fits its normals worse than the first such attempt, and a mesh paired with itself
+// is still the exact "nearest" labeling (its misfit is the source's).
+TEST(PairPolycube, PairingKeepsTheAttemptOfLeastMisfit)
+{
+  const Mesh& a = pair_of_animals().a;
+  const Mesh& b = pair_of_animals().b;
+  ASSERT_GT(num_faces(a), 0u);
+  ASSERT_GT(num_faces(b), 0u);
+  Mesh aligned = b;
+  pcp::transform_mesh(aligned, pcp::align_meshes(a, b, {}, pcp::Alignment_options()).matrix);
+  const pcp::Labeling_result la = pcp::compute_polycube_labeling(a);
+  ASSERT_TRUE(la.check.valid());
+  const il::Face_graph gs = il::make_face_graph(a, CGAL::parameters::default_values());
+  const il::Face_graph gt = il::make_face_graph(aligned, CGAL::parameters::default_values());
+  const il::Chart_structure ss = il::analyse_charts(gs, la.labels);
+  auto run = [&](std::size_t structured, double tolerance) {
+    ipp::Pairing_parameters p;
+    p.smoothness = {1.0, 3.0, 0.3};
+    p.structured_attempts = structured;
+    p.misfit_tolerance = tolerance;
+    return ipp::pair_labeling(gs, ss, gt, p);
+  };
+  const ipp::Pairing_result first = run(1, 0.0), best = run(5, 0.0);
+  ASSERT_FALSE(first.chart_id.empty());
+  ASSERT_FALSE(best.chart_id.empty());
+  const ipp::Pairing pairing(gs, ss, gt, ipp::Pairing_parameters());
+  ASSERT_EQ(pairing.distance(first.chart_id), 0u) << "no attempt gives the animal's structure";
+  ASSERT_EQ(pairing.distance(best.chart_id), 0u);
+  const double m_first = pairing.misfit(first.chart_id, true), m_best = pairing.misfit(best.chart_id, true);
+  EXPECT_LE(m_best, m_first + 1e-12);
+  EXPECT_GE(best.attempts, first.attempts);
+  std::printf("animal pair misfit: first structured attempt (%s) %.4f, least of %zu attempts (%s) %.4f, source %.4f\n",
+              first.route.c_str(), m_first, best.attempts, best.route.c_str(), m_best, pairing.misfit(first.chart_id, false));
+  // A mesh paired with itself: the first attempt fits as well as the source, so it is returned.
+  const ipp::Pairing_result self = ipp::pair_labeling(gs, ss, gs, ipp::Pairing_parameters());
+  EXPECT_EQ(self.route, "nearest");
+  EXPECT_EQ(self.chart_id, ss.chart_of_face);
+}

@@ -30,6 +30,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -431,6 +432,12 @@ User_polycube_labeling label_mesh_from_polycube(const TriangleMesh& tm, const Po
   pp.smoothness = options.pairing.smoothness;
   pp.max_repair_rounds = options.pairing.max_repair_rounds;
   pp.nearest = options.pairing.nearest_first;
+  // The polycube fits its own normals exactly (misfit 0), so every mesh fits worse: the first
+  // attempt with the polycube's structure is taken, as before the misfit comparison of the
+  // pairing (the shipped polycubes are measured that way).
+  pp.nearest_with_normals = false;
+  pp.structured_attempts = 1;
+  pp.misfit_tolerance = std::numeric_limits<double>::infinity();
   // The subdivided polycube is shrink-wrapped onto the mesh (non-rigid ICP) before the chart ids
   // are carried: a box is far from a thin slanted leg, and raw nearest points then give a leg's
   // faces to the long walls of the body.

@@ -181,6 +181,63 @@ inline std::size_t structure_distance(const il::Chart_structure& ss, const il::C
   return d;
 }
 
+// Charts under `min_fraction` of the mesh's area, smallest first, are given to a neighbouring
+// chart: the neighbour whose direction the chart's face normals fit best (area-weighted mean of
+// n . d), then the others by decreasing fit; a merge is kept only when the labeling stays valid
+// (`il::check()`), so a valid labeling stays valid. A chart no merge keeps valid is left as it is.
+// `merged` counts the merges kept. The labels of the faces of a merged chart become the
+// neighbour's direction (the chart joins every neighbour of that direction).
+inline std::vector<int> merge_small_chart_labels(const il::Face_graph& g, std::vector<int> labels, double min_fraction,
+                                                 std::size_t& merged)
+{
+  merged = 0;
+  if(!(min_fraction > 0) || !(g.total_area > 0))
+    return labels;
+  // Faces of charts that could not be merged (a chart is known by any of its faces).
+  std::vector<bool> kept_face(labels.size(), false);
+  for(;;) {
+    const il::Chart_structure cs = il::analyse_charts(g, labels);
+    std::size_t pick = none;
+    for(std::size_t c = 0; c < cs.charts.size(); ++c) {
+      const il::Chart& ch = cs.charts[c];
+      if(ch.faces.empty() || kept_face[ch.faces.front()] || ch.area >= min_fraction * g.total_area)
+        continue;
+      if(pick == none || ch.area < cs.charts[pick].area)
+        pick = c;
+    }
+    if(pick == none)
+      return labels;
+    const il::Chart& ch = cs.charts[pick];
+    // Area-weighted fit of the chart's normals to each direction.
+    std::array<double, 6> fit{{0, 0, 0, 0, 0, 0}};
+    for(std::size_t f : ch.faces)
+      for(int l = 0; l < 6; ++l)
+        fit[std::size_t(l)] += g.areas[f] * g.normals[f][std::size_t(il::axis_of(l))] * il::sign_of(l);
+    std::vector<int> directions;
+    for(std::size_t n : ch.neighbors)
+      if(n < cs.charts.size() &&
+         std::find(directions.begin(), directions.end(), cs.charts[n].label) == directions.end())
+        directions.push_back(cs.charts[n].label);
+    std::stable_sort(directions.begin(), directions.end(),
+                     [&](int a, int b) { return fit[std::size_t(a)] > fit[std::size_t(b)]; });
+    bool done = false;
+    for(int d : directions) {
+      std::vector<int> trial = labels;
+      for(std::size_t f : ch.faces)
+        trial[f] = d;
+      if(il::check(g, trial).valid()) {
+        labels = std::move(trial);
+        ++merged;
+        done = true;
+        break;
+      }
+    }
+    if(!done)
+      for(std::size_t f : ch.faces)
+        kept_face[f] = true;
+  }
+}
+
 struct Pairing_parameters
 {
   double distance_scale = 0.02;
@@ -193,6 +250,14 @@ struct Pairing_parameters
   std::size_t structure_evaluations = 400; // candidate edits scored per attempt
   std::size_t normal_fit_rounds = 0;       // rounds of fit_normals() once the structure is reached
   bool grow_missing_charts = true;         // refine() grows a source chart the target lacks first
+  // Whether "nearest with normals" (argmin of the whole data cost) is tried after "nearest".
+  bool nearest_with_normals = false;
+  // An attempt with the source's structure whose target misfit is at most the source's misfit
+  // plus this is returned at once; the others are compared by misfit (see pair_labeling()).
+  double misfit_tolerance = 0.02;
+  // Attempts with the source's structure (but a larger misfit) gathered before the one of least
+  // misfit is returned; 1 returns the first one that has the structure.
+  std::size_t structured_attempts = 1;
   std::size_t max_work = 0;                // work units of the whole pairing; 0: no limit
   Deformation_parameters deformation;
 };
@@ -255,6 +320,24 @@ public:
     std::vector<std::size_t> id(gt_.num_faces());
     for(std::size_t f = 0; f < id.size(); ++f)
       id[f] = cand_[f].front().first;
+    return id;
+  }
+
+  // Chart of least data cost (distance and normal terms) of every target face, among its candidates.
+  std::vector<std::size_t> nearest_with_normals() const
+  {
+    charge(gt_.num_faces() * 4, "nearest with normals");
+    std::vector<std::size_t> id(gt_.num_faces());
+    for(std::size_t f = 0; f < id.size(); ++f) {
+      double best = std::numeric_limits<double>::infinity();
+      for(const auto& cd : cand_[f]) {
+        const double v = cost(f, cd.first);
+        if(v < best) {
+          best = v;
+          id[f] = cd.first;
+        }
+      }
+    }
     return id;
   }
 
@@ -1007,14 +1090,29 @@ private:
   mutable std::size_t evaluations_ = 0;
 };
 
+// The attempts in order: "nearest" (exact for a mesh paired with itself), "nearest with normals"
+// (when asked), then one graph cut per smoothness weight; each is repaired and refined. An
+// attempt that reaches the source's structure with a target misfit (Pairing::misfit()) at most
+// the source's plus `misfit_tolerance` is returned at once; otherwise up to `structured_attempts`
+// attempts with the structure are gathered and the one of least misfit is returned (the first
+// attempts map the target by distance alone and may fit its normals poorly). Without any, the
+// attempt with the fewest problems is returned.
 inline Pairing_result pair_labeling(const il::Face_graph& gs, const il::Chart_structure& ss, const il::Face_graph& gt,
                                     const Pairing_parameters& p)
 {
   Pairing_result best;
   std::size_t best_problems = std::numeric_limits<std::size_t>::max();
+  double best_misfit = std::numeric_limits<double>::infinity();
+  std::size_t structured = 0;
   if(ss.charts.empty() || gt.num_faces() == 0)
     return best;
   const Pairing pairing(gs, ss, gt, p);
+  double source_misfit = 0;
+  {
+    const std::vector<std::size_t> any(gt.num_faces(), 0);
+    source_misfit = pairing.misfit(any, false);
+  }
+  // Returns true when the search may stop.
   auto attempt = [&](std::vector<std::size_t> id, const std::string& route) {
     ++best.attempts;
     pairing.repair(id);
@@ -1024,19 +1122,27 @@ inline Pairing_result pair_labeling(const il::Face_graph& gs, const il::Chart_st
     const Labeling_check chk = il::check(gt, labels);
     const il::Chart_structure st = il::analyse_charts(gt, labels);
     const Comparison c = compare(ss, st, id);
-    best.messages.push_back(route + ": " + chk.summary() + (c.same ? "; same structure" : "; " + c.message));
     const std::size_t problems = chk.violations.size() + (c.same ? 0 : 1 + (st.charts.size() > ss.charts.size()
                                                                                  ? st.charts.size() - ss.charts.size()
                                                                                  : ss.charts.size() - st.charts.size()));
-    if(problems < best_problems) {
+    const double m = problems == 0 ? pairing.misfit(id, true) : std::numeric_limits<double>::infinity();
+    best.messages.push_back(route + ": " + chk.summary() + (c.same ? "; same structure" : "; " + c.message) +
+                            (problems == 0 ? "; misfit " + std::to_string(m) + " (source " +
+                                                 std::to_string(source_misfit) + ")"
+                                           : std::string()));
+    if(problems == 0)
+      ++structured;
+    if(problems < best_problems || (problems == 0 && m < best_misfit)) {
       const std::size_t attempts = best.attempts;
       best.chart_id = std::move(id);
       best.labels = std::move(labels);
       best.route = route;
       best.attempts = attempts;
       best_problems = problems;
+      best_misfit = m;
     }
-    return problems == 0;
+    return problems == 0 &&
+           (m <= source_misfit + p.misfit_tolerance || structured >= std::max<std::size_t>(1, p.structured_attempts));
   };
   auto finish = [&]() -> Pairing_result {
     best.work = pairing.work();
@@ -1044,6 +1150,8 @@ inline Pairing_result pair_labeling(const il::Face_graph& gs, const il::Chart_st
     return std::move(best);
   };
   if(p.nearest && attempt(pairing.nearest(), "nearest"))
+    return finish();
+  if(p.nearest_with_normals && attempt(pairing.nearest_with_normals(), "nearest with normals"))
     return finish();
   for(double w : p.smoothness)
     if(w > 0 && attempt(pairing.graph_cut(w), "graph cut w=" + std::to_string(w)))
