@@ -6,8 +6,21 @@
 //        patch_colors.txt
 //                                      for one L-shaped polycube pair with 12 features, relaxed and
 //                                      refined)
+//        layout_table --pair SOURCE TARGET POLYCUBE FEATURES [THETA]
+//                                     (the feature-constrained cross map of a real pair through a
+//                                      user polycube, e.g. camel/horse: the cross map once, then
+//                                      compute_feature_cross_map() plain, relaxed, refined and
+//                                      both, after the embedding repair: layout energy,
+//                                      E_angle / E_area / flipped of the feature map both ways;
+//                                      THETA the area weight of the layout energy, default 1)
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "../test/layout/layout_test_util.h"
+
+#include <CGAL/Polycube_cross_param/Feature_cross_map.h>
+#include <CGAL/Polycube_cross_param/Polycube_io.h>
+#include <CGAL/Polycube_cross_param/check_mesh.h>
+#include <CGAL/polycube_cross_parameterize.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
 #include <chrono>
@@ -54,6 +67,68 @@ int stress(unsigned seed)
   return invalid == 0 ? 0 : 1;
 }
 
+// The feature-constrained cross map of a real pair (see the usage above).
+int real_pair(const std::string& source_file, const std::string& target_file,
+              const std::string& polycube_file, const std::string& features_file, double theta)
+{
+  namespace PCP = CGAL::Polycube_cross_param;
+  using Mesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
+  using Clock = std::chrono::steady_clock;
+  Mesh source, target;
+  PCP::read_closed_manifold_mesh(source_file, source);
+  PCP::read_closed_manifold_mesh(target_file, target);
+  PCP::Cross_parameterization_options options;
+  options.features = PCP::read_feature_file(features_file);
+  options.polycube = PCP::read_polycube(polycube_file);
+  const auto t0 = Clock::now();
+  const PCP::Cross_parameterization_result r =
+      CGAL::polycube_cross_parameterize(source, target, options);
+  std::printf("cross parameterization: %.1f s, bijective %d, feature layout %d%s%s\n",
+              std::chrono::duration<double>(Clock::now() - t0).count(), r.bijective ? 1 : 0,
+              r.feature_layout ? 1 : 0, r.feature_layout_failure.empty() ? "" : ": ",
+              r.feature_layout_failure.c_str());
+  std::printf("plain cross map (no layouts): E_angle %.4f, E_area %.4f, flipped %zu; inverse "
+              "%.4f, %.4f, %zu\n",
+              r.cross_map.distortion.e_angle, r.cross_map.distortion.e_area,
+              r.cross_map.distortion.flipped, r.cross_map.inverse_distortion.e_angle,
+              r.cross_map.inverse_distortion.e_area, r.cross_map.inverse_distortion.flipped);
+  if(!r.computed())
+    return 1;
+  const auto pairs = PCP::locate_feature_pairs(options.features, source, target);
+  std::printf("| relax | refine | layout energy: built -> relaxed -> refined (moves, "
+              "Steiner) | features / diag | E_angle | E_area | flipped | inverse E_angle | "
+              "inverse E_area | inverse flipped | s |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  // Only the maps after the embedding repair are compared: without it (measured once on
+  // camel/horse with 12 pairs: E_angle ~1e11, 721 flipped) the vertex images are degenerate.
+  for(int mode = 0; mode < 4; ++mode) {
+    PCP::Feature_cross_map_options o = options.feature_map;
+    o.optimization.theta = theta;
+    o.relax = mode == 1 || mode == 3;
+    o.refine = mode >= 2;
+    const auto t1 = Clock::now();
+    try {
+      const PCP::Feature_cross_map_result f =
+          PCP::compute_feature_cross_map(source, target, r.cross_map, pairs, o);
+      const double e0 = o.relax ? f.relaxation.energy_before : f.refinement.energy_before;
+      std::printf("| %d | %d | %.4f -> %.4f -> %.4f (%zu, %zu) | %.2e | %.4f | %.4f | %zu | "
+                  "%.4f | %.4f | %zu | %.1f |\n",
+                  o.relax ? 1 : 0, o.refine ? 1 : 0, e0,
+                  o.relax ? f.relaxation.energy_after : e0,
+                  o.refine ? f.refinement.energy_after
+                           : (o.relax ? f.relaxation.energy_after : e0),
+                  f.relaxation.changes, f.refinement.changes, f.feature_max_error,
+                  f.distortion.e_angle, f.distortion.e_area, f.distortion.flipped,
+                  f.inverse_distortion.e_angle, f.inverse_distortion.e_area,
+                  f.inverse_distortion.flipped,
+                  std::chrono::duration<double>(Clock::now() - t1).count());
+    } catch(const PCP::Error& e) {
+      std::printf("| %d | %d | error: %s |\n", o.relax ? 1 : 0, o.refine ? 1 : 0, e.what());
+    }
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -87,6 +162,8 @@ int main(int argc, char** argv)
                 r2.changes);
     return 0;
   }
+  if(argc > 5 && std::string(argv[1]) == "--pair")
+    return real_pair(argv[2], argv[3], argv[4], argv[5], argc > 6 ? std::atof(argv[6]) : 1.0);
   if(argc > 2 && std::string(argv[1]) == "--stress")
     return stress(static_cast<unsigned>(std::atoi(argv[2])));
   const int pairs = argc > 1 ? std::atoi(argv[1]) : 10;
