@@ -33,6 +33,7 @@ of each to its original.
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
@@ -174,6 +175,13 @@ struct Compatible_remeshing_options
   /// edge); a move is kept only when it flips no more triangles on the polycube and on the two
   /// sides together. Until no triangle is flipped or a sweep moves nothing; 0 disables it.
   std::size_t untangling_sweeps = 30;
+  /// A map of the source polycube onto itself applied to every sample before \f$\Phi\f$ (the
+  /// feature layouts' map, see Feature_cross_map.h): the source side of a sample at \f$p\f$ is
+  /// \f$F_S^{-1}(p)\f$ and its target side \f$F_T^{-1}(\Phi(w(p)))\f$; the identity when empty.
+  /// The repair's target-side candidates are carried back to \f$P_S\f$ by \f$\Phi^{-1}\f$ without
+  /// the inverse of the warp (they stay valid samples, placed less well).
+  std::function<Exact_predicates_inexact_constructions_kernel::Point_3(const Exact_predicates_inexact_constructions_kernel::Point_3&)>
+      source_polycube_warp;
 };
 
 /*!
@@ -411,11 +419,13 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
     x.polycube = Polycube_map_point{p, c, Exact_predicates_inexact_constructions_kernel::Point_2(
                                              p.cartesian(fa[0]), p.cartesian(fa[1]))};
     x.source = icr::to_surface_location(ls, source_corners);
+    // Phi at p, or at the warped point (`Compatible_remeshing_options::source_polycube_warp`).
+    const Polycube_map_location lw = options.source_polycube_warp ? fs.locate(options.source_polycube_warp(p)) : ls;
     std::array<double, 3> q{{0, 0, 0}};
     for(std::size_t k = 0; k < 3; ++k) {
-      const Point_3& v = phi[image.triangles[tri][k]].point;
+      const Point_3& v = phi[image.triangles[lw.face][k]].point;
       for(int i = 0; i < 3; ++i)
-        q[std::size_t(i)] += ls.barycentric[k] * v.cartesian(i);
+        q[std::size_t(i)] += lw.barycentric[k] * v.cartesian(i);
     }
     const Polycube_map_location lt = ft.locate(Point_3(q[0], q[1], q[2]));
     x.projection = diag > 0 ? lt.distance / diag : lt.distance;
