@@ -767,6 +767,13 @@ Cross_map_result lead_and_follow(const TriangleMesh& source, const TriangleMesh&
       Labeling_options lo = options.pairing.source_labeling;
       lo.compactness = schedule;
       ls = compute_polycube_labeling(source, lo);
+      if(options.pairing.min_chart_area > 0 && ls.check.valid()) {
+        Chart_merge_result m = merge_small_charts(source, ls.labels, options.pairing.min_chart_area);
+        if(m.merged > 0 && m.check.valid()) {
+          ls.labels = std::move(m.labels);
+          ls.check = m.check;
+        }
+      }
     }
     const auto tm = Clock::now();
     if(!ls.check.valid()) {
