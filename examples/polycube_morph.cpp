@@ -23,6 +23,10 @@
 #include <CGAL/Polycube_cross_param/check_mesh.h>
 #include <CGAL/polycube_cross_parameterize.h>
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <CLI/CLI.hpp>
@@ -74,6 +78,36 @@ json empty_report()
           {"remesh", {{"vertices", nullptr}, {"faces", nullptr}}},
           {"seconds", {{"total", nullptr}}},
           {"status", {{"exit_status", nullptr}, {"failed_stage", nullptr}, {"failure", nullptr}}}};
+}
+
+// Largest distance, over the target's bounding-box diagonal, between the semi-regular pair's image
+// of a source feature point (its closest point on remesh_source, carried to remesh_target with the
+// same barycentric coordinates) and its target partner; the remesh's own feature error.
+double remesh_feature_error(const pcp::Compatible_meshes& m,
+                            const std::vector<pcp::Located_feature_pair<Mesh>>& pairs, double target_diagonal)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  Mesh remesh;
+  for(const Point& p : m.source_points)
+    remesh.add_vertex(p);
+  for(const auto& t : m.triangles)
+    remesh.add_face(Mesh::Vertex_index(Mesh::size_type(t[0])), Mesh::Vertex_index(Mesh::size_type(t[1])),
+                    Mesh::Vertex_index(Mesh::size_type(t[2])));
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+  Tree tree;
+  PMP::build_AABB_tree(remesh, tree);
+  double worst = 0;
+  for(const auto& pair : pairs) {
+    const auto l = PMP::locate_with_AABB_tree(pair.source_point, tree, remesh);
+    const auto& t = m.triangles[std::size_t(l.first)];
+    double q[3] = {0, 0, 0};
+    for(std::size_t k = 0; k < 3; ++k)
+      for(int a = 0; a < 3; ++a)
+        q[a] += l.second[k] * m.target_points[std::size_t(t[k])].cartesian(a);
+    worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(Point(q[0], q[1], q[2]), pair.target_point)));
+  }
+  return target_diagonal > 0 ? worst / target_diagonal : worst;
 }
 
 } // namespace
@@ -256,6 +290,8 @@ int main(int argc, char** argv)
     stage_name = "remeshing";
     pcp::Compatible_remeshing_options ro;
     ro.samples = samples;
+    if(r.feature_map) // the remesh goes through the feature layouts' map of the source polycube too
+      ro.source_polycube_warp = pcp::feature_layout_warp(*r.feature_map);
     const pcp::Compatible_meshes cmesh = pcp::compatible_remeshing(source, target, cm, ro);
     lap("remeshing");
     report["remesh"] = {{"vertices", cmesh.source_points.size()}, {"faces", cmesh.triangles.size()},
@@ -274,6 +310,8 @@ int main(int argc, char** argv)
       cross["feature_max_error_without_layout"] =
           r.feature_max_error_without_layout ? json(*r.feature_max_error_without_layout) : json(nullptr);
       cross["feature_layout"] = r.feature_layout;
+      cross["remesh_feature_max_error"] =
+          remesh_feature_error(cmesh, pcp::locate_feature_pairs(options.features, source, target), r.target.diagonal);
       cross["feature_layout_failure"] = r.feature_layout_failure.empty() ? json(nullptr) : json(r.feature_layout_failure);
       if(!r.feature_layout)
         std::cerr << "[polycube_morph] feature layouts not built (the plain cross map is kept): "

@@ -71,9 +71,12 @@ struct Cross_parameterization_options
   /// Feature pairs (`read_feature_file()` or `parse_feature_pairs()`); empty by default. They are
   /// located on the meshes and used for the alignment; then the feature-constrained cross map
   /// (`compute_feature_cross_map()`: compatible patch layouts on the source polycube) replaces
-  /// the vertex images of the cross map when it can be built (else the plain cross map is kept
-  /// and `Cross_parameterization_result::feature_layout_failure` says why), and the error on
-  /// the features is measured (`Cross_parameterization_result::feature_max_error`).
+  /// the vertex images, embedding qualities and distortions of the cross map when it can be
+  /// built (else the plain cross map is kept and
+  /// `Cross_parameterization_result::feature_layout_failure` says why), and the error on the
+  /// features is measured (`Cross_parameterization_result::feature_max_error`). A compatible
+  /// remeshing through the same map takes `feature_layout_warp()` of
+  /// `Cross_parameterization_result::feature_map` as its `source_polycube_warp`.
   Feature_file features;
   /// Options of `compute_feature_cross_map()` when there are feature pairs.
   Feature_cross_map_options feature_map;
@@ -131,7 +134,13 @@ struct Cross_parameterization_result
   bool feature_layout = false;
   /// Why the feature-constrained map could not be built ("" when it was, or without feature pairs).
   std::string feature_layout_failure;
+  /// The feature-constrained map when it was built (`feature_layout` true): its layouts, their
+  /// optimisation reports and its own step times. Its vertex images and distortions are also
+  /// copied into `cross_map`.
+  std::optional<Feature_cross_map_result> feature_map;
   /// The cross map (labelings, polycube maps, vertex images, distortion, its own step times).
+  /// With a feature layout (`feature_layout` true) its vertex images, embedding qualities and
+  /// distortions are those of the feature-constrained map (`feature_map`).
   Cross_map_result cross_map;
   /// Both polycube maps certified bijective and the polycube correspondence one to one
   /// (`Cross_map_result::bijective`).
@@ -469,10 +478,15 @@ polycube_cross_parameterize(const TriangleMesh& source_mesh, const TriangleMesh&
     // The feature-constrained map (patch layouts on the source polycube), when it can be built.
     try {
       pcp::Feature_cross_map_result f = pcp::compute_feature_cross_map(s.mesh, t.mesh, r.cross_map, pairs, options.feature_map);
-      r.cross_map.source_to_target = std::move(f.source_to_target);
-      r.cross_map.target_to_source = std::move(f.target_to_source);
+      r.cross_map.source_to_target = f.source_to_target;
+      r.cross_map.target_to_source = f.target_to_source;
+      r.cross_map.distortion = f.distortion;
+      r.cross_map.inverse_distortion = f.inverse_distortion;
+      r.cross_map.source_on_target = f.source_on_target;
+      r.cross_map.target_on_source = f.target_on_source;
       r.feature_max_error = f.feature_max_error;
       r.feature_layout = true;
+      r.feature_map = std::move(f);
     } catch(const pcp::Error& e) {
       r.feature_layout_failure = e.what();
     }

@@ -639,7 +639,7 @@ TEST(PolycubeMorphProgram, FeaturePairsLandExactlyThroughTheLayouts)
   const Program_run r = run(quote(pcp_test::generated_mesh("animal_a.off")) + " " +
                                 quote(pcp_test::generated_mesh("animal_b.off")) + " --features " +
                                 quote(pcp_test::test_data("features/animal_pair_body_3.txt")) +
-                                " --frames 2 --samples 2 --out " + quote(out),
+                                " --frames 2 --samples 8 --out " + quote(out),
                             dir);
   ASSERT_EQ(r.status, 0) << r.err;
   nlohmann::json j;
@@ -654,6 +654,13 @@ TEST(PolycubeMorphProgram, FeaturePairsLandExactlyThroughTheLayouts)
   EXPECT_LE(c["feature_max_error"].get<double>(), 1e-9);
   EXPECT_GT(c["feature_max_error_without_layout"].get<double>(), c["feature_max_error"].get<double>());
   EXPECT_TRUE(c["bijective"].get<bool>());
+  // The semi-regular pair (and so the morph) goes through the layouts too: at 8 samples per
+  // squarelet edge its own feature error is well below the plain map's (measured 0.0079 against
+  // 0.0277 of the diagonal; 0.0215 at 4 samples, 0.060 at 2: the remesh's resolution). Through
+  // the plain map it would stay near 0.0277 however fine the remesh.
+  ASSERT_TRUE(c["remesh_feature_max_error"].is_number());
+  EXPECT_LT(c["remesh_feature_max_error"].get<double>(), 0.5 * c["feature_max_error_without_layout"].get<double>());
+  EXPECT_EQ(c["flipped"], 0);
 }
 #endif
 

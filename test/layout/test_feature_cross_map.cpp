@@ -65,6 +65,30 @@ TEST(FeatureCrossMap, AnimalPairFeaturesLandExactly)
     expect_locations(r.source_to_target, num_faces(b));
     expect_locations(r.target_to_source, num_faces(a));
     EXPECT_LE(r.feature_max_error, 1e-9) << n << " pairs";
+    // feature_layout_warp() is L: it takes every feature's side-0 point to its side-1 point.
+    {
+      using P3 = CGAL::Exact_predicates_inexact_constructions_kernel::Point_3;
+      const auto warp = PCP::feature_layout_warp(r);
+      ASSERT_TRUE(bool(warp));
+      std::vector<P3> on_polycube;
+      for(const PCP::Layout_vertex& v : r.layout->vertices())
+        on_polycube.emplace_back(v.position[0][0], v.position[0][1], v.position[0][2]);
+      const CGAL::Bbox_3 box = CGAL::bbox_3(on_polycube.begin(), on_polycube.end());
+      const double extent = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                      CGAL::square(box.zmax() - box.zmin()));
+      std::size_t hard = 0;
+      for(const PCP::Layout_vertex& v : r.layout->vertices()) {
+        if(v.kind != PCP::Layout_vertex_kind::hard_feature)
+          continue;
+        ++hard;
+        const auto& x = v.position[0];
+        const auto& y = v.position[1];
+        const P3 w = warp(P3(x[0], x[1], x[2]));
+        EXPECT_LE(std::sqrt(CGAL::squared_distance(w, P3(y[0], y[1], y[2]))), 1e-9 * extent)
+            << "feature " << v.feature;
+      }
+      EXPECT_EQ(hard, features.size());
+    }
     // The per-vertex map (after the embedding repair) carries every feature vertex exactly too.
     const double diag = pcp_cross_test::bbox_diagonal(b);
     for(const auto& fp : features) {

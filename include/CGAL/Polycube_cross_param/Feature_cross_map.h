@@ -24,6 +24,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -660,6 +661,33 @@ compute_feature_cross_map(const TriangleMesh& source, const TriangleMesh& target
   r.inverse_distortion = ipp::distortion_of_embedding(target, source, r.target_to_source);
   lap("metrics");
   return r;
+}
+
+/*!
+\brief returns the feature layouts' map \f$L\f$ of the source polycube onto itself (a point of a
+patch of side 0 to the point of its partner patch with the same barycentric coordinates) as a
+function of a point.
+
+Given to `Compatible_remeshing_options::source_polycube_warp`, it makes a compatible remeshing
+sample the feature-constrained map \f$F_T^{-1} \circ \Phi \circ L \circ F_S\f$ of `f` instead of
+the plain \f$F_T^{-1} \circ \Phi \circ F_S\f$.
+\param f a result of `compute_feature_cross_map()`
+\return the map (it shares the layouts with `f`, so it stays usable after `f` is gone); an empty
+        function when `f` has no layouts
+*/
+inline std::function<Exact_predicates_inexact_constructions_kernel::Point_3(
+    const Exact_predicates_inexact_constructions_kernel::Point_3&)>
+feature_layout_warp(const Feature_cross_map_result& f)
+{
+  using Point_3 = Exact_predicates_inexact_constructions_kernel::Point_3;
+  if(!f.layout)
+    return {};
+  std::shared_ptr<const Patch_layout<>> layout = f.layout;
+  return [layout](const Point_3& p) {
+    const auto& ps = layout->surface(0);
+    const auto b = ps.point(layout->map(0, ps.locate(p)));
+    return Point_3(CGAL::to_double(b.x()), CGAL::to_double(b.y()), CGAL::to_double(b.z()));
+  };
 }
 
 } // namespace Polycube_cross_param
