@@ -505,8 +505,8 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
     source_normals.push_back(icr::unit_normal(t));
   for(const auto& t : target_corners)
     target_normals.push_back(icr::unit_normal(t));
-  // Orientation of one triangle on each side, against the normals of the faces its vertices lie in.
-  auto triangle_flipped = [&](const Index_triangle& t, bool target_side) {
+  // The sum of the unit normals of the faces the three vertices of a triangle lie in, on one side.
+  auto summed_normal = [&](const Index_triangle& t, bool target_side) {
     std::array<double, 3> nn{{0, 0, 0}};
     for(std::size_t v : t) {
       const Surface_location& l = target_side ? samples[v].target : samples[v].source;
@@ -514,8 +514,15 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
       for(std::size_t k = 0; k < 3; ++k)
         nn[k] += fn[k];
     }
-    auto P = [&](std::size_t v) { return target_side ? samples[v].target.point : samples[v].source.point; };
-    return icr::flipped(P(t[0]), P(t[1]), P(t[2]), nn);
+    return nn;
+  };
+  auto side_point = [&](std::size_t v, bool target_side) {
+    return target_side ? samples[v].target.point : samples[v].source.point;
+  };
+  // Orientation of one triangle on each side, against the normals of the faces its vertices lie in.
+  auto triangle_flipped = [&](const Index_triangle& t, bool target_side) {
+    return icr::flipped(side_point(t[0], target_side), side_point(t[1], target_side), side_point(t[2], target_side),
+                        summed_normal(t, target_side));
   };
   auto side_flipped = [&](std::size_t f, bool target_side) { return triangle_flipped(r.triangles[f], target_side); };
   auto triangle_polycube_flipped = [&](const Index_triangle& t, const std::array<double, 3>& normal) {
@@ -917,15 +924,9 @@ Compatible_meshes compatible_remeshing(const TriangleMesh& source, const Triangl
           scale[k] = std::sqrt(polycube_area / side_area[k]);
       auto jacobian = [&](std::size_t f, bool target_side) {
         const Index_triangle& t = r.triangles[f];
-        std::array<double, 3> nn{{0, 0, 0}};
-        for(std::size_t v : t) {
-          const Surface_location& l = target_side ? samples[v].target : samples[v].source;
-          const auto& fn = (target_side ? target_normals : source_normals)[l.face];
-          for(std::size_t k = 0; k < 3; ++k)
-            nn[k] += fn[k];
-        }
-        auto P = [&](std::size_t v) { return target_side ? samples[v].target.point : samples[v].source.point; };
-        return internal::projected_jacobian(rest[f], P(t[0]), P(t[1]), P(t[2]), Vector_3(nn[0], nn[1], nn[2]),
+        const std::array<double, 3> nn = summed_normal(t, target_side);
+        return internal::projected_jacobian(rest[f], side_point(t[0], target_side), side_point(t[1], target_side),
+                                            side_point(t[2], target_side), Vector_3(nn[0], nn[1], nn[2]),
                                             scale[target_side ? 1 : 0]);
       };
       auto energy_around = [&](std::size_t v, double eps, std::array<std::size_t, 3>& c) {

@@ -464,6 +464,21 @@ public:
     return st;
   }
 
+  // Flags the vertices of every bad triangle (not positively oriented) in `active`, sized to the
+  // vertices; returns whether there is any.
+  bool mark_bad_triangle_vertices(std::vector<char>& active) const
+  {
+    active.assign(v_.size(), 0);
+    bool any = false;
+    for(std::size_t t = 0; t < tris_.size(); ++t)
+      if(state(t, v_) <= 0) {
+        any = true;
+        for(std::size_t a : tris_[t])
+          active[a] = 1;
+      }
+    return any;
+  }
+
   // Repair: every vertex of a bad triangle (then one more ring per fruitless round) tries the
   // candidate positions of `candidates()` and takes the best one (fewest bad triangles around
   // it, then the least flip depth, then the least energy) when it is better than where it is.
@@ -471,15 +486,8 @@ public:
   {
     std::size_t rings = 0;
     for(std::size_t round = 0; round < repair_rounds; ++round) {
-      std::vector<char> active(v_.size(), 0);
-      bool any = false;
-      for(std::size_t t = 0; t < tris_.size(); ++t)
-        if(state(t, v_) <= 0) {
-          any = true;
-          for(std::size_t a : tris_[t])
-            active[a] = 1;
-        }
-      if(!any)
+      std::vector<char> active;
+      if(!mark_bad_triangle_vertices(active))
         break;
       grow_flags(active, rings);
       std::size_t moves = 0;
@@ -581,15 +589,8 @@ public:
       return;
     prepare_rest_frames();
     for(std::size_t sweep = 0; sweep < sweeps; ++sweep) {
-      std::vector<char> active(v_.size(), 0);
-      bool any = false;
-      for(std::size_t t = 0; t < tris_.size(); ++t)
-        if(state(t, v_) <= 0) {
-          any = true;
-          for(std::size_t a : tris_[t])
-            active[a] = 1;
-        }
-      if(!any)
+      std::vector<char> active;
+      if(!mark_bad_triangle_vertices(active))
         break;
       grow_flags(active, untangle_rings);
       std::size_t moves = 0;
